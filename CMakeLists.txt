@@ -1,0 +1,26 @@
+# Sextant: an online POMDP planner for robots with fixed memory and no heap.
+# Rooms (see README.md): core -> hal -> firmware -> sim_host; tests cover each.
+cmake_minimum_required(VERSION 3.22)
+project(sextant VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# host | aarch64 | cortex-m7. The cross toolchain files in toolchain/ set it.
+set(SEXTANT_TARGET "host" CACHE STRING "Target the build is for")
+option(SEXTANT_SANITIZE "Build with AddressSanitizer and UBSan (host only)" OFF)
+
+include(toolchain/cmake/flags.cmake)
+include(toolchain/cmake/eigen.cmake)
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(hal)
+add_subdirectory(firmware)
+if(SEXTANT_TARGET STREQUAL "host")
+  add_subdirectory(sim_host)
+endif()
+add_subdirectory(tests)

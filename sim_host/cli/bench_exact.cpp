@@ -1,0 +1,11 @@
+// Placeholder until its issue lands: says so and fails.
+#include <cstdio>
+
+#include "cli_common.hpp"
+
+namespace sextant::cli {
+int bench_exact(int, char**) {
+  std::fprintf(stderr, "sextant bench exact: not built yet\n");
+  return kExitFailure;
+}
+}  // namespace sextant::cli

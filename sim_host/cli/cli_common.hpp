@@ -1,0 +1,32 @@
+#pragma once
+// Shared plumbing of the subcommands: parsing with the contract's exit codes,
+// input errors that name file, line and field, and JSON output.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "command.hpp"
+
+namespace sextant::cli {
+
+// Parses argv into `app`. Returns an exit code when the command should stop
+// now (help printed: 0; a usage error: 2, with the message on stderr).
+std::optional<int> parse_arguments(CLI::App& app, int argc, char** argv);
+
+// A problem with an input file. what() is the whole message:
+// "FILE:LINE: FIELD: expected ...".
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs `body` and turns errors into the contract's exit codes and a message
+// on stderr: InputError -> 3, anything else -> 1.
+int run_guarded(const char* command, const std::function<int()>& body);
+
+// Prints exactly one JSON object on stdout.
+void print_json(const nlohmann::json& object);
+
+}  // namespace sextant::cli

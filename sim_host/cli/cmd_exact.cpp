@@ -1,0 +1,4 @@
+#include "cli_common.hpp"
+namespace sextant::cli {
+int cmd_exact(int, char**) { return kExitFailure; }
+}

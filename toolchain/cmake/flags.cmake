@@ -1,0 +1,27 @@
+# Compiler flags shared by every room.
+#
+# All code: C++20, strict warnings in the PX4 style, warnings are errors.
+# core/ and firmware/ (sextant_embedded_flags): no exceptions, no RTTI, no
+# thread-safe statics (they pull in a lock on bare metal). Every target: no
+# floating-point contraction, so that fused multiply-adds do not make aarch64
+# and x86 results disagree (architecture.md, "Deterministic").
+
+add_library(sextant_warnings INTERFACE)
+target_compile_options(sextant_warnings INTERFACE
+  -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wfloat-equal
+  -Wnon-virtual-dtor -Wcast-align -Wnull-dereference -Wformat=2
+  -Wimplicit-fallthrough -Wmisleading-indentation
+  -ffp-contract=off)
+
+add_library(sextant_embedded_flags INTERFACE)
+target_compile_options(sextant_embedded_flags INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
+
+
+if(SEXTANT_SANITIZE)
+  if(NOT SEXTANT_TARGET STREQUAL "host")
+    message(FATAL_ERROR "SEXTANT_SANITIZE is for host builds only")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()

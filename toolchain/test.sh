@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Builds and runs every test: the host suites (debug build), the same suites
+# under AddressSanitizer + UBSan, and (once the cross targets exist) the
+# suites cross-compiled for aarch64 and the Cortex-M7 under qemu.
+# Installs whatever Debian packages are missing first. Safe to run twice.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash toolchain/bootstrap.sh --cross --fuzz
+
+jobs=2
+run_preset() {
+  echo "== $1 ==" >&2
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j "$jobs"
+  ctest --preset "$1" -j "$jobs"
+}
+
+run_preset host-debug
+run_preset host-asan

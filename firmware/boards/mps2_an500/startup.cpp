@@ -1,0 +1,70 @@
+// Reset and fault handling of the MPS2 AN500 (Cortex-M7) under qemu.
+// Reset: enable the FPU, copy .data, zero .bss, start the semihosting
+// console, run the static constructors, exit(main()).
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+extern "C" {
+// Linker script symbols.
+extern std::uint32_t __stack_top;
+extern std::uint8_t __data_load;
+extern std::uint8_t __data_start;
+extern std::uint8_t __data_end;
+extern std::uint8_t __bss_start;
+extern std::uint8_t __bss_end;
+
+void __libc_init_array();
+void initialise_monitor_handles();
+int main();
+
+void Reset_Handler();
+void sextant_fault_handler();
+}
+
+namespace {
+
+volatile std::uint32_t& reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
+
+constexpr std::uintptr_t kCpacr = 0xE000ED88u;  // Coprocessor Access Control Register
+
+// Grants full access to CP10 and CP11 (the FPU). Must run before the first
+// floating-point instruction; the barriers make the change take effect.
+void enable_fpu() {
+  reg(kCpacr) = reg(kCpacr) | (0xFu << 20);
+  __asm volatile("dsb\n\tisb" ::: "memory");
+}
+
+}  // namespace
+
+extern "C" void Reset_Handler() {
+  enable_fpu();
+  std::memcpy(&__data_start, &__data_load, static_cast<std::size_t>(&__data_end - &__data_start));
+  std::memset(&__bss_start, 0, static_cast<std::size_t>(&__bss_end - &__bss_start));
+  initialise_monitor_handles();
+  __libc_init_array();
+  std::exit(main());
+}
+
+// Any fault ends the program with a failing exit code instead of a silent hang.
+// (70: EX_SOFTWARE; qemu passes it on through semihosting SYS_EXIT.)
+extern "C" void sextant_fault_handler() { std::_Exit(70); }
+
+using Vector = void (*)();
+
+// The Cortex-M vector table: initial stack pointer, then the handlers.
+extern "C" __attribute__((section(".isr_vector"), used)) const Vector sextant_vector_table[16] = {
+    reinterpret_cast<Vector>(&__stack_top),
+    Reset_Handler,
+    sextant_fault_handler,  // NMI
+    sextant_fault_handler,  // HardFault
+    sextant_fault_handler,  // MemManage
+    sextant_fault_handler,  // BusFault
+    sextant_fault_handler,  // UsageFault
+    nullptr, nullptr, nullptr, nullptr,
+    sextant_fault_handler,  // SVCall
+    sextant_fault_handler,  // DebugMonitor
+    nullptr,
+    sextant_fault_handler,  // PendSV
+    sextant_fault_handler,  // SysTick
+};

@@ -17,3 +17,7 @@ run_preset() {
 
 run_preset host-debug
 run_preset host-asan
+# The cross targets: the same suites built for aarch64 Linux and the
+# Cortex-M7, run under qemu-aarch64 and qemu-system-arm -M mps2-an500.
+run_preset aarch64
+run_preset cortex-m7

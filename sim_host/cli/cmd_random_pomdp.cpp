@@ -1,4 +1,97 @@
+// `sextant random-pomdp`: a seeded random discrete POMDP on stdout, in
+// Cassandra .POMDP format with explicit numbers (cli.md).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
 #include "cli_common.hpp"
+#include "io/random_pomdp.hpp"
+
 namespace sextant::cli {
-int cmd_random_pomdp(int, char**) { return kExitFailure; }
+namespace {
+
+// The text is about 20 bytes per table entry: 2^24 entries is ~350 MB, more
+// than any test or benchmark here needs, and an accident beyond that.
+constexpr std::uint64_t kMaxWrittenEntries = std::uint64_t{1} << 24;
+constexpr int kMaxCliStates = 4096;
+constexpr int kMaxCliActions = 1024;
+constexpr int kMaxCliObservations = 4096;
+
+int usage_error(const std::string& message) {
+  std::cerr << "random-pomdp: " << message << "\n(run 'random-pomdp --help' for the options)\n";
+  return kExitUsage;
 }
+
+std::string format(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+}  // namespace
+
+int cmd_random_pomdp(int argc, char** argv) {
+  CLI::App app{
+      "Writes a seeded random POMDP in Cassandra .POMDP format to stdout (explicit numbers; the same\n"
+      "arguments give a byte-identical file). Every T(.|s,a) and O(.|s',a) row is uniform on the\n"
+      "probability simplex (normalised exponentials), R(s,a) is uniform in [reward-min, reward-max]\n"
+      "(default [0, 1]), the start belief is uniform. The header comment repeats the arguments.",
+      "random-pomdp"};
+  io::RandomPomdpSpec spec;
+  app.add_option("--states", spec.states, "number of states, in [1, " + std::to_string(kMaxCliStates) + "]")
+      ->required()
+      ->check(CLI::Range(1, kMaxCliStates));
+  app.add_option("--actions", spec.actions, "number of actions, in [1, " + std::to_string(kMaxCliActions) + "]")
+      ->required()
+      ->check(CLI::Range(1, kMaxCliActions));
+  app.add_option("--observations", spec.observations,
+                 "number of observations, in [1, " + std::to_string(kMaxCliObservations) + "]")
+      ->required()
+      ->check(CLI::Range(1, kMaxCliObservations));
+  app.add_option("--seed", spec.seed, "random seed, in [0, 2^64 - 1]")->required();
+  app.add_option("--discount", spec.discount, "discount factor, in (0, 1]")->capture_default_str();
+  app.add_option("--reward-min", spec.reward_min, "smallest reward, in [-1e12, 1e12]")->capture_default_str();
+  app.add_option("--reward-max", spec.reward_max, "largest reward, in [reward-min, 1e12]")->capture_default_str();
+  app.footer("The tables may hold at most 2^24 entries: A*S*S + A*S*Z + S*A <= 16777216.");
+  if (const auto code = parse_arguments(app, argc, argv)) return *code;
+
+  if (!(spec.discount > 0.0 && spec.discount <= 1.0)) {
+    return usage_error("--discount: expected a number in (0, 1], got " + format(spec.discount));
+  }
+  if (!(std::fabs(spec.reward_min) <= io::kMaxRandomReward)) {
+    return usage_error("--reward-min: expected a number in [-1e12, 1e12], got " + format(spec.reward_min));
+  }
+  if (!(std::fabs(spec.reward_max) <= io::kMaxRandomReward)) {
+    return usage_error("--reward-max: expected a number in [-1e12, 1e12], got " + format(spec.reward_max));
+  }
+  if (!(spec.reward_min <= spec.reward_max)) {
+    return usage_error("--reward-max: expected a number >= --reward-min (" + format(spec.reward_min) + "), got " +
+                       format(spec.reward_max));
+  }
+  const auto S = static_cast<std::uint64_t>(spec.states), A = static_cast<std::uint64_t>(spec.actions),
+             Z = static_cast<std::uint64_t>(spec.observations);
+  const std::uint64_t entries = A * S * S + A * S * Z + S * A;
+  if (entries > kMaxWrittenEntries) {
+    return usage_error("--states/--actions/--observations: expected at most 2^24 = " +
+                       std::to_string(kMaxWrittenEntries) + " table entries (A*S*S + A*S*Z + S*A), got " +
+                       std::to_string(entries));
+  }
+
+  return run_guarded("random-pomdp", [&] {
+    const io::PomdpTables tables = io::make_random_pomdp(spec);
+    std::ostringstream header;
+    header << "sextant random-pomdp --states " << spec.states << " --actions " << spec.actions << " --observations "
+           << spec.observations << " --seed " << spec.seed << " --discount " << format(spec.discount)
+           << " --reward-min " << format(spec.reward_min) << " --reward-max " << format(spec.reward_max) << "\n"
+           << "T(.|s,a) and O(.|s',a): each row uniform on the probability simplex (normalised exponentials)\n"
+           << "R(s,a): uniform in [" << format(spec.reward_min) << ", " << format(spec.reward_max)
+           << "]; start: uniform; indices are 0-based";
+    const std::string text = io::write_cassandra_pomdp(tables, header.str());
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw std::runtime_error("cannot write to stdout");
+    return int{kExitOk};
+  });
+}
+
+}  // namespace sextant::cli

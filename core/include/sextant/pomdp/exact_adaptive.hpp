@@ -1,0 +1,212 @@
+#pragma once
+// The adaptive exact planner: an adaptive observation topology belief tree on
+// a discrete POMDP with certified upper and lower bounds on Q*(b0, a), refined
+// until one root action provably wins (algorithm.md sections 2-5, 7).
+//
+// The tree is pool-allocated. A propagated node p = (posterior u, action a)
+// is original (beta = 1: observation children) or simplified (beta = 0: the
+// next state is revealed, state children). Nodes do not store beliefs: a
+// node's belief is regenerated along its path from the root when needed.
+//
+// Simplified nodes whose subtree is entirely simplified ("collapsed") store no
+// children: their bounds come from two finite-horizon MDP tables,
+//   V+_t(x) = max_a [R(x,a) + gamma sum_x' T(x'|x,a) V+_{t+1}(x')]
+//   V-_t(x) = min_a [ ...                            V-_{t+1}(x')],
+// the values of the best and the worst policy once the state is known. These
+// are exactly the ub and certified lb of a fully simplified subtree. Original
+// nodes deeper than the stored depth are evaluated by the full recursion.
+//
+// Refinement switches collapsed simplified nodes to original only. That keeps
+// both bounds monotone: observing z and then the state is worth no more than
+// the state now (ub shrinks), and min_a of an expectation is at least the
+// expectation of min_a (lb grows).
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "sextant/base/deadline.hpp"
+#include "sextant/base/pool.hpp"
+#include "sextant/base/random.hpp"
+#include "sextant/pomdp/belief_ops.hpp"
+#include "sextant/pomdp/exact_adaptive_types.hpp"
+#include "sextant/pomdp/exact_full.hpp"
+#include "sextant/pomdp/tabular_pomdp.hpp"
+
+namespace sextant::exact {
+
+// The strategies' initial topology: each propagated node on an all-original
+// path starts original with probability `fraction` (a pure function of the
+// seed and the node's path). Nothing below a simplified node is original.
+class FractionTopology final : public TopologyInit {
+ public:
+  FractionTopology(double fraction, std::uint64_t seed) : fraction_(fraction), seed_(seed) {}
+  [[nodiscard]] bool original(const PropagatedSite& site) const override {
+    if (site.informed) return false;
+    if (fraction_ >= 1.0) return true;
+    if (fraction_ <= 0.0) return false;
+    return RandomStream(seed_, site.key, Purpose::topology).uniform(0) < fraction_;
+  }
+  [[nodiscard]] bool originals_below_simplified() const override { return false; }
+
+ private:
+  double fraction_;
+  std::uint64_t seed_;
+};
+
+template <class Profile>
+class AdaptiveExactPlanner {
+ public:
+  static constexpr int kMaxStates = Profile::max_states;
+  static constexpr int kMaxActions = Profile::max_actions;
+  static constexpr int kMaxDepth = Profile::max_depth;
+
+  // Plans from the model's initial belief. The observer (may be null) sees
+  // every iteration, iteration 0 being the initial topology.
+  AdaptiveResult plan(const TabularPomdp& model, const AdaptiveOptions& options, const Deadline& deadline,
+                      IterationObserver* observer) {
+    const FractionTopology init(options.initial_original_fraction, options.seed);
+    return plan_from(model, options, init, deadline, observer);
+  }
+
+  // Plans from a caller-chosen initial topology (tests, and reproducing
+  // particular trees such as the counterexample of algorithm.md section 3).
+  AdaptiveResult plan_from(const TabularPomdp& model, const AdaptiveOptions& options, const TopologyInit& init,
+                           const Deadline& deadline, IterationObserver* observer);
+
+  // Root bounds after the last plan call, one per action.
+  std::span<const double> root_ub() const { return {root_ub_, static_cast<std::size_t>(num_actions_)}; }
+  std::span<const double> root_lb() const { return {root_lb_, static_cast<std::size_t>(num_actions_)}; }
+
+  // Checks whether a model and options fit the compiled capacities.
+  static bool fits(const TabularPomdp& model, const AdaptiveOptions& options) {
+    return model.num_states >= 1 && model.num_states <= kMaxStates && model.num_actions >= 1 &&
+           model.num_actions <= kMaxActions && options.depth >= 0 && options.depth <= kMaxDepth &&
+           options.switch_per_iteration >= 1 && options.switch_per_iteration <= Profile::max_switch_per_iteration &&
+           options.max_iterations >= 0 && options.initial_original_fraction >= 0.0 &&
+           options.initial_original_fraction <= 1.0 &&
+           model.initial_belief.size() == static_cast<std::size_t>(model.num_states);
+  }
+
+ private:
+  static constexpr std::uint64_t kRootKey = 0x5E97A7700D5EEDull;
+  static constexpr std::size_t kBeliefLevels = static_cast<std::size_t>(kMaxDepth) + 2;
+
+  struct PosteriorNode {
+    std::uint64_t key = 0;
+    double prob = 1.0;  // P(this child | parent propagated node)
+    double v_ub = 0.0;
+    double v_lb = 0.0;
+    Handle parent;       // propagated node above (invalid at the root)
+    Handle first_prop;   // propagated children, one per action, in action order
+    Handle next_sibling; // next child of the same propagated node
+    std::int32_t label = 0;  // observation z (original edge) or state x' (simplified edge)
+    std::uint8_t depth = 0;
+    bool delta = false;     // reached by a simplified edge: the belief is delta(label)
+    bool informed = false;  // a simplified node lies on the path above
+    bool lb_min = false;    // the lower bound takes min over actions here
+  };
+
+  struct PropagatedNode {
+    double reward = 0.0;  // r(b_u, a)
+    double ub = 0.0;
+    double lb = 0.0;
+    Handle parent;       // posterior node u
+    Handle first_child;  // stored children (none when collapsed or deeper than the stored depth)
+    Handle next_prop;    // the propagated node of the next action
+    std::int16_t action = 0;
+    bool original = false;  // beta
+  };
+
+  struct Candidate {
+    Handle prop;
+    double score = 0.0;
+    int depth = 0;
+  };
+
+  // --- set-up -------------------------------------------------------------
+  void build_value_tables();
+  AdaptiveResult invalid_result() const {
+    AdaptiveResult r;
+    r.outcome = Outcome::invalid;
+    return r;
+  }
+
+  // --- beliefs ------------------------------------------------------------
+  std::span<double> belief_at(int level) {
+    return {beliefs_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(S_)};
+  }
+  std::span<double> predicted_at(int level) {
+    return {predicted_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(S_)};
+  }
+  // Writes the belief of posterior node u into belief_at(depth(u)).
+  void regenerate_belief(Handle u);
+  void set_delta(std::span<double> belief, int x) {
+    for (double& p : belief) p = 0.0;
+    belief[static_cast<std::size_t>(x)] = 1.0;
+  }
+
+  // --- tree building and evaluation ----------------------------------------
+  // Creates u's propagated children and evaluates u's subtree. The belief of
+  // u is in belief_at(depth). Returns false when the pool ran out.
+  bool expand_posterior(Handle u, const TopologyInit& init, bool& any_original);
+  bool evaluate_propagated(Handle p, const TopologyInit& init, bool& any_original);
+  bool materialize_children(Handle p, const TopologyInit& init, bool& any_original);
+  void collapse_values(PropagatedNode& node, int depth);
+  void on_demand_original_values(PropagatedNode& node, int depth, bool children_informed);
+  void combine_posterior(PosteriorNode& u);
+  bool combine_propagated(PropagatedNode& p);  // from stored children; returns whether (ub, lb) changed
+  void release_children(Handle p);
+  bool children_lb_min(const PosteriorNode& u, const PropagatedNode& p) const {
+    return lb_rule_ == LbRule::certified ? (u.informed || !p.original) : !p.original;
+  }
+  std::size_t children_needed(const PropagatedNode& p, int depth);
+
+  // --- refinement ---------------------------------------------------------
+  bool switch_to_original(Handle p);
+  void propagate_up(Handle p);
+  std::size_t select_gap(Candidate* out, std::size_t k);
+  std::size_t select_random(Candidate* out, std::size_t k, int iteration);
+  void scan_gap(Handle u, double reach, double discount_power, Candidate* best, std::size_t k, std::size_t& count);
+  void scan_random(Handle u, Candidate* chosen, std::size_t k, std::size_t& seen, const RandomStream& stream);
+  bool is_candidate(const PropagatedNode& p) const {
+    return !p.original && !p.first_child.valid() && p.ub > p.lb;
+  }
+
+  // --- the root -----------------------------------------------------------
+  void read_root();
+  int leader() const;
+  bool separated(int a_bar) const;
+  void fill_result(AdaptiveResult& r) const;
+
+  // The model and options of the current plan call.
+  const TabularPomdp* model_ = nullptr;
+  int S_ = 0;
+  int A_ = 0;
+  int L_ = 0;
+  int stored_depth_ = 0;
+  double gamma_ = 1.0;
+  LbRule lb_rule_ = LbRule::certified;
+  std::uint64_t seed_ = 1;
+  bool prune_dominated_ = true;
+  int num_actions_ = 0;
+
+  Pool<PosteriorNode, Profile::posterior_nodes> posteriors_;
+  Pool<PropagatedNode, Profile::propagated_nodes> propagated_;
+  Handle root_;
+  std::size_t original_nodes_ = 0;
+  bool capacity_limited_ = false;
+
+  double v_max_[(kMaxDepth + 1) * kMaxStates] = {};
+  double v_min_[(kMaxDepth + 1) * kMaxStates] = {};
+  double beliefs_[kBeliefLevels * kMaxStates] = {};
+  double predicted_[kBeliefLevels * kMaxStates] = {};
+  double joint_[kMaxStates] = {};
+  double recursion_[full_workspace_doubles(kMaxStates, kMaxDepth + 1)] = {};
+  double root_ub_[kMaxActions] = {};
+  double root_lb_[kMaxActions] = {};
+  Handle path_[kMaxDepth + 2] = {};
+};
+
+}  // namespace sextant::exact
+
+#include "sextant/pomdp/exact_adaptive_impl.hpp"

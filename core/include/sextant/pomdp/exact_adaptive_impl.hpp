@@ -1,0 +1,539 @@
+#pragma once
+// Implementation of AdaptiveExactPlanner (included by exact_adaptive.hpp).
+#include <limits>
+
+namespace sextant::exact {
+
+namespace detail {
+// Bitwise-exact comparison for the early stop: a value that did not change at
+// all lets the walk up stop. (Written this way to satisfy -Wfloat-equal.)
+inline bool unchanged(double before, double after) { return !(before < after) && !(before > after); }
+
+inline std::uint64_t propagated_key(std::uint64_t posterior_key, int action) {
+  return child_key(posterior_key, static_cast<std::uint32_t>(action), 0xFFFFFFFFu);
+}
+inline std::uint64_t posterior_key(std::uint64_t propagated_key_value, bool delta, int label) {
+  return child_key(propagated_key_value, delta ? 1u : 0u, static_cast<std::uint32_t>(label));
+}
+}  // namespace detail
+
+template <class Profile>
+AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& model, const AdaptiveOptions& options,
+                                                        const TopologyInit& init, const Deadline& deadline,
+                                                        IterationObserver* observer) {
+  if (!fits(model, options)) return invalid_result();
+  model_ = &model;
+  S_ = model.num_states;
+  A_ = model.num_actions;
+  L_ = options.depth;
+  num_actions_ = A_;
+  gamma_ = model.discount;
+  lb_rule_ = options.lb_rule;
+  seed_ = options.seed;
+  // Pruning dominated actions is right for deciding; refining to tau_Z
+  // (stop_when_certified = false) must reach every subtree.
+  prune_dominated_ = options.stop_when_certified;
+  stored_depth_ = options.stored_depth < 0 ? (L_ > 0 ? L_ - 1 : 0) : (options.stored_depth > L_ ? L_ : options.stored_depth);
+  posteriors_.clear();
+  propagated_.clear();
+  original_nodes_ = 0;
+  capacity_limited_ = false;
+
+  build_value_tables();
+  root_ = posteriors_.allocate();
+  {
+    PosteriorNode& root = posteriors_[root_];
+    root.key = kRootKey;
+  }
+  std::span<double> b0 = belief_at(0);
+  for (int x = 0; x < S_; ++x) b0[static_cast<std::size_t>(x)] = model.initial_belief[static_cast<std::size_t>(x)];
+
+  if (L_ == 0) {
+    // The root is the last decision: Q(b0, a) = r(b0, a), nothing to refine.
+    for (int a = 0; a < A_; ++a) root_ub_[a] = root_lb_[a] = expected_reward(model, b0, a);
+  } else {
+    bool any_original = false;
+    if (!expand_posterior(root_, init, any_original)) capacity_limited_ = true;
+    read_root();
+  }
+  if (observer != nullptr) observer->on_iteration({0, root_ub(), root_lb(), original_nodes_, 0});
+
+  AdaptiveResult result;
+  Candidate chosen[Profile::max_switch_per_iteration];
+  const auto k = static_cast<std::size_t>(options.switch_per_iteration);
+  int iteration = 0;
+  for (;;) {
+    const bool is_separated = separated(leader());
+    if (is_separated && options.stop_when_certified) {
+      result.outcome = Outcome::certified;
+      break;
+    }
+    if (L_ == 0) {
+      result.outcome = is_separated ? Outcome::certified : Outcome::tie;
+      break;
+    }
+    if (iteration >= options.max_iterations) {
+      result.outcome = Outcome::iterations;
+      break;
+    }
+    if (deadline.expired()) {
+      result.outcome = Outcome::deadline;
+      break;
+    }
+    const std::size_t n = options.strategy == Strategy::gap ? select_gap(chosen, k) : select_random(chosen, k, iteration);
+    if (n == 0) {
+      // No simplified node left that could move a bound: the bounds are exact.
+      result.outcome = is_separated ? Outcome::certified : Outcome::tie;
+      break;
+    }
+    std::size_t switched = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (switch_to_original(chosen[i].prop)) ++switched;
+    }
+    if (switched == 0) {
+      result.outcome = Outcome::capacity;
+      break;
+    }
+    ++iteration;
+    if (observer != nullptr) observer->on_iteration({iteration, root_ub(), root_lb(), original_nodes_, switched});
+  }
+  result.iterations = iteration;
+  fill_result(result);
+  return result;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::build_value_tables() {
+  const TabularPomdp& m = *model_;
+  for (int t = L_; t >= 1; --t) {
+    double* vmax = v_max_ + static_cast<std::size_t>(t) * kMaxStates;
+    double* vmin = v_min_ + static_cast<std::size_t>(t) * kMaxStates;
+    const double* next_max = v_max_ + static_cast<std::size_t>(t + 1) * kMaxStates;
+    const double* next_min = v_min_ + static_cast<std::size_t>(t + 1) * kMaxStates;
+    for (int x = 0; x < S_; ++x) {
+      double best = -std::numeric_limits<double>::infinity();
+      double worst = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < A_; ++a) {
+        double future_max = 0.0, future_min = 0.0;
+        if (t < L_) {
+          const std::span<const double> row = m.transition_row(a, x);
+          for (int y = 0; y < S_; ++y) {
+            future_max += row[static_cast<std::size_t>(y)] * next_max[y];
+            future_min += row[static_cast<std::size_t>(y)] * next_min[y];
+          }
+        }
+        const double q_max = m.R(x, a) + gamma_ * future_max;
+        const double q_min = m.R(x, a) + gamma_ * future_min;
+        if (q_max > best) best = q_max;
+        if (q_min < worst) worst = q_min;
+      }
+      vmax[x] = best;
+      vmin[x] = worst;
+    }
+  }
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::regenerate_belief(Handle u) {
+  // Collect the path root -> u, then replay it forwards.
+  int n = 0;
+  for (Handle h = u; h.valid();) {
+    path_[n++] = h;
+    const PosteriorNode& node = posteriors_[h];
+    h = node.parent.valid() ? propagated_[node.parent].parent : Handle{};
+  }
+  const TabularPomdp& m = *model_;
+  std::span<double> b0 = belief_at(0);
+  for (int x = 0; x < S_; ++x) b0[static_cast<std::size_t>(x)] = m.initial_belief[static_cast<std::size_t>(x)];
+  for (int i = n - 2; i >= 0; --i) {
+    const PosteriorNode& child = posteriors_[path_[i]];
+    const int t = child.depth - 1;
+    std::span<double> next = belief_at(child.depth);
+    if (child.delta) {
+      set_delta(next, child.label);
+      continue;
+    }
+    const int a = propagated_[child.parent].action;
+    predict(m, a, belief_at(t), predicted_at(t));
+    const double pz = observation_joint(m, a, child.label, predicted_at(t), next);
+    const double inv = 1.0 / pz;
+    for (double& p : next) p *= inv;
+  }
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::expand_posterior(Handle u, const TopologyInit& init, bool& any_original) {
+  const int t = posteriors_[u].depth;
+  const std::span<double> belief = belief_at(t);
+  if (t == L_) {
+    PosteriorNode& leaf = posteriors_[u];
+    leaf.v_ub = last_decision_value(*model_, belief, Op::max);
+    leaf.v_lb = last_decision_value(*model_, belief, leaf.lb_min ? Op::min : Op::max);
+    return true;
+  }
+  if (propagated_.capacity() - propagated_.size() < static_cast<std::size_t>(A_)) return false;
+  Handle previous;
+  bool ok = true;
+  for (int a = 0; a < A_; ++a) {
+    const Handle p = propagated_.allocate();
+    PosteriorNode& un = posteriors_[u];
+    if (previous.valid()) {
+      propagated_[previous].next_prop = p;
+    } else {
+      un.first_prop = p;
+    }
+    previous = p;
+    PropagatedNode& node = propagated_[p];
+    node.parent = u;
+    node.action = static_cast<std::int16_t>(a);
+    node.reward = expected_reward(*model_, belief, a);
+    node.original = init.original({detail::propagated_key(un.key, a), t, a, un.informed});
+    if (node.original) ++original_nodes_;
+    if (!evaluate_propagated(p, init, any_original)) ok = false;
+  }
+  combine_posterior(posteriors_[u]);
+  return ok;
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::evaluate_propagated(Handle p, const TopologyInit& init, bool& any_original) {
+  PropagatedNode& node = propagated_[p];
+  const PosteriorNode& u = posteriors_[node.parent];
+  const int t = u.depth;
+  predict(*model_, node.action, belief_at(t), predicted_at(t));
+  const bool can_store_children = t + 1 <= stored_depth_;
+  if (!node.original) {
+    if (!(init.originals_below_simplified() && can_store_children)) {
+      collapse_values(node, t);
+      return true;
+    }
+    bool below = false;
+    const bool ok = materialize_children(p, init, below);
+    PropagatedNode& again = propagated_[p];
+    if (!ok || !below) {
+      // An all-simplified subtree is worth exactly its table values: store none of it.
+      release_children(p);
+      collapse_values(again, t);
+      if (!ok) capacity_limited_ = true;
+      return ok;
+    }
+    any_original = true;
+    combine_propagated(again);
+    return true;
+  }
+  any_original = true;
+  if (!can_store_children) {
+    on_demand_original_values(node, t, children_lb_min(u, node));
+    return true;
+  }
+  bool below = false;
+  if (!materialize_children(p, init, below)) {
+    // Out of nodes: keep what this topology can afford; the node stays simplified.
+    release_children(p);
+    PropagatedNode& again = propagated_[p];
+    again.original = false;
+    --original_nodes_;
+    collapse_values(again, t);
+    capacity_limited_ = true;
+    return false;
+  }
+  combine_propagated(propagated_[p]);
+  return true;
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::materialize_children(Handle p, const TopologyInit& init, bool& any_original) {
+  // predicted_at(t) holds the predicted belief of p.
+  const PropagatedNode& node = propagated_[p];
+  const PosteriorNode& u = posteriors_[node.parent];
+  const int t = u.depth;
+  const bool delta = !node.original;
+  const bool informed = u.informed || delta;
+  const bool lb_min = children_lb_min(u, node);
+  const std::uint64_t key = detail::propagated_key(u.key, node.action);
+  const int a = node.action;
+  const int labels = delta ? S_ : model_->num_observations;
+  const std::size_t props_per_child = t + 1 < L_ ? static_cast<std::size_t>(A_) : 0;
+  for (int label = 0; label < labels; ++label) {
+    double prob = 0.0;
+    std::span<double> child_belief = belief_at(t + 1);
+    if (delta) {
+      prob = predicted_at(t)[static_cast<std::size_t>(label)];
+      if (!(prob > 0.0)) continue;
+      set_delta(child_belief, label);
+    } else {
+      prob = observation_joint(*model_, a, label, predicted_at(t), child_belief);
+      if (!(prob > 0.0)) continue;
+      const double inv = 1.0 / prob;
+      for (double& x : child_belief) x *= inv;
+    }
+    if (posteriors_.capacity() - posteriors_.size() < 1 ||
+        propagated_.capacity() - propagated_.size() < props_per_child) {
+      return false;
+    }
+    const Handle c = posteriors_.allocate();
+    PosteriorNode& child = posteriors_[c];
+    child.key = detail::posterior_key(key, delta, label);
+    child.prob = prob;
+    child.parent = p;
+    child.label = label;
+    child.depth = static_cast<std::uint8_t>(t + 1);
+    child.delta = delta;
+    child.informed = informed;
+    child.lb_min = lb_min;
+    PropagatedNode& parent = propagated_[p];
+    child.next_sibling = parent.first_child;
+    parent.first_child = c;
+    // expand_posterior only touches the levels below t, so p's prediction survives.
+    if (!expand_posterior(c, init, any_original)) return false;
+  }
+  return true;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int depth) {
+  const std::span<double> pred = predicted_at(depth);
+  const double* vmax = v_max_ + static_cast<std::size_t>(depth + 1) * kMaxStates;
+  const double* vmin = v_min_ + static_cast<std::size_t>(depth + 1) * kMaxStates;
+  double future_max = 0.0, future_min = 0.0;
+  for (int y = 0; y < S_; ++y) {
+    future_max += pred[static_cast<std::size_t>(y)] * vmax[y];
+    future_min += pred[static_cast<std::size_t>(y)] * vmin[y];
+  }
+  node.ub = node.reward + gamma_ * future_max;
+  node.lb = node.reward + gamma_ * future_min;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::on_demand_original_values(PropagatedNode& node, int depth, bool children_min) {
+  const std::span<double> work{recursion_, sizeof(recursion_) / sizeof(double)};
+  const std::span<const double> belief = belief_at(depth);
+  node.ub = original_action_value(*model_, belief, node.action, depth, L_, Op::max, work);
+  node.lb = children_min ? original_action_value(*model_, belief, node.action, depth, L_, Op::min, work) : node.ub;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::combine_posterior(PosteriorNode& u) {
+  if (!u.first_prop.valid()) return;  // a leaf keeps its own values
+  double ub = -std::numeric_limits<double>::infinity();
+  double lb = u.lb_min ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  for (Handle h = u.first_prop; h.valid(); h = propagated_[h].next_prop) {
+    const PropagatedNode& p = propagated_[h];
+    if (p.ub > ub) ub = p.ub;
+    lb = combine(u.lb_min ? Op::min : Op::max, lb, p.lb);
+  }
+  u.v_ub = ub;
+  u.v_lb = lb;
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::combine_propagated(PropagatedNode& p) {
+  double future_ub = 0.0, future_lb = 0.0;
+  for (Handle c = p.first_child; c.valid(); c = posteriors_[c].next_sibling) {
+    const PosteriorNode& child = posteriors_[c];
+    future_ub += child.prob * child.v_ub;
+    future_lb += child.prob * child.v_lb;
+  }
+  const double ub = p.reward + gamma_ * future_ub;
+  const double lb = p.reward + gamma_ * future_lb;
+  const bool changed = !detail::unchanged(p.ub, ub) || !detail::unchanged(p.lb, lb);
+  p.ub = ub;
+  p.lb = lb;
+  return changed;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::release_children(Handle p) {
+  Handle c = propagated_[p].first_child;
+  while (c.valid()) {
+    const Handle next = posteriors_[c].next_sibling;
+    Handle q = posteriors_[c].first_prop;
+    while (q.valid()) {
+      const Handle next_q = propagated_[q].next_prop;
+      release_children(q);
+      if (propagated_[q].original) --original_nodes_;
+      propagated_.release(q);
+      q = next_q;
+    }
+    posteriors_.release(c);
+    c = next;
+  }
+  propagated_[p].first_child = Handle{};
+}
+
+template <class Profile>
+std::size_t AdaptiveExactPlanner<Profile>::children_needed(const PropagatedNode& p, int depth) {
+  // p is about to become original: count the observations it can produce.
+  std::size_t n = 0;
+  for (int z = 0; z < model_->num_observations; ++z) {
+    if (observation_joint(*model_, p.action, z, predicted_at(depth), {joint_, static_cast<std::size_t>(S_)}) > 0.0) ++n;
+  }
+  return n;
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::switch_to_original(Handle p) {
+  const Handle u = propagated_[p].parent;
+  const int t = posteriors_[u].depth;
+  regenerate_belief(u);
+  const int a = propagated_[p].action;
+  predict(*model_, a, belief_at(t), predicted_at(t));
+  const bool store_children = t + 1 <= stored_depth_;
+  if (store_children) {
+    const std::size_t n = children_needed(propagated_[p], t);
+    const std::size_t props_per_child = t + 1 < L_ ? static_cast<std::size_t>(A_) : 0;
+    if (posteriors_.capacity() - posteriors_.size() < n || propagated_.capacity() - propagated_.size() < n * props_per_child) {
+      capacity_limited_ = true;
+      return false;
+    }
+  }
+  PropagatedNode& node = propagated_[p];
+  node.original = true;
+  ++original_nodes_;
+  if (store_children) {
+    // New nodes below a switched node start simplified: refinement stays incremental.
+    const FractionTopology all_simplified(0.0, 0);
+    bool below = false;
+    const bool ok = materialize_children(p, all_simplified, below);
+    SEXTANT_CHECK(ok);  // capacity was checked above
+    combine_propagated(propagated_[p]);
+  } else {
+    on_demand_original_values(node, t, children_lb_min(posteriors_[u], node));
+  }
+  propagate_up(p);
+  return true;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::propagate_up(Handle p) {
+  Handle q = p;
+  for (;;) {
+    PosteriorNode& u = posteriors_[propagated_[q].parent];
+    const double old_ub = u.v_ub, old_lb = u.v_lb;
+    combine_posterior(u);
+    if (!u.parent.valid()) break;  // the root: its actions' bounds are read below
+    if (detail::unchanged(old_ub, u.v_ub) && detail::unchanged(old_lb, u.v_lb)) break;  // the paper's early stop
+    q = u.parent;
+    if (!combine_propagated(propagated_[q])) break;
+  }
+  read_root();
+}
+
+template <class Profile>
+std::size_t AdaptiveExactPlanner<Profile>::select_gap(Candidate* out, std::size_t k) {
+  std::size_t count = 0;
+  scan_gap(root_, 1.0, 1.0, out, k, count);
+  return count;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::scan_gap(Handle u, double reach, double discount_power, Candidate* best,
+                                             std::size_t k, std::size_t& count) {
+  const PosteriorNode& un = posteriors_[u];
+  double best_lb = -std::numeric_limits<double>::infinity();
+  if (!un.lb_min) {
+    for (Handle h = un.first_prop; h.valid(); h = propagated_[h].next_prop) {
+      if (propagated_[h].lb > best_lb) best_lb = propagated_[h].lb;
+    }
+  }
+  for (Handle h = un.first_prop; h.valid(); h = propagated_[h].next_prop) {
+    const PropagatedNode& p = propagated_[h];
+    // At a max node, an action whose ub is below another's lb moves neither
+    // bound of u: its subtree cannot help separate (the root's "overlap").
+    if (prune_dominated_ && !un.lb_min && p.ub < best_lb) continue;
+    if (is_candidate(p)) {
+      const Candidate c{h, reach * discount_power * (p.ub - p.lb), un.depth};
+      // Insert into the k best, ordered by score, then shallower, then older.
+      std::size_t pos = count < k ? count : k;
+      while (pos > 0) {
+        const Candidate& prev = best[pos - 1];
+        const bool better = c.score > prev.score ||
+                            (!(c.score < prev.score) && (c.depth < prev.depth ||
+                                                         (c.depth == prev.depth && c.prop.index < prev.prop.index)));
+        if (!better) break;
+        if (pos < k) best[pos] = prev;
+        --pos;
+      }
+      if (pos < k) {
+        best[pos] = c;
+        if (count < k) ++count;
+      }
+      continue;
+    }
+    for (Handle c = p.first_child; c.valid(); c = posteriors_[c].next_sibling) {
+      scan_gap(c, reach * posteriors_[c].prob, discount_power * gamma_, best, k, count);
+    }
+  }
+}
+
+template <class Profile>
+std::size_t AdaptiveExactPlanner<Profile>::select_random(Candidate* out, std::size_t k, int iteration) {
+  // Reservoir sampling: k simplified nodes uniformly among all candidates.
+  const RandomStream stream(seed_, static_cast<std::uint64_t>(iteration) + 1, Purpose::topology);
+  std::size_t seen = 0;
+  scan_random(root_, out, k, seen, stream);
+  return seen < k ? seen : k;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::scan_random(Handle u, Candidate* chosen, std::size_t k, std::size_t& seen,
+                                                const RandomStream& stream) {
+  for (Handle h = posteriors_[u].first_prop; h.valid(); h = propagated_[h].next_prop) {
+    const PropagatedNode& p = propagated_[h];
+    if (is_candidate(p)) {
+      ++seen;
+      if (seen <= k) {
+        chosen[seen - 1] = {h, 0.0, posteriors_[u].depth};
+      } else {
+        const std::uint32_t j = stream.below(static_cast<std::uint32_t>(seen), static_cast<std::uint32_t>(seen));
+        if (j < k) chosen[j] = {h, 0.0, posteriors_[u].depth};
+      }
+      continue;
+    }
+    for (Handle c = p.first_child; c.valid(); c = posteriors_[c].next_sibling) scan_random(c, chosen, k, seen, stream);
+  }
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::read_root() {
+  if (L_ == 0) return;
+  int a = 0;
+  for (Handle h = posteriors_[root_].first_prop; h.valid(); h = propagated_[h].next_prop, ++a) {
+    root_ub_[a] = propagated_[h].ub;
+    root_lb_[a] = propagated_[h].lb;
+  }
+}
+
+template <class Profile>
+int AdaptiveExactPlanner<Profile>::leader() const {
+  int best = 0;
+  for (int a = 1; a < A_; ++a) {
+    if (root_lb_[a] > root_lb_[best]) best = a;
+  }
+  return best;
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::separated(int a_bar) const {
+  for (int a = 0; a < A_; ++a) {
+    if (a != a_bar && !(root_lb_[a_bar] > root_ub_[a])) return false;
+  }
+  return true;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::fill_result(AdaptiveResult& r) const {
+  r.action = leader();
+  r.certified = separated(r.action);
+  double regret = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < A_; ++a) {
+    if (a != r.action && root_ub_[a] - root_lb_[r.action] > regret) regret = root_ub_[a] - root_lb_[r.action];
+  }
+  r.regret_bound = A_ > 1 ? regret : 0.0;
+  r.original_nodes = original_nodes_;
+  r.stored_posterior_nodes = posteriors_.size();
+  r.stored_propagated_nodes = propagated_.size();
+  r.capacity_limited = capacity_limited_;
+}
+
+}  // namespace sextant::exact

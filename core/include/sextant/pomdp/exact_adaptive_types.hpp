@@ -1,0 +1,113 @@
+#pragma once
+// Options, results and observer of the adaptive exact planner
+// (algorithm.md sections 2-5 and 7).
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "sextant/base/status.hpp"
+
+namespace sextant::exact {
+
+// How the topology is refined (algorithm.md section 5).
+enum class Strategy : std::uint8_t {
+  gap,     // switch the simplified nodes that contribute most to the bound overlap
+  random,  // the paper's experiments: random simplified nodes
+};
+
+// Which lower bound is computed (algorithm.md section 3).
+enum class LbRule : std::uint8_t {
+  certified,  // min below the first simplified node: a guaranteed lower bound
+  paper,      // the paper's Theorem 2 rule: NOT a lower bound in general
+};
+
+struct AdaptiveOptions {
+  int depth = 2;  // L: observation levels below the root
+  Strategy strategy = Strategy::gap;
+  // Probability that a propagated node reached by an all-original path starts
+  // original. 0 starts at tau_O (the QMDP-like bound), 1 at tau_Z.
+  double initial_original_fraction = 0.0;
+  int switch_per_iteration = 5;
+  LbRule lb_rule = LbRule::certified;
+  int max_iterations = 1000000;
+  // Posterior nodes are stored down to this depth; below it subtrees are
+  // recomputed on demand (section 7). Negative: depth - 1, the default, since
+  // the deepest level is cheap to recompute and the most numerous.
+  int stored_depth = -1;
+  std::uint64_t seed = 1;
+  // Tests set false to refine all the way to tau_Z.
+  bool stop_when_certified = true;
+};
+
+// Why planning stopped.
+enum class Outcome : std::uint8_t {
+  certified,  // one root action provably optimal
+  tie,        // bounds exact and two actions share the best value
+  iterations, // iteration budget used up first
+  deadline,   // deadline reached first
+  capacity,   // the node pool is full
+  invalid,    // the options or model did not fit this planner
+};
+
+constexpr const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::certified: return "certified";
+    case Outcome::tie: return "tie";
+    case Outcome::iterations: return "iteration budget exhausted";
+    case Outcome::deadline: return "deadline reached";
+    case Outcome::capacity: return "node pool exhausted";
+    case Outcome::invalid: return "invalid options";
+  }
+  return "unknown";
+}
+
+struct AdaptiveResult {
+  int action = 0;            // certified action, or the one with the highest lb
+  bool certified = false;    // lb(action) > ub(a) for every other a
+  Outcome outcome = Outcome::invalid;
+  double regret_bound = 0.0; // max_{a != action} ub(a) - lb(action); < 0 when certified
+  int iterations = 0;        // refinement iterations after the initial topology
+  std::size_t original_nodes = 0;   // propagated nodes with beta = 1
+  std::size_t stored_posterior_nodes = 0;
+  std::size_t stored_propagated_nodes = 0;
+  // True when some switch was not made because the pool was full.
+  bool capacity_limited = false;
+};
+
+// One iteration's root bounds (iteration 0: the initial topology).
+struct IterationReport {
+  int iteration = 0;
+  std::span<const double> ub;
+  std::span<const double> lb;
+  std::size_t original_nodes = 0;
+  std::size_t switched = 0;  // nodes switched in this iteration
+};
+
+// Called after every iteration. Core knows no clock: the host observer adds
+// timestamps. Runs inside the planning call, so an observer used on a target
+// must not allocate.
+class IterationObserver {
+ public:
+  virtual ~IterationObserver() = default;
+  virtual void on_iteration(const IterationReport& report) = 0;
+};
+
+// Where a propagated node sits, for choosing its initial beta.
+struct PropagatedSite {
+  std::uint64_t key = 0;  // a hash of the path from the root
+  int depth = 0;          // depth of its posterior node
+  int action = 0;
+  bool informed = false;  // some simplified node lies on the path above it
+};
+
+// The initial topology: decides beta of each propagated node as it is built.
+class TopologyInit {
+ public:
+  virtual ~TopologyInit() = default;
+  [[nodiscard]] virtual bool original(const PropagatedSite& site) const = 0;
+  // False when original() is false for every informed site: then simplified
+  // subtrees are not built at all (their values come from tables).
+  [[nodiscard]] virtual bool originals_below_simplified() const = 0;
+};
+
+}  // namespace sextant::exact

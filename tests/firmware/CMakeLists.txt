@@ -1,0 +1,19 @@
+# firmware/: the link protocol and the mission application. Linked against
+# the firmware library only (no host code), so these also run on the cross
+# targets.
+file(GLOB SEXTANT_FIRMWARE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${SEXTANT_FIRMWARE_TESTS})
+  get_filename_component(stem ${source} NAME_WE)
+  sextant_add_test(firmware_${stem} SOURCES ${source} LIBS sextant_firmware LABELS firmware)
+endforeach()
+
+# The frame decoder's fuzz corpus, replayed through the fuzz target's entry
+# point as an ordinary test (the libFuzzer build itself: tests/fuzz/).
+if(SEXTANT_TARGET STREQUAL "host")
+  add_executable(firmware_fuzz_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_frame_decoder.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
+  target_link_libraries(firmware_fuzz_corpus_replay PRIVATE sextant_firmware sextant_warnings)
+  add_test(NAME firmware_fuzz_corpus_replay
+           COMMAND firmware_fuzz_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+  set_tests_properties(firmware_fuzz_corpus_replay PROPERTIES LABELS firmware)
+endif()

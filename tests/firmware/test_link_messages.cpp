@@ -1,0 +1,178 @@
+// The link's messages: every field survives the trip, NaN and infinities
+// arrive as sent, and malformed payloads are refused.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "alloc_guard.hpp"
+#include "sextant/link/messages.hpp"
+
+using namespace sextant;
+using namespace sextant::link;
+
+namespace {
+
+template <typename Message>
+Frame through_the_link(const Message& m, std::uint16_t seq) {
+  std::array<std::uint8_t, kMaxFrameSize> buf{};
+  const std::size_t n = encode_message(m, seq, buf);
+  REQUIRE(n > 0);
+  FrameDecoder decoder;
+  REQUIRE(decoder.write(std::span<const std::uint8_t>(buf.data(), n)) == n);
+  Frame f;
+  REQUIRE(decoder.next(f));
+  CHECK(f.sequence == seq);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("tick messages keep every field, including NaN and infinities") {
+  test::AllocationGuard guard;
+  TickMsg m;
+  m.step = 123456;
+  m.time_us = 0x0123456789ABCDEFull;
+  m.has_reading = true;
+  m.reading.beacon = 2;
+  m.reading.measurement = {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()};
+  m.reading.timestamp_us = 99;
+  m.reading.valid = true;
+  const Frame f = through_the_link(m, 7);
+  TickMsg out;
+  REQUIRE(decode(f, out) == Status::ok);
+  CHECK(out.step == m.step);
+  CHECK(out.time_us == m.time_us);
+  CHECK(out.has_reading);
+  CHECK(out.reading.beacon == 2);
+  CHECK(std::isnan(out.reading.measurement[0]));
+  CHECK(std::isinf(out.reading.measurement[1]));
+  CHECK(out.reading.measurement[1] < 0.0);
+  CHECK(out.reading.timestamp_us == 99);
+  CHECK(out.reading.valid);
+  CHECK(guard.allocations() == 0);
+}
+
+TEST_CASE("doubles cross the link bit for bit") {
+  TickMsg m;
+  m.reading.measurement = {0.1, -1.0e-300};
+  const Frame f = through_the_link(m, 1);
+  TickMsg out;
+  REQUIRE(decode(f, out) == Status::ok);
+  std::uint64_t a = 0, b = 0;
+  std::memcpy(&a, &m.reading.measurement[0], 8);
+  std::memcpy(&b, &out.reading.measurement[0], 8);
+  CHECK(a == b);
+  std::memcpy(&a, &m.reading.measurement[1], 8);
+  std::memcpy(&b, &out.reading.measurement[1], 8);
+  CHECK(a == b);
+}
+
+TEST_CASE("hello, hello_ack, command and telemetry round-trip") {
+  HelloMsg hello{0xFEEDFACECAFEBEEFull, 250};
+  HelloMsg hello_out;
+  REQUIRE(decode(through_the_link(hello, 1), hello_out) == Status::ok);
+  CHECK(hello_out.seed == hello.seed);
+  CHECK(hello_out.max_steps == 250);
+
+  HelloAckMsg ack{kProtocolVersion, 256, 8, 3, 123456};
+  HelloAckMsg ack_out;
+  REQUIRE(decode(through_the_link(ack, 2), ack_out) == Status::ok);
+  CHECK(ack_out.particles == 256);
+  CHECK(ack_out.obs_samples == 8);
+  CHECK(ack_out.depth == 3);
+  CHECK(ack_out.workspace_bytes == 123456);
+
+  CommandMsg cmd{41, true, 3};
+  CommandMsg cmd_out;
+  REQUIRE(decode(through_the_link(cmd, 3), cmd_out) == Status::ok);
+  CHECK(cmd_out.step == 41);
+  CHECK(cmd_out.acted);
+  CHECK(cmd_out.action == 3);
+
+  hal::TelemetryRecord rec;
+  rec.step = 5;
+  rec.time_us = 5000000;
+  rec.mode = hal::MissionMode::holding;
+  rec.action = 1;
+  rec.acted = false;
+  rec.estimate = {1.5, -2.25};
+  rec.spread = 0.125;
+  rec.readings_accepted = 10;
+  rec.readings_rejected = 3;
+  rec.plan_status = Status::deadline_reached;
+  rec.plan_time_us = 777;
+  hal::TelemetryRecord rec_out;
+  REQUIRE(decode(through_the_link(rec, 4), rec_out) == Status::ok);
+  CHECK(rec_out.step == 5);
+  CHECK(rec_out.mode == hal::MissionMode::holding);
+  CHECK_FALSE(rec_out.acted);
+  CHECK(rec_out.estimate[1] == doctest::Approx(-2.25));
+  CHECK(rec_out.readings_rejected == 3);
+  CHECK(rec_out.plan_status == Status::deadline_reached);
+  CHECK(rec_out.plan_time_us == 777);
+}
+
+TEST_CASE("log lines are truncated to the message's capacity and round-trip") {
+  char long_text[200];
+  std::memset(long_text, 'a', sizeof(long_text) - 1);
+  long_text[sizeof(long_text) - 1] = '\0';
+  const LogMsg m = make_log(hal::LogLevel::warning, long_text);
+  CHECK(std::strlen(m.text.data()) == kMaxLogText);
+  LogMsg out;
+  REQUIRE(decode(through_the_link(m, 9), out) == Status::ok);
+  CHECK(out.level == hal::LogLevel::warning);
+  CHECK(std::strlen(out.text.data()) == kMaxLogText);
+  const LogMsg short_msg = make_log(hal::LogLevel::info, "sensor lost: holding");
+  REQUIRE(decode(through_the_link(short_msg, 10), out) == Status::ok);
+  CHECK(std::strcmp(out.text.data(), "sensor lost: holding") == 0);
+}
+
+TEST_CASE("malformed payloads are refused and leave the message untouched") {
+  CommandMsg cmd{1, true, 2};
+  Frame f = through_the_link(cmd, 1);
+  CommandMsg out{99, false, 99};
+
+  SUBCASE("wrong type") {
+    TickMsg tick;
+    CHECK(decode(f, tick) == Status::invalid_argument);
+  }
+  SUBCASE("one byte short") {
+    f.length = static_cast<std::uint8_t>(f.length - 1);
+    CHECK(decode(f, out) == Status::invalid_argument);
+    CHECK(out.step == 99);
+  }
+  SUBCASE("one byte too many") {
+    f.length = static_cast<std::uint8_t>(f.length + 1);
+    CHECK(decode(f, out) == Status::invalid_argument);
+  }
+  SUBCASE("a boolean that is neither 0 nor 1") {
+    f.payload[4] = 2;
+    CHECK(decode(f, out) == Status::invalid_argument);
+    CHECK(out.action == 99);
+  }
+  SUBCASE("a telemetry mode out of range") {
+    hal::TelemetryRecord rec;
+    Frame t = through_the_link(rec, 2);
+    t.payload[12] = 9;  // the mode byte follows step (4) and time (8)
+    hal::TelemetryRecord rec_out;
+    CHECK(decode(t, rec_out) == Status::invalid_argument);
+  }
+  SUBCASE("a log line with a NUL inside") {
+    Frame l = through_the_link(make_log(hal::LogLevel::info, "abc"), 3);
+    l.payload[2] = 0;
+    LogMsg log_out;
+    CHECK(decode(l, log_out) == Status::invalid_argument);
+  }
+}
+
+TEST_CASE("every message fits one frame") {
+  std::array<std::uint8_t, kMaxPayload> payload{};
+  CHECK(encode(TickMsg{}, payload) > 0);
+  CHECK(encode(hal::TelemetryRecord{}, payload) > 0);
+  CHECK(encode(make_log(hal::LogLevel::info, "x"), payload) > 0);
+  // A shutdown frame has no payload.
+  std::array<std::uint8_t, kMaxFrameSize> buf{};
+  CHECK(encode_shutdown(5, buf) == kHeaderSize + kCrcSize);
+}

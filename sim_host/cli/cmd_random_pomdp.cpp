@@ -1,5 +1,6 @@
 // `sextant random-pomdp`: a seeded random discrete POMDP on stdout, in
 // Cassandra .POMDP format with explicit numbers (cli.md).
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -19,14 +20,26 @@ constexpr int kMaxCliActions = 1024;
 constexpr int kMaxCliObservations = 4096;
 
 int usage_error(const std::string& message) {
-  std::cerr << "random-pomdp: " << message << "\n(run 'random-pomdp --help' for the options)\n";
+  std::cerr << "sextant random-pomdp: " << message << "\n(run 'sextant random-pomdp --help' for the options)\n";
   return kExitUsage;
 }
 
+// Shortest text that reads back to the same double.
 std::string format(double x) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+// CLI11 would wrap "-1" into 2^64 - 1 for an unsigned option; seeds are read
+// as text and checked here instead.
+bool parse_seed(const std::string& text, std::uint64_t& seed) {
+  if (text.empty() || text.size() > 20) return false;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  return error == std::errc() && end == text.data() + text.size();
 }
 
 }  // namespace
@@ -37,7 +50,7 @@ int cmd_random_pomdp(int argc, char** argv) {
       "arguments give a byte-identical file). Every T(.|s,a) and O(.|s',a) row is uniform on the\n"
       "probability simplex (normalised exponentials), R(s,a) is uniform in [reward-min, reward-max]\n"
       "(default [0, 1]), the start belief is uniform. The header comment repeats the arguments.",
-      "random-pomdp"};
+      "sextant random-pomdp"};
   io::RandomPomdpSpec spec;
   app.add_option("--states", spec.states, "number of states, in [1, " + std::to_string(kMaxCliStates) + "]")
       ->required()
@@ -49,13 +62,17 @@ int cmd_random_pomdp(int argc, char** argv) {
                  "number of observations, in [1, " + std::to_string(kMaxCliObservations) + "]")
       ->required()
       ->check(CLI::Range(1, kMaxCliObservations));
-  app.add_option("--seed", spec.seed, "random seed, in [0, 2^64 - 1]")->required();
+  std::string seed_text;
+  app.add_option("--seed", seed_text, "random seed, an integer in [0, 2^64 - 1]")->required();
   app.add_option("--discount", spec.discount, "discount factor, in (0, 1]")->capture_default_str();
   app.add_option("--reward-min", spec.reward_min, "smallest reward, in [-1e12, 1e12]")->capture_default_str();
   app.add_option("--reward-max", spec.reward_max, "largest reward, in [reward-min, 1e12]")->capture_default_str();
   app.footer("The tables may hold at most 2^24 entries: A*S*S + A*S*Z + S*A <= 16777216.");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
 
+  if (!parse_seed(seed_text, spec.seed)) {
+    return usage_error("--seed: expected an integer in [0, 18446744073709551615], got '" + seed_text + "'");
+  }
   if (!(spec.discount > 0.0 && spec.discount <= 1.0)) {
     return usage_error("--discount: expected a number in (0, 1], got " + format(spec.discount));
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -38,6 +39,11 @@ std::string format_number(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.10g", x);
   return buffer;
+}
+
+bool is_statement_keyword(std::string_view w) {
+  return w == "discount" || w == "values" || w == "states" || w == "actions" || w == "observations" || w == "start" ||
+         w == "T" || w == "O" || w == "R";
 }
 
 bool is_integer_literal(std::string_view text) {
@@ -99,7 +105,7 @@ class Parser {
   }
   int line_of(const Token& t) const { return t.kind == TokenKind::end ? lex_.last_line() : t.line; }
 
-  bool at_statement_start();
+  bool at_list_end();
   void expect_colon(const std::string& field);
   double read_number(const std::string& field);
   double read_probability(const std::string& field);
@@ -150,17 +156,16 @@ class Parser {
   std::optional<CassandraRewards> rewards_;
 };
 
-bool Parser::at_statement_start() {
+bool Parser::at_list_end() {
+  // A list of names or states ends at anything that is not a name or an
+  // index, at a statement keyword (even without its ':', which is then
+  // reported as missing), and at a word followed by ':' (an unknown
+  // statement, reported as such rather than swallowed as a name).
   const Token& t = lex_.peek(0);
-  if (t.kind != TokenKind::word) return false;
-  const Token& after = lex_.peek(1);
-  if (t.text == "start") {
-    return after.kind == TokenKind::colon ||
-           (after.kind == TokenKind::word && (after.text == "include" || after.text == "exclude"));
-  }
-  if (after.kind != TokenKind::colon) return false;
-  return t.text == "discount" || t.text == "values" || t.text == "states" || t.text == "actions" ||
-         t.text == "observations" || t.text == "T" || t.text == "O" || t.text == "R";
+  if (t.kind == TokenKind::number || t.kind == TokenKind::star) return false;
+  if (t.kind != TokenKind::word) return true;
+  if (is_statement_keyword(t.text)) return true;
+  return lex_.peek(1).kind == TokenKind::colon;
 }
 
 void Parser::expect_colon(const std::string& field) {
@@ -197,7 +202,7 @@ Target Parser::read_target(const NameSpace& space, const std::string& field, con
   }
   const std::string who = role ? role : space.singular;
   std::string expected = "expected ";
-  if (!space.names.empty()) expected += "a " + who + " name, ";
+  if (!space.names.empty()) expected += (who.front() == 'a' || who.front() == 'o' ? "an " : "a ") + who + " name, ";
   expected += "an index in [0, " + std::to_string(space.count - 1) + "] or '*'";
   std::string why;
   if (t.kind == TokenKind::word) {
@@ -271,9 +276,6 @@ void Parser::parse_declaration(const Token& keyword, NameSpace& space) {
     fail(keyword.line, field, "expected one '" + field + ":', got a second one (the first is at line " +
                                   std::to_string(space.line) + ")");
   }
-  if (transition_.size() || rewards_) {
-    fail(keyword.line, field, "expected declarations before the first T:, O:, R: or start:, got '" + field + ":' after them");
-  }
   space.line = keyword.line;
   expect_colon(field);
   const std::string range = "[1, " + std::to_string(space.cap) + "]";
@@ -283,17 +285,15 @@ void Parser::parse_declaration(const Token& keyword, NameSpace& space) {
     if (!is_integer_literal(first.text) || first.text.size() > 9 || std::stoi(std::string(first.text)) < 1 ||
         std::stoi(std::string(first.text)) > space.cap) {
       fail(first.line, field, "expected a count in " + range + " or a list of names, got " + describe(first) +
-                                  (is_integer_literal(first.text) ? " (at most " + std::to_string(space.cap) + ")" : ""));
+                                  (is_integer_literal(first.text) && first.text.size() > 1 ? " (at most " + std::to_string(space.cap) + ")" : ""));
     }
     space.count = std::stoi(std::string(first.text));
-    if (lex_.peek().kind != TokenKind::end && !at_statement_start() &&
-        (lex_.peek().kind == TokenKind::word || lex_.peek().kind == TokenKind::number)) {
+    if (!at_list_end()) {
       fail(lex_.peek().line, field, "expected a count or a list of names, not both, got " + describe(lex_.peek()) +
                                         " after the count");
     }
   } else {
-    while (!at_statement_start() && (lex_.peek().kind == TokenKind::word || lex_.peek().kind == TokenKind::number ||
-                                     lex_.peek().kind == TokenKind::star)) {
+    while (!at_list_end()) {
       const Token t = lex_.next();
       const std::string name(t.text);
       if (t.kind != TokenKind::word || name.front() == '*') {
@@ -311,7 +311,7 @@ void Parser::parse_declaration(const Token& keyword, NameSpace& space) {
         fail(t.line, field, "expected at most " + std::to_string(space.cap) + " names, got more");
       }
     }
-    if (space.names.empty()) fail(line_of(lex_.peek()), field, "expected a count in " + range + " or a list of names, got " + describe(lex_.peek()));
+    if (space.names.empty()) fail(keyword.line, field, "expected a count in " + range + " or a list of names, got " + describe(lex_.peek()));
     space.count = static_cast<int>(space.names.size());
   }
   if (states_.count > 0 && actions_.count > 0 && observations_.count > 0) allocate_tables(keyword.line, field);
@@ -348,7 +348,12 @@ void Parser::require_declarations(const Token& keyword) {
 
 void Parser::parse_start(const Token& keyword) {
   std::string field = "start";
-  if (lex_.peek().kind == TokenKind::word) field += " " + std::string(lex_.peek().text);  // include / exclude
+  if (const Token& t = lex_.peek(); t.kind != TokenKind::colon) {
+    if (t.kind != TokenKind::word || (t.text != "include" && t.text != "exclude")) {
+      fail(line_of(t), field, "expected ':', 'include:' or 'exclude:' after 'start', got " + describe(t));
+    }
+    field += " " + std::string(t.text);
+  }
   require_declarations(keyword);
   if (start_line_) {
     fail(keyword.line, field, "expected one start distribution, got a second one (the first is at line " +
@@ -360,8 +365,7 @@ void Parser::parse_start(const Token& keyword) {
     expect_colon(field);
     std::vector<char> listed(S(), 0);
     bool any = false;
-    while (!at_statement_start() && (lex_.peek().kind == TokenKind::word || lex_.peek().kind == TokenKind::number ||
-                                     lex_.peek().kind == TokenKind::star)) {
+    while (!at_list_end()) {
       const Target t = read_target(states_, field);
       for (int s = t.first; s < t.last; ++s) listed[static_cast<std::size_t>(s)] = 1;
       any = true;
@@ -640,7 +644,8 @@ void Parser::check_rows(const std::vector<double>& table, const std::vector<int>
       const std::string field = std::string(1, kind) + ": " + actions_.label(a) + ", " + states_.label(s, row_role);
       if (lines[r] == 0) {
         fail(lex_.last_line(), field,
-             "expected a row of " + std::string(col_space.keyword) + " probabilities summing to 1, got no entries for this row");
+             "expected a row of probabilities over the " + std::string(kind == 'T' ? "next states" : col_space.keyword) +
+                 " summing to 1, got no entries for this row");
       }
       fail(lines[r], field, "row sums to " + format_number(sum) + ", expected 1 within 1e-6");
     }
@@ -653,12 +658,13 @@ PomdpTables Parser::run() {
   }
   while (lex_.peek().kind != TokenKind::end) {
     const Token t = lex_.next();
-    const bool keyword = t.kind == TokenKind::word && (lex_.peek().kind == TokenKind::colon || t.text == "start");
-    if (!keyword || !(t.text == "discount" || t.text == "values" || t.text == "states" || t.text == "actions" ||
-                      t.text == "observations" || t.text == "start" || t.text == "T" || t.text == "O" || t.text == "R")) {
+    if (t.kind != TokenKind::word || !is_statement_keyword(t.text)) {
       fail(t.line, "statement",
            "expected one of discount:, values:, states:, actions:, observations:, start:, T:, O:, R:, got " + describe(t) +
                (t.kind == TokenKind::number ? " (too many numbers for the statement before?)" : ""));
+    }
+    if (t.text != "start" && lex_.peek().kind != TokenKind::colon) {
+      fail(t.line, std::string(t.text), "expected ':' after '" + std::string(t.text) + "', got " + describe(lex_.peek()));
     }
     if (t.text == "discount") parse_discount(t);
     else if (t.text == "values") parse_values(t);
@@ -672,7 +678,8 @@ PomdpTables Parser::run() {
   }
   for (const NameSpace* space : {&states_, &actions_, &observations_}) {
     if (space->count < 0) {
-      fail(lex_.last_line(), space->keyword, "expected a '" + std::string(space->keyword) + ":' declaration, got end of file");
+      fail(lex_.last_line(), space->keyword,
+           "expected the declaration '" + std::string(space->keyword) + ":' (a count or a list of names), got end of file");
     }
   }
   Token none;
@@ -708,6 +715,10 @@ PomdpTables read_cassandra_pomdp(const std::string& path) {
   if (path == "-") {
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
     return parse_cassandra_pomdp(text, "<stdin>");
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw cli::InputError(path + ": file: expected a readable file, got a directory");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw cli::InputError(path + ": file: expected a readable file, got '" + std::strerror(errno) + "'");

@@ -1,11 +1,150 @@
-// Placeholder until its issue lands: says so and fails.
+// `sextant bench deploy`: the supplement's sensor-deployment example. For each
+// grid (10 x 10 and 40 x 40 by default) one random SPD prior, its set-up timed
+// step by step, then k greedy decisions by naive, conservative and exact from
+// the same prior in this one process: times, ratios, and whether the decisions
+// are identical.
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <sstream>
 
 #include "cli_common.hpp"
+#include "io/deploy_prior.hpp"
+#include "io/deploy_session.hpp"
 
 namespace sextant::cli {
-int bench_deploy(int, char**) {
-  std::fprintf(stderr, "sextant bench deploy: not built yet\n");
-  return kExitFailure;
+namespace {
+
+struct BenchRow {
+  int grid = 0;
+  infospace::Index n = 0;
+  double prior_s = 0.0, factorise_s = 0.0, marginals_s = 0.0;
+  double time_s[3] = {0.0, 0.0, 0.0};  // naive, conservative, exact
+  std::vector<infospace::Index> chosen[3];
+  bool identical = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+std::vector<int> parse_grids(const std::string& text) {
+  std::vector<int> grids;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const long value = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || value < 1 || value > 50) return {};
+    grids.push_back(static_cast<int>(value));
+  }
+  return grids;
+}
+
+}  // namespace
+
+int bench_deploy(int argc, char** argv) {
+  CLI::App app{
+      "Naive vs conservative vs exact greedy sensor deployment (the supplement's example and its\n"
+      "Appendix D): random SPD prior on each N x N grid, k decisions by each method from the same\n"
+      "prior, measured in one run. Set-up (prior generation, factorisation into R, diag(Sigma) by\n"
+      "the recursions) is timed separately. Build in Release for meaningful times.",
+      "bench deploy"};
+  std::string grids_text = "10,40";
+  int sensors = 10;
+  double noise_var = 0.1;
+  std::uint64_t seed = 1;
+  bool json = false;
+  app.add_option("--grids", grids_text, "comma-separated grid sides N, each in [1, 50] (default 10,40)");
+  app.add_option("--sensors", sensors, "decisions per method, in [1, n] (default 10)")->check(CLI::PositiveNumber);
+  app.add_option("--noise-var", noise_var, "measurement noise variance, > 0 (default 0.1)");
+  app.add_option("--seed", seed, "seed of the random priors (default 1)");
+  app.add_flag("--json", json, "print one JSON object");
+  if (const auto code = parse_arguments(app, argc, argv)) return *code;
+  const std::vector<int> grids = parse_grids(grids_text);
+  if (grids.empty()) {
+    std::cerr << "bench deploy: --grids: expected comma-separated integers in [1, 50], got '" << grids_text << "'\n";
+    return kExitUsage;
+  }
+  if (!(noise_var > 0.0) || !std::isfinite(noise_var)) {
+    std::cerr << "bench deploy: --noise-var: expected a finite number > 0\n";
+    return kExitUsage;
+  }
+  for (const int g : grids) {
+    if (sensors > g * g) {
+      std::cerr << "bench deploy: --sensors: expected at most n = " << g * g << " for grid " << g << ", got "
+                << sensors << "\n";
+      return kExitUsage;
+    }
+  }
+
+  return run_guarded("bench deploy", [&]() -> int {
+    std::vector<BenchRow> rows;
+    const infospace::Method methods[3] = {infospace::Method::naive, infospace::Method::conservative,
+                                          infospace::Method::exact};
+    for (const int grid : grids) {
+      BenchRow row;
+      row.grid = grid;
+      row.n = static_cast<infospace::Index>(grid) * grid;
+      const auto start = std::chrono::steady_clock::now();
+      const io::DeployPrior prior = io::make_random_prior(grid, seed);
+      row.prior_s = seconds_since(start);
+      io::DeploySession session(row.n);
+      row.factorise_s = session.factorise(prior);
+      row.marginals_s = session.recover_marginals();
+      for (int m = 0; m < 3; ++m) {
+        if (!json) std::cerr << "grid " << grid << ": " << infospace::to_string(methods[m]) << "...\n";
+        const io::DeployRun run = session.run(methods[m], noise_var, sensors, false);
+        row.time_s[m] = run.time_s;
+        for (const infospace::Decision& d : run.decisions) row.chosen[m].push_back(d.cell);
+      }
+      row.identical = row.chosen[0] == row.chosen[2] && row.chosen[1] == row.chosen[2];
+      rows.push_back(std::move(row));
+    }
+
+    if (json) {
+      nlohmann::json out;
+      out["benchmark"] = "deploy";
+      out["sensors"] = sensors;
+      out["noise_var"] = noise_var;
+      out["seed"] = seed;
+      out["rows"] = nlohmann::json::array();
+      for (const BenchRow& r : rows) {
+        out["rows"].push_back({{"grid", r.grid},
+                               {"n", r.n},
+                               {"prior_s", r.prior_s},
+                               {"factorise_s", r.factorise_s},
+                               {"marginals_s", r.marginals_s},
+                               {"naive_s", r.time_s[0]},
+                               {"conservative_s", r.time_s[1]},
+                               {"exact_s", r.time_s[2]},
+                               {"ratio_naive_conservative", r.time_s[0] / r.time_s[1]},
+                               {"ratio_naive_exact", r.time_s[0] / r.time_s[2]},
+                               {"identical", r.identical},
+                               {"chosen", r.chosen[2]}});
+      }
+      print_json(out);
+      return kExitOk;
+    }
+    std::printf("deploy benchmark: %d greedy decisions per method, noise variance %g, random SPD prior (seed %llu)\n\n",
+                sensors, noise_var, static_cast<unsigned long long>(seed));
+    std::printf("| grid | n | prior (s) | factorise (s) | diag(Sigma) (s) | naive (s) | conservative (s) | exact (s) "
+                "| naive / conservative | naive / exact | identical decisions |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const BenchRow& r : rows) {
+      std::printf("| %d x %d | %lld | %.3f | %.3f | %.3f | %.4g | %.4g | %.4g | %.0f | %.0f | %s |\n", r.grid, r.grid,
+                  static_cast<long long>(r.n), r.prior_s, r.factorise_s, r.marginals_s, r.time_s[0], r.time_s[1],
+                  r.time_s[2], r.time_s[0] / r.time_s[1], r.time_s[0] / r.time_s[2], r.identical ? "yes" : "NO");
+    }
+    std::printf("\nchosen cells (exact):\n");
+    for (const BenchRow& r : rows) {
+      std::printf("  %d x %d:", r.grid, r.grid);
+      for (const infospace::Index c : r.chosen[2]) std::printf(" %lld", static_cast<long long>(c));
+      std::printf("\n");
+    }
+    return kExitOk;
+  });
+}
+
 }  // namespace sextant::cli

@@ -12,4 +12,14 @@ if(CMAKE_BINARY_DIR AND EXISTS /usr/include/doctest/doctest.h)
     file(CREATE_LINK /usr/include/doctest ${_sextant_cross_include}/doctest SYMBOLIC)
   endif()
   set(SEXTANT_DOCTEST_DIR ${_sextant_cross_include} CACHE PATH "doctest include root (cross builds)" FORCE)
+  # A system directory, as /usr/include is on the host: the test's own
+  # -Werror flags must not judge doctest's macros (GCC keeps a directory
+  # system when it is also given with -I).
+  string(APPEND CMAKE_CXX_FLAGS_INIT " -isystem ${_sextant_cross_include}")
+endif()
+
+# Eigen: the same host headers (target-independent), also as a system
+# directory (toolchain/cmake/eigen.cmake finds them for cross builds).
+if(EXISTS /usr/include/eigen3/Eigen/Core)
+  string(APPEND CMAKE_CXX_FLAGS_INIT " -isystem /usr/include/eigen3")
 endif()

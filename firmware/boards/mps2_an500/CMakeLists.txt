@@ -31,4 +31,6 @@ target_link_libraries(sextant_mps2_an500_test_runtime INTERFACE sextant_mps2_an5
 target_link_options(sextant_mps2_an500_test_runtime INTERFACE -Wl,--undefined=_sbrk)
 # doctest on newlib: no threads, no POSIX signals.
 target_compile_definitions(sextant_mps2_an500_test_runtime INTERFACE
-  DOCTEST_CONFIG_NO_MULTITHREADING DOCTEST_CONFIG_NO_POSIX_SIGNALS)
+  DOCTEST_CONFIG_NO_MULTITHREADING DOCTEST_CONFIG_NO_POSIX_SIGNALS
+  # For tests that scale their problem sizes down on the MCU (docs/targets.md).
+  SEXTANT_TEST_ON_MCU=1)

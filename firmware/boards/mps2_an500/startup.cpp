@@ -1,6 +1,8 @@
 // Reset and fault handling of the MPS2 AN500 (Cortex-M7) under qemu.
 // Reset: enable the FPU, copy .data, zero .bss, start the semihosting
-// console, run the static constructors, exit(main()).
+// console, run the static constructors, exit(main(argc, argv)) with the
+// arguments from semihosting's command line (qemu's -append; see
+// toolchain/qemu-mps2-an500.sh).
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -16,7 +18,7 @@ extern std::uint8_t __bss_end;
 
 void __libc_init_array();
 void initialise_monitor_handles();
-int main();
+int main(int argc, char** argv);
 
 void Reset_Handler();
 void sextant_fault_handler();
@@ -35,6 +37,40 @@ void enable_fpu() {
   __asm volatile("dsb\n\tisb" ::: "memory");
 }
 
+// A semihosting call (ARM's "bkpt 0xAB" convention): operation in r0, the
+// parameter block's address in r1, the result back in r0.
+int semihost(int operation, void* block) {
+  register int r0 __asm("r0") = operation;
+  register void* r1 __asm("r1") = block;
+  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+  return r0;
+}
+
+constexpr int kSysGetCmdline = 0x15;
+constexpr int kMaxArgs = 16;
+char g_cmdline[512];
+char* g_argv[kMaxArgs + 1];
+
+// Splits the command line qemu hands over (program name first, words
+// separated by spaces) into argv. Empty on failure: argc 0 is still valid.
+int read_arguments() {
+  struct {
+    char* buffer;
+    int length;
+  } block{g_cmdline, static_cast<int>(sizeof(g_cmdline))};
+  if (semihost(kSysGetCmdline, &block) != 0) return 0;
+  int argc = 0;
+  char* p = g_cmdline;
+  while (*p != '\0' && argc < kMaxArgs) {
+    while (*p == ' ') *p++ = '\0';
+    if (*p == '\0') break;
+    g_argv[argc++] = p;
+    while (*p != '\0' && *p != ' ') ++p;
+  }
+  g_argv[argc] = nullptr;
+  return argc;
+}
+
 }  // namespace
 
 extern "C" void Reset_Handler() {
@@ -43,7 +79,8 @@ extern "C" void Reset_Handler() {
   std::memset(&__bss_start, 0, static_cast<std::size_t>(&__bss_end - &__bss_start));
   initialise_monitor_handles();
   __libc_init_array();
-  std::exit(main());
+  const int argc = read_arguments();
+  std::exit(main(argc, g_argv));
 }
 
 // Any fault ends the program with a failing exit code instead of a silent hang.

@@ -1,0 +1,40 @@
+# Helpers for tests/cli/test_*.sh (see CMakeLists.txt here for the
+# convention). Source it first thing: `source "$(dirname "$0")/lib.sh"`.
+# The test's first argument is the path of the `sextant` binary.
+set -euo pipefail
+
+SEXTANT="${1:?usage: bash $0 /path/to/sextant}"
+SCRATCH="$(mktemp -d)"
+trap 'rm -rf "$SCRATCH"' EXIT
+: "${SEXTANT_SOURCE_DIR:=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+# run_sextant ARGS...: runs the binary; stdout in $SCRATCH/out, stderr in
+# $SCRATCH/err, the exit code in $status (never aborts the script).
+run_sextant() {
+  set +e
+  "$SEXTANT" "$@" >"$SCRATCH/out" 2>"$SCRATCH/err"
+  status=$?
+  set -e
+}
+
+# expect_exit CODE ARGS...: runs the binary and fails unless it exits CODE.
+expect_exit() {
+  local want="$1"
+  shift
+  run_sextant "$@"
+  if [[ "$status" != "$want" ]]; then
+    echo "--- stderr:" >&2
+    head -c 2000 "$SCRATCH/err" >&2 || true
+    fail "sextant $* exited $status, expected $want"
+  fi
+}
+
+# expect_contains FILE TEXT: fails unless FILE contains TEXT (fixed string).
+expect_contains() {
+  grep -qF -- "$2" "$1" || fail "$(basename "$1") does not contain '$2': $(head -c 500 "$1")"
+}

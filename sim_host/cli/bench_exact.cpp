@@ -1,11 +1,175 @@
-// Placeholder until its issue lands: says so and fails.
+// `sextant bench exact`: the paper's Experiment 1 (random POMDPs with
+// |Z| = 20, |A| = 2, |X| = 3 at L = 2) scaled to L = 3 and 4: the full and the
+// adaptive planners on the same problems in the same process.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli_common.hpp"
+#include "io/random_pomdp.hpp"
+#include "planning/exact_session.hpp"
 
 namespace sextant::cli {
-int bench_exact(int, char**) {
-  std::fprintf(stderr, "sextant bench exact: not built yet\n");
-  return kExitFailure;
+namespace {
+
+struct BenchArgs {
+  int seeds = 30;
+  std::vector<int> depths{2, 3, 4};
+  int states = 3;
+  int actions = 2;
+  int observations = 20;
+  double min_time_ms = 20.0;
+  bool json = false;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+// Repeats `run` until at least `min_s` has passed (at least once) and returns
+// the mean time of one run: the full planner at L = 2 takes microseconds.
+template <class F>
+double time_per_run(F&& run, double min_s) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  int reps = 0;
+  double elapsed = 0.0;
+  do {
+    run();
+    ++reps;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_s && reps < 100000);
+  return elapsed / reps;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+struct Config {
+  const char* name;
+  exact::Strategy strategy;
+  double fraction;
+  int switches;
+};
+
+}  // namespace
+
+int bench_exact(int argc, char** argv) {
+  CLI::App app{
+      "Benchmarks the exact planners on seeded random POMDPs (the paper's Experiment 1: |X| = 3, |A| = 2,\n"
+      "|Z| = 20, L = 2; here also L = 3 and 4). Per seed, each planner is timed in this process, repeated\n"
+      "until --min-time-ms has passed; the table gives medians over the seeds and checks that a certified\n"
+      "action equals argmax Q*. Build in Release (the README's main job does) for meaningful times.",
+      "bench exact"};
+  BenchArgs args;
+  app.add_option("--seeds", args.seeds, "number of random problems per depth, in [1, 10000]")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--depths", args.depths, "depths L to run, each in [1, 6]")->check(CLI::Range(1, 6))->delimiter(',');
+  app.add_option("--states", args.states, "|X|, in [1, 64]")->check(CLI::Range(1, 64))->capture_default_str();
+  app.add_option("--actions", args.actions, "|A|, in [1, 16]")->check(CLI::Range(1, 16))->capture_default_str();
+  app.add_option("--observations", args.observations, "|Z|, in [1, 256]")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("--min-time-ms", args.min_time_ms, "repeat each timed run for at least this long, in [0, 10000]")
+      ->check(CLI::Range(0.0, 10000.0))
+      ->capture_default_str();
+  app.add_flag("--json", args.json, "print one JSON object on stdout");
+  if (const auto code = parse_arguments(app, argc, argv)) return *code;
+
+  return run_guarded("bench exact", [&]() -> int {
+    const Config configs[] = {
+        {"gap", exact::Strategy::gap, 0.0, 5},
+        {"random (paper)", exact::Strategy::random, 0.15, 5},
+    };
+    const auto planner = planning::make_host_planner();
+    const double min_s = args.min_time_ms / 1e3;
+    nlohmann::json rows = nlohmann::json::array();
+    std::ostringstream table;
+    table << "| L | strategy | full median ms | adaptive median ms | speed-up (ratio of medians) | median per-seed speed-up "
+             "| median iterations | certified | certified = argmax Q* |\n"
+             "|---|---|---|---|---|---|---|---|---|\n";
+    for (const int depth : args.depths) {
+      std::vector<double> full_times;
+      std::vector<std::vector<double>> adaptive_times(std::size(configs)), ratios(std::size(configs)),
+          iterations(std::size(configs));
+      std::vector<int> certified(std::size(configs), 0), agree(std::size(configs), 0);
+      for (int seed = 1; seed <= args.seeds; ++seed) {
+        const io::PomdpTables tables =
+            io::make_random_pomdp(args.states, args.actions, args.observations, static_cast<std::uint64_t>(seed));
+        const TabularPomdp model = tables.view();
+        planning::FullRun full;
+        const double full_s = time_per_run([&] { full = planning::run_full(model, depth); }, min_s);
+        full_times.push_back(full_s);
+        for (std::size_t c = 0; c < std::size(configs); ++c) {
+          exact::AdaptiveOptions options;
+          options.depth = depth;
+          options.strategy = configs[c].strategy;
+          options.initial_original_fraction = configs[c].fraction;
+          options.switch_per_iteration = configs[c].switches;
+          options.seed = static_cast<std::uint64_t>(seed);
+          planning::AdaptiveRun run;
+          const double s = time_per_run([&] { run = planning::run_adaptive(*planner, model, options, false); }, min_s);
+          adaptive_times[c].push_back(s);
+          ratios[c].push_back(full_s / s);
+          iterations[c].push_back(run.result.iterations);
+          if (run.result.certified) {
+            ++certified[c];
+            if (run.result.action == full.action) ++agree[c];
+          }
+        }
+        std::cerr << "\rbench exact: L=" << depth << " seed " << seed << "/" << args.seeds << std::flush;
+      }
+      std::cerr << "\n";
+      for (std::size_t c = 0; c < std::size(configs); ++c) {
+        const double full_ms = median(full_times) * 1e3, adaptive_ms = median(adaptive_times[c]) * 1e3;
+        char line[512];
+        std::snprintf(line, sizeof line, "| %d | %s | %.3f | %.3f | %.1fx | %.1fx | %.0f | %d/%d | %d/%d |\n", depth,
+                      configs[c].name, full_ms, adaptive_ms, full_ms / adaptive_ms, median(ratios[c]),
+                      median(iterations[c]), certified[c], args.seeds, agree[c], certified[c]);
+        table << line;
+        rows.push_back({{"depth", depth},
+                        {"strategy", configs[c].name},
+                        {"full_median_s", median(full_times)},
+                        {"adaptive_median_s", median(adaptive_times[c])},
+                        {"speedup_of_medians", full_ms / adaptive_ms},
+                        {"median_per_seed_speedup", median(ratios[c])},
+                        {"median_iterations", median(iterations[c])},
+                        {"certified", certified[c]},
+                        {"certified_equal_argmax", agree[c]},
+                        {"seeds", args.seeds}});
+      }
+    }
+    if (args.json) {
+      print_json({{"benchmark", "exact"},
+                  {"machine", cpu_model()},
+                  {"states", args.states},
+                  {"actions", args.actions},
+                  {"observations", args.observations},
+                  {"rows", rows}});
+    } else {
+      std::cout << "machine: " << cpu_model() << " (one thread)\n"
+                << "problems: |X| = " << args.states << ", |A| = " << args.actions << ", |Z| = " << args.observations
+                << ", seeds 1.." << args.seeds << ", rewards uniform in [0, 1], discount 0.95\n\n"
+                << table.str();
+    }
+    return kExitOk;
+  });
+}
+
 }  // namespace sextant::cli

@@ -1,6 +1,8 @@
 # Compiler flags shared by every room.
 #
 # All code: C++20, strict warnings in the PX4 style, warnings are errors.
+# (-Wnull-dereference is left out: at -O2 GCC 12 reports false positives inside
+# libstdc++ stream code.)
 # core/ and firmware/ (sextant_embedded_flags): no exceptions, no RTTI, no
 # thread-safe statics (they pull in a lock on bare metal). Every target: no
 # floating-point contraction, so that fused multiply-adds do not make aarch64
@@ -9,7 +11,7 @@
 add_library(sextant_warnings INTERFACE)
 target_compile_options(sextant_warnings INTERFACE
   -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wfloat-equal
-  -Wnon-virtual-dtor -Wcast-align -Wnull-dereference -Wformat=2
+  -Wnon-virtual-dtor -Wcast-align -Wformat=2
   -Wimplicit-fallthrough -Wmisleading-indentation
   -ffp-contract=off)
 

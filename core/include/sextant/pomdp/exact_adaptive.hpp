@@ -93,7 +93,8 @@ class AdaptiveExactPlanner {
 
   struct PosteriorNode {
     std::uint64_t key = 0;
-    double prob = 1.0;  // P(this child | parent propagated node)
+    double prob = 1.0;   // P(this child | parent propagated node)
+    double reach = 1.0;  // P(reaching this node from the root)
     double v_ub = 0.0;
     double v_lb = 0.0;
     Handle parent;       // propagated node above (invalid at the root)
@@ -164,10 +165,16 @@ class AdaptiveExactPlanner {
   // --- refinement ---------------------------------------------------------
   bool switch_to_original(Handle p);
   void propagate_up(Handle p);
+  // Candidates are the collapsed simplified nodes with a gap. Their scores
+  // never change, so they wait in a max-heap (gap) or a bag (random) and each
+  // switch costs O(log n), not a scan of the tree.
+  static bool ranks_before(const Candidate& a, const Candidate& b);
+  void push_candidate(Handle p);
+  void push_candidates_below(Handle u);
+  Candidate pop_best();
+  bool dominated(Handle p) const;
   std::size_t select_gap(Candidate* out, std::size_t k);
   std::size_t select_random(Candidate* out, std::size_t k, int iteration);
-  void scan_gap(Handle u, double reach, double discount_power, Candidate* best, std::size_t k, std::size_t& count);
-  void scan_random(Handle u, Candidate* chosen, std::size_t k, std::size_t& seen, const RandomStream& stream);
   bool is_candidate(const PropagatedNode& p) const {
     return !p.original && !p.first_child.valid() && p.ub > p.lb;
   }
@@ -188,6 +195,7 @@ class AdaptiveExactPlanner {
   LbRule lb_rule_ = LbRule::certified;
   std::uint64_t seed_ = 1;
   bool prune_dominated_ = true;
+  Strategy strategy_ = Strategy::gap;
   int num_actions_ = 0;
 
   Pool<PosteriorNode, Profile::posterior_nodes> posteriors_;
@@ -205,6 +213,9 @@ class AdaptiveExactPlanner {
   double root_ub_[kMaxActions] = {};
   double root_lb_[kMaxActions] = {};
   Handle path_[kMaxDepth + 2] = {};
+  double discount_powers_[kMaxDepth + 1] = {};
+  Candidate candidates_[Profile::propagated_nodes] = {};
+  std::size_t candidate_count_ = 0;
 };
 
 }  // namespace sextant::exact

@@ -30,6 +30,10 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   gamma_ = model.discount;
   lb_rule_ = options.lb_rule;
   seed_ = options.seed;
+  strategy_ = options.strategy;
+  candidate_count_ = 0;
+  discount_powers_[0] = 1.0;
+  for (int t = 1; t <= kMaxDepth; ++t) discount_powers_[t] = discount_powers_[t - 1] * model.discount;
   // Pruning dominated actions is right for deciding; refining to tau_Z
   // (stop_when_certified = false) must reach every subtree.
   prune_dominated_ = options.stop_when_certified;
@@ -44,6 +48,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   {
     PosteriorNode& root = posteriors_[root_];
     root.key = kRootKey;
+    root.reach = 1.0;
   }
   std::span<double> b0 = belief_at(0);
   for (int x = 0; x < S_; ++x) b0[static_cast<std::size_t>(x)] = model.initial_belief[static_cast<std::size_t>(x)];
@@ -55,6 +60,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
     bool any_original = false;
     if (!expand_posterior(root_, init, any_original)) capacity_limited_ = true;
     read_root();
+    push_candidates_below(root_);
   }
   if (observer != nullptr) observer->on_iteration({0, root_ub(), root_lb(), original_nodes_, 0});
 
@@ -88,7 +94,11 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
     }
     std::size_t switched = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (switch_to_original(chosen[i].prop)) ++switched;
+      if (switch_to_original(chosen[i].prop)) {
+        ++switched;
+      } else {
+        push_candidate(chosen[i].prop);  // still simplified: keep it for later
+      }
     }
     if (switched == 0) {
       result.outcome = Outcome::capacity;
@@ -275,6 +285,7 @@ bool AdaptiveExactPlanner<Profile>::materialize_children(Handle p, const Topolog
     PosteriorNode& child = posteriors_[c];
     child.key = detail::posterior_key(key, delta, label);
     child.prob = prob;
+    child.reach = u.reach * prob;
     child.parent = p;
     child.label = label;
     child.depth = static_cast<std::uint8_t>(t + 1);
@@ -397,6 +408,7 @@ bool AdaptiveExactPlanner<Profile>::switch_to_original(Handle p) {
     const bool ok = materialize_children(p, all_simplified, below);
     SEXTANT_CHECK(ok);  // capacity was checked above
     combine_propagated(propagated_[p]);
+    for (Handle c = propagated_[p].first_child; c.valid(); c = posteriors_[c].next_sibling) push_candidates_below(c);
   } else {
     on_demand_original_values(node, t, children_lb_min(posteriors_[u], node));
   }
@@ -420,78 +432,102 @@ void AdaptiveExactPlanner<Profile>::propagate_up(Handle p) {
 }
 
 template <class Profile>
-std::size_t AdaptiveExactPlanner<Profile>::select_gap(Candidate* out, std::size_t k) {
-  std::size_t count = 0;
-  scan_gap(root_, 1.0, 1.0, out, k, count);
-  return count;
+bool AdaptiveExactPlanner<Profile>::ranks_before(const Candidate& a, const Candidate& b) {
+  if (a.score > b.score) return true;
+  if (a.score < b.score) return false;
+  if (a.depth != b.depth) return a.depth < b.depth;  // ties: shallower first
+  return a.prop.index < b.prop.index;
 }
 
 template <class Profile>
-void AdaptiveExactPlanner<Profile>::scan_gap(Handle u, double reach, double discount_power, Candidate* best,
-                                             std::size_t k, std::size_t& count) {
-  const PosteriorNode& un = posteriors_[u];
-  double best_lb = -std::numeric_limits<double>::infinity();
-  if (!un.lb_min) {
-    for (Handle h = un.first_prop; h.valid(); h = propagated_[h].next_prop) {
-      if (propagated_[h].lb > best_lb) best_lb = propagated_[h].lb;
-    }
+void AdaptiveExactPlanner<Profile>::push_candidate(Handle h) {
+  const PropagatedNode& p = propagated_[h];
+  if (!is_candidate(p)) return;
+  const PosteriorNode& u = posteriors_[p.parent];
+  // The score never changes: a collapsed node's bounds depend on its belief only.
+  Candidate c{h, u.reach * discount_powers_[u.depth] * (p.ub - p.lb), u.depth};
+  SEXTANT_CHECK(candidate_count_ < Profile::propagated_nodes);  // one entry per propagated node at most
+  if (strategy_ == Strategy::random) {
+    candidates_[candidate_count_++] = c;
+    return;
   }
-  for (Handle h = un.first_prop; h.valid(); h = propagated_[h].next_prop) {
+  // Sift up in the max-heap.
+  std::size_t i = candidate_count_++;
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!ranks_before(c, candidates_[parent])) break;
+    candidates_[i] = candidates_[parent];
+    i = parent;
+  }
+  candidates_[i] = c;
+}
+
+template <class Profile>
+typename AdaptiveExactPlanner<Profile>::Candidate AdaptiveExactPlanner<Profile>::pop_best() {
+  const Candidate top = candidates_[0];
+  const Candidate last = candidates_[--candidate_count_];
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t left = 2 * i + 1;
+    if (left >= candidate_count_) break;
+    std::size_t child = left;
+    if (left + 1 < candidate_count_ && ranks_before(candidates_[left + 1], candidates_[left])) child = left + 1;
+    if (!ranks_before(candidates_[child], last)) break;
+    candidates_[i] = candidates_[child];
+    i = child;
+  }
+  if (candidate_count_ > 0) candidates_[i] = last;
+  return top;
+}
+
+template <class Profile>
+void AdaptiveExactPlanner<Profile>::push_candidates_below(Handle u) {
+  for (Handle h = posteriors_[u].first_prop; h.valid(); h = propagated_[h].next_prop) {
+    push_candidate(h);
+    for (Handle c = propagated_[h].first_child; c.valid(); c = posteriors_[c].next_sibling) push_candidates_below(c);
+  }
+}
+
+template <class Profile>
+bool AdaptiveExactPlanner<Profile>::dominated(Handle h) const {
+  // At a max node an action whose ub is below a sibling's lb moves neither
+  // bound of that node, and never will again: ub only falls and lb only rises.
+  // At the root this is "outside the leader's overlap".
+  for (;;) {
     const PropagatedNode& p = propagated_[h];
-    // At a max node, an action whose ub is below another's lb moves neither
-    // bound of u: its subtree cannot help separate (the root's "overlap").
-    if (prune_dominated_ && !un.lb_min && p.ub < best_lb) continue;
-    if (is_candidate(p)) {
-      const Candidate c{h, reach * discount_power * (p.ub - p.lb), un.depth};
-      // Insert into the k best, ordered by score, then shallower, then older.
-      std::size_t pos = count < k ? count : k;
-      while (pos > 0) {
-        const Candidate& prev = best[pos - 1];
-        const bool better = c.score > prev.score ||
-                            (!(c.score < prev.score) && (c.depth < prev.depth ||
-                                                         (c.depth == prev.depth && c.prop.index < prev.prop.index)));
-        if (!better) break;
-        if (pos < k) best[pos] = prev;
-        --pos;
+    const PosteriorNode& u = posteriors_[p.parent];
+    if (!u.lb_min) {
+      for (Handle s = u.first_prop; s.valid(); s = propagated_[s].next_prop) {
+        if (p.ub < propagated_[s].lb) return true;
       }
-      if (pos < k) {
-        best[pos] = c;
-        if (count < k) ++count;
-      }
-      continue;
     }
-    for (Handle c = p.first_child; c.valid(); c = posteriors_[c].next_sibling) {
-      scan_gap(c, reach * posteriors_[c].prob, discount_power * gamma_, best, k, count);
-    }
+    if (!u.parent.valid()) return false;
+    h = u.parent;
   }
+}
+
+template <class Profile>
+std::size_t AdaptiveExactPlanner<Profile>::select_gap(Candidate* out, std::size_t k) {
+  std::size_t n = 0;
+  while (n < k && candidate_count_ > 0) {
+    const Candidate c = pop_best();
+    if (prune_dominated_ && dominated(c.prop)) continue;  // dropped for good
+    out[n++] = c;
+  }
+  return n;
 }
 
 template <class Profile>
 std::size_t AdaptiveExactPlanner<Profile>::select_random(Candidate* out, std::size_t k, int iteration) {
-  // Reservoir sampling: k simplified nodes uniformly among all candidates.
+  // k simplified nodes uniformly at random, without replacement.
   const RandomStream stream(seed_, static_cast<std::uint64_t>(iteration) + 1, Purpose::topology);
-  std::size_t seen = 0;
-  scan_random(root_, out, k, seen, stream);
-  return seen < k ? seen : k;
-}
-
-template <class Profile>
-void AdaptiveExactPlanner<Profile>::scan_random(Handle u, Candidate* chosen, std::size_t k, std::size_t& seen,
-                                                const RandomStream& stream) {
-  for (Handle h = posteriors_[u].first_prop; h.valid(); h = propagated_[h].next_prop) {
-    const PropagatedNode& p = propagated_[h];
-    if (is_candidate(p)) {
-      ++seen;
-      if (seen <= k) {
-        chosen[seen - 1] = {h, 0.0, posteriors_[u].depth};
-      } else {
-        const std::uint32_t j = stream.below(static_cast<std::uint32_t>(seen), static_cast<std::uint32_t>(seen));
-        if (j < k) chosen[j] = {h, 0.0, posteriors_[u].depth};
-      }
-      continue;
-    }
-    for (Handle c = p.first_child; c.valid(); c = posteriors_[c].next_sibling) scan_random(c, chosen, k, seen, stream);
+  std::size_t n = 0;
+  while (n < k && candidate_count_ > 0) {
+    const std::uint32_t j = stream.below(static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(candidate_count_));
+    out[n++] = candidates_[j];
+    candidates_[j] = candidates_[--candidate_count_];
   }
+  return n;
 }
 
 template <class Profile>

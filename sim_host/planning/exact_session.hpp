@@ -1,0 +1,56 @@
+#pragma once
+// Runs the exact planners on a host-loaded POMDP and records what the command
+// line and the benchmark report: Q*, bounds per iteration, wall-clock times.
+// Shared by `sextant exact` and `sextant bench exact`.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sextant/pomdp/exact_adaptive.hpp"
+#include "sextant/pomdp/exact_profiles.hpp"
+#include "sextant/pomdp/tabular_pomdp.hpp"
+
+namespace sextant::planning {
+
+using HostExactPlanner = exact::AdaptiveExactPlanner<exact::HostProfile>;
+
+struct FullRun {
+  std::vector<double> q;
+  int action = 0;
+  double time_s = 0.0;
+};
+
+struct IterationRecord {
+  std::vector<double> ub;
+  std::vector<double> lb;
+  std::size_t original_nodes = 0;
+  std::size_t switched = 0;
+  double time_s = 0.0;  // since the planner started
+};
+
+struct AdaptiveRun {
+  exact::AdaptiveResult result;
+  std::vector<IterationRecord> iterations;  // iteration 0 is the initial topology
+  double time_s = 0.0;
+};
+
+// Checks that the model fits the full planner's limits (none beyond memory)
+// and returns an empty string, or the reason it does not.
+std::string full_planner_limits(const TabularPomdp& model, int depth);
+// The same for the compiled capacities of the adaptive planner.
+std::string adaptive_planner_limits(const TabularPomdp& model, const exact::AdaptiveOptions& options);
+
+FullRun run_full(const TabularPomdp& model, int depth);
+
+// `record_iterations` false skips the per-iteration log (benchmarks: it
+// would be measured too).
+AdaptiveRun run_adaptive(HostExactPlanner& planner, const TabularPomdp& model, const exact::AdaptiveOptions& options,
+                         bool record_iterations = true, double deadline_s = 0.0);
+
+// The planner workspace lives on the heap of the host tool, allocated once.
+std::unique_ptr<HostExactPlanner> make_host_planner();
+
+// argmax with the lowest index winning ties.
+int argmax(const std::vector<double>& values);
+
+}  // namespace sextant::planning

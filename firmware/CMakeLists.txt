@@ -18,3 +18,19 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7")
   add_library(sextant_test_board INTERFACE)
   target_link_libraries(sextant_test_board INTERFACE sextant_mps2_an500_test_runtime)
 endif()
+
+# The firmware images: the mission application on each board, the link on the
+# board's byte stream. Linux (the aarch64 onboard computer; also built on the
+# host for quick PIL runs): stdin/stdout. Cortex-M7: UART0 of the mps2-an500.
+if(SEXTANT_FIRMWARE_SOURCES AND SEXTANT_TARGET STREQUAL "cortex-m7")
+  add_executable(sextant_firmware_mps2_an500 boards/mps2_an500/main.cpp)
+  target_link_libraries(sextant_firmware_mps2_an500 PRIVATE sextant_firmware sextant_mps2_an500_runtime
+                        sextant_warnings sextant_embedded_flags)
+  set_target_properties(sextant_firmware_mps2_an500 PROPERTIES SUFFIX ".elf")
+  # The size report (text, data, bss) after every link.
+  add_custom_command(TARGET sextant_firmware_mps2_an500 POST_BUILD
+    COMMAND arm-none-eabi-size $<TARGET_FILE:sextant_firmware_mps2_an500> VERBATIM)
+elseif(SEXTANT_FIRMWARE_SOURCES)
+  add_executable(sextant_firmware_linux boards/linux_aarch64/main.cpp)
+  target_link_libraries(sextant_firmware_linux PRIVATE sextant_firmware sextant_warnings sextant_embedded_flags)
+endif()

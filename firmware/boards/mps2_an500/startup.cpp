@@ -1,6 +1,6 @@
 // Reset and fault handling of the MPS2 AN500 (Cortex-M7) under qemu.
-// Reset: enable the FPU, copy .data, zero .bss, start the semihosting
-// console, run the static constructors, exit(main(argc, argv)) with the
+// Reset: enable the FPU, copy .data, zero .bss, start the console
+// (semihosting stdio in test binaries), run the static constructors, exit(main(argc, argv)) with the
 // arguments from semihosting's command line (qemu's -append; see
 // toolchain/qemu-mps2-an500.sh).
 #include <cstdint>
@@ -17,7 +17,10 @@ extern std::uint8_t __bss_start;
 extern std::uint8_t __bss_end;
 
 void __libc_init_array();
-void initialise_monitor_handles();
+// The runtime chooses the console: test binaries start newlib's semihosting
+// stdio (test_heap.cpp); the firmware image has none (no_heap.cpp), because
+// newlib's stdio allocates its FILE buffers.
+void sextant_console_init();
 int main(int argc, char** argv);
 
 void Reset_Handler();
@@ -77,7 +80,7 @@ extern "C" void Reset_Handler() {
   enable_fpu();
   std::memcpy(&__data_start, &__data_load, static_cast<std::size_t>(&__data_end - &__data_start));
   std::memset(&__bss_start, 0, static_cast<std::size_t>(&__bss_end - &__bss_start));
-  initialise_monitor_handles();
+  sextant_console_init();
   __libc_init_array();
   const int argc = read_arguments();
   std::exit(main(argc, g_argv));

@@ -7,6 +7,10 @@
 #include <cstdint>
 
 extern "C" {
+void initialise_monitor_handles();
+// Test binaries print through newlib's stdio on the semihosting console.
+void sextant_console_init() { initialise_monitor_handles(); }
+
 extern std::uint8_t __heap_start;
 extern std::uint8_t __heap_limit;
 

@@ -1,0 +1,60 @@
+// The firmware image for the onboard computer (aarch64 Linux; also builds on
+// the x86 host): the mission application with the link on stdin/stdout.
+// `sextant pil --target aarch64` starts it under qemu-aarch64 with pipes.
+// Exit codes: 0 after the host's shutdown, 1 if the host went away, 2 if the
+// mission could not start, 70 on a panic.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/firmware/link_runner.hpp"
+#include "sextant/firmware/profiles.hpp"
+
+namespace {
+
+class StdioStream final : public sextant::firmware::ByteStream {
+ public:
+  std::size_t read(std::span<std::uint8_t> out) override {
+    for (;;) {
+      const ssize_t n = ::read(STDIN_FILENO, out.data(), out.size());
+      if (n >= 0) return static_cast<std::size_t>(n);
+      if (errno != EINTR) return 0;
+    }
+  }
+  void write(std::span<const std::uint8_t> bytes) override {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(STDOUT_FILENO, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) _exit(1);  // the host went away
+      done += static_cast<std::size_t>(n);
+    }
+  }
+};
+
+void write_stderr(const char* s) { (void)!::write(STDERR_FILENO, s, std::strlen(s)); }
+
+// The board's panic hook: report on stderr (stdout is the link) and stop.
+void board_panic(const char* message, const char* file, int) {
+  write_stderr("firmware panic: ");
+  write_stderr(message);
+  write_stderr(" at ");
+  write_stderr(file);
+  write_stderr("\n");
+  _exit(70);
+}
+
+using Runner = sextant::firmware::LinkRunner<sextant::firmware::McuFirmware>;
+
+StdioStream g_stream;
+const sextant::beacon::BeaconMission g_mission = sextant::beacon::default_mission();
+Runner g_runner(g_mission, g_stream);
+
+}  // namespace
+
+int main() {
+  sextant::set_panic_handler(board_panic);
+  return g_runner.run();
+}

@@ -1,0 +1,63 @@
+// The firmware image for the Cortex-M7 (qemu mps2-an500): the mission
+// application with the link on UART0 (qemu's first -serial). Nothing here
+// allocates or throws; tests/targets checks the linked image with nm.
+// Exit codes (through semihosting): 0 after the host's shutdown, 2 if the
+// mission could not start, 70 on a panic.
+#include <cstdint>
+#include <cstdlib>
+
+#include "cmsdk_uart.hpp"
+#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/firmware/link_runner.hpp"
+#include "sextant/firmware/profiles.hpp"
+
+namespace {
+
+class UartStream final : public sextant::firmware::ByteStream {
+ public:
+  explicit UartStream(sextant::board::CmsdkUart& uart) : uart_(&uart) {}
+  // Busy-waits for the first byte, then takes what has already arrived.
+  std::size_t read(std::span<std::uint8_t> out) override {
+    std::size_t n = 0;
+    while (n == 0) {
+      while (n < out.size() && uart_->try_read_byte(out[n])) ++n;
+    }
+    return n;
+  }
+  void write(std::span<const std::uint8_t> bytes) override { uart_->write(bytes.data(), bytes.size()); }
+
+ private:
+  sextant::board::CmsdkUart* uart_;
+};
+
+// Semihosting SYS_WRITE0: a NUL-terminated string to the debug console,
+// without newlib's stdio (which would allocate its buffers).
+void debug_write(const char* text) {
+  register int r0 __asm("r0") = 0x04;
+  register const char* r1 __asm("r1") = text;
+  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+}
+
+void board_panic(const char* message, const char* file, int) {
+  debug_write("firmware panic: ");
+  debug_write(message);
+  debug_write(" at ");
+  debug_write(file);
+  debug_write("\n");
+  std::_Exit(70);
+}
+
+using Runner = sextant::firmware::LinkRunner<sextant::firmware::McuFirmware>;
+
+sextant::board::CmsdkUart g_uart;
+UartStream g_stream(g_uart);
+const sextant::beacon::BeaconMission g_mission = sextant::beacon::default_mission();
+Runner g_runner(g_mission, g_stream);
+
+}  // namespace
+
+int main() {
+  sextant::set_panic_handler(board_panic);
+  g_uart.enable();
+  return g_runner.run();
+}

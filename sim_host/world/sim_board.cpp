@@ -1,0 +1,196 @@
+#include "world/sim_board.hpp"
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "sextant/beacon/beacon_model.hpp"
+#include "sextant/firmware/mission.hpp"
+#include "sextant/firmware/profiles.hpp"
+#include "world/beacon_world.hpp"
+
+namespace sextant::world {
+
+void SimBoard::begin_cycle(const link::TickMsg& tick) {
+  now_us_ = tick.time_us;
+  pending_.clear();
+  if (tick.has_reading) pending_.push_back(tick.reading);
+  command_ = link::CommandMsg{tick.step, false, 0};
+}
+
+bool SimBoard::poll(hal::BeaconReading& out) {
+  if (pending_.empty()) return false;
+  out = pending_.front();
+  pending_.pop_front();
+  return true;
+}
+
+Status SimBoard::apply(std::uint32_t action) {
+  if (action >= beacon::kMaxActions) return Status::invalid_argument;
+  command_.acted = true;
+  command_.action = action;
+  return Status::ok;
+}
+
+void SimBoard::hold() {
+  command_.acted = false;
+  command_.action = 0;
+}
+
+void SimBoard::record(const hal::TelemetryRecord& record) { records_.push_back(record); }
+void SimBoard::log(hal::LogLevel, const char* message) { logs_.emplace_back(message); }
+
+std::vector<hal::TelemetryRecord> SimBoard::take_records() { return std::exchange(records_, {}); }
+std::vector<std::string> SimBoard::take_logs() { return std::exchange(logs_, {}); }
+
+namespace {
+
+template <typename Firmware, typename Planner>
+class InProcessFirmware final : public FirmwareEndpoint {
+ public:
+  using App = firmware::MissionApp<Planner, Firmware::kFilterCapacity>;
+
+  InProcessFirmware(const beacon::BeaconMission& mission, bool adaptive)
+      : config_(Firmware::config()), planner_(std::make_unique<Planner>()) {
+    config_.use_adaptive_planner = adaptive;
+    app_ = std::make_unique<App>(mission, config_, *planner_, board_.hal());
+  }
+
+  void start(std::uint64_t seed, std::uint32_t) override {
+    if (app_->start(seed) != Status::ok) throw std::runtime_error("the mission application refused its settings");
+  }
+  CycleOutput cycle(const link::TickMsg& tick) override {
+    board_.begin_cycle(tick);
+    (void)app_->cycle();
+    CycleOutput out;
+    out.command = board_.command();
+    out.records = board_.take_records();
+    out.logs = board_.take_logs();
+    return out;
+  }
+  void stop() override {}
+  nlohmann::json describe() const override {
+    return {{"profile", Firmware::kName},
+            {"planner", config_.use_adaptive_planner ? "adaptive" : "full"},
+            {"particles", config_.filter_particles},
+            {"obs_samples", config_.planner.obs_samples},
+            {"depth", config_.planner.depth},
+            {"workspace_bytes", sizeof(Planner) + sizeof(App)},
+            {"where", "in process"}};
+  }
+
+ private:
+  firmware::MissionConfig config_;
+  SimBoard board_;
+  std::unique_ptr<Planner> planner_;  // the default profile's pool is ~14 MB: not on the stack
+  std::unique_ptr<App> app_;
+};
+
+template <typename Firmware>
+std::unique_ptr<FirmwareEndpoint> make_for(const beacon::BeaconMission& mission, PlannerKind planner) {
+  if (planner == PlannerKind::full) {
+    using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
+    return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, false);
+  }
+  return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, true);
+}
+
+// What the sensor reports at the true position `x` (before faults).
+hal::BeaconReading clean_reading(const beacon::BeaconModel& model, beacon::Point2 truth, beacon::Point2 z,
+                                 std::uint64_t t) {
+  double distance = 0.0;
+  hal::BeaconReading r;
+  r.beacon = static_cast<std::uint32_t>(model.nearest_beacon(truth, distance));
+  r.measurement = {z.x, z.y};
+  r.timestamp_us = t;
+  r.valid = true;
+  return r;
+}
+
+}  // namespace
+
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+                                                           ProfileKind profile, PlannerKind planner) {
+  if (profile == ProfileKind::mcu) return make_for<firmware::McuFirmware>(mission, planner);
+  return make_for<firmware::DefaultFirmware>(mission, planner);
+}
+
+LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptions& options,
+                           FirmwareEndpoint& firmware) {
+  LoopResult result;
+  BeaconWorld world(mission, options.seed);
+  const beacon::BeaconModel model(mission.model);
+  FaultInjector faults(options.faults, options.seed);
+  firmware.start(options.seed, static_cast<std::uint32_t>(options.steps));
+  result.truth.push_back(world.position());
+
+  std::optional<hal::BeaconReading> clean;  // the reading taken after the last cycle's motion
+  for (int k = 0; k < options.steps; ++k) {
+    const std::uint64_t now = static_cast<std::uint64_t>(k) * options.period_us;
+    link::TickMsg tick;
+    tick.step = static_cast<std::uint32_t>(k);
+    tick.time_us = now;
+    if (clean) {
+      const std::optional<hal::BeaconReading> delivered = faults.inject(tick.step, *clean);
+      if (delivered) {
+        tick.has_reading = true;
+        tick.reading = *delivered;
+      }
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    CycleOutput out = firmware.cycle(tick);
+    result.planning_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (hal::TelemetryRecord& r : out.records) result.telemetry.push_back(r);
+    for (std::string& line : out.logs) result.logs.push_back("step " + std::to_string(k) + ": " + line);
+    ++result.steps;
+
+    const std::uint64_t next = now + options.period_us;  // the motion takes one period
+    if (out.command.acted) {
+      if (out.command.action >= static_cast<std::uint32_t>(model.num_actions())) {
+        throw std::runtime_error("firmware commanded action " + std::to_string(out.command.action) +
+                                 ", beyond the mission's " + std::to_string(model.num_actions()) + " actions");
+      }
+      const WorldStep ws = world.apply(static_cast<int>(out.command.action));
+      result.total_reward += ws.reward;
+      if (ws.collided) ++result.collisions;
+      result.actions.push_back(static_cast<int>(out.command.action));
+      clean = clean_reading(model, ws.position, ws.reading, next);
+    } else {
+      // Held still: the truth stays; the sensor still reads (own stream).
+      ++result.holds;
+      result.actions.push_back(-1);
+      const RandomStream sensor(options.seed, child_key(0x401Dull, tick.step, 0), Purpose::world);
+      const beacon::Point2 z = model.sample_observation(world.position(), 0, sensor, 0);
+      clean = clean_reading(model, world.position(), z, next);
+    }
+    result.truth.push_back(world.position());
+    if (world.at_goal()) {
+      result.reached_goal = true;
+      break;
+    }
+  }
+  firmware.stop();
+  result.faults = faults.counts();
+  return result;
+}
+
+nlohmann::json loop_result_json(const LoopResult& r, const nlohmann::json& profile) {
+  std::uint32_t accepted = 0, rejected = 0;
+  if (!r.telemetry.empty()) {
+    accepted = r.telemetry.back().readings_accepted;
+    rejected = r.telemetry.back().readings_rejected;
+  }
+  return {{"reached_goal", r.reached_goal},
+          {"collisions", r.collisions},
+          {"steps", r.steps},
+          {"total_reward", r.total_reward},
+          {"planning_time_s", r.planning_time_s},
+          {"actions", r.actions},
+          {"holds", r.holds},
+          {"readings", {{"accepted", accepted}, {"rejected", rejected}}},
+          {"faults", to_json(r.faults)},
+          {"firmware", profile}};
+}
+
+}  // namespace sextant::world

@@ -1,0 +1,105 @@
+#pragma once
+// The host simulator as one more HAL board (ArduPilot SITL): the firmware's
+// mission application runs against it unchanged. The world (beacon_world)
+// keeps the ground truth; the board hands the firmware only what the sensor
+// reports, after fault injection; the firmware's commands move the truth.
+//
+// The closed loop is the same whether the firmware runs in this process
+// (`sextant run`) or under emulation behind the link (`sextant pil`): one tick
+// per cycle (the time and at most one reading), one command back.
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/firmware/mission_config.hpp"
+#include "sextant/hal/hal.hpp"
+#include "sextant/link/messages.hpp"
+#include "world/faults.hpp"
+
+namespace sextant::world {
+
+// The HAL drivers of the simulated robot (host side: may allocate).
+class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::Clock, public hal::Telemetry {
+ public:
+  void begin_cycle(const link::TickMsg& tick);
+  [[nodiscard]] link::CommandMsg command() const { return command_; }
+
+  bool poll(hal::BeaconReading& out) override;
+  Status apply(std::uint32_t action) override;
+  void hold() override;
+  std::uint64_t now_us() const override { return now_us_; }
+  void record(const hal::TelemetryRecord& record) override;
+  void log(hal::LogLevel level, const char* message) override;
+
+  hal::Hal hal() { return hal::Hal{*this, *this, *this, *this}; }
+  std::vector<hal::TelemetryRecord> take_records();
+  std::vector<std::string> take_logs();
+
+ private:
+  std::deque<hal::BeaconReading> pending_;
+  std::uint64_t now_us_ = 0;
+  link::CommandMsg command_{};
+  std::vector<hal::TelemetryRecord> records_;
+  std::vector<std::string> logs_;
+};
+
+// What one cycle of the firmware produced.
+struct CycleOutput {
+  link::CommandMsg command{};
+  std::vector<hal::TelemetryRecord> records;
+  std::vector<std::string> logs;
+};
+
+// The firmware, wherever it runs.
+class FirmwareEndpoint {
+ public:
+  virtual ~FirmwareEndpoint() = default;
+  // Starts a mission; throws std::runtime_error when the firmware refuses.
+  virtual void start(std::uint64_t seed, std::uint32_t max_steps) = 0;
+  virtual CycleOutput cycle(const link::TickMsg& tick) = 0;
+  virtual void stop() = 0;
+  // The profile it runs ({"profile", "particles", "obs_samples", "depth", "workspace_bytes"}).
+  virtual nlohmann::json describe() const = 0;
+};
+
+enum class PlannerKind { full, adaptive };
+enum class ProfileKind { default_profile, mcu };
+
+// The mission application in this process, on a SimBoard.
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+                                                           ProfileKind profile, PlannerKind planner);
+
+struct LoopOptions {
+  int steps = 10;
+  std::uint64_t seed = 1;
+  std::uint64_t period_us = 1'000'000;  // simulated time per cycle
+  FaultConfig faults{};
+};
+
+struct LoopResult {
+  bool reached_goal = false;
+  int collisions = 0;
+  int steps = 0;
+  double total_reward = 0.0;
+  double planning_time_s = 0.0;       // wall time the firmware spent in its cycles
+  std::vector<int> actions;           // -1: the robot held still that cycle
+  std::vector<beacon::Point2> truth;  // true positions, starting position first
+  std::vector<hal::TelemetryRecord> telemetry;
+  std::vector<std::string> logs;
+  FaultCounts faults{};
+  int holds = 0;
+};
+
+// Runs the mission: stops at the goal (the truth within goal_radius) or after `steps` cycles.
+LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptions& options,
+                           FirmwareEndpoint& firmware);
+
+// The run/pil JSON of cli.md (plus extra keys: holds, readings, faults, profile).
+nlohmann::json loop_result_json(const LoopResult& result, const nlohmann::json& profile);
+
+}  // namespace sextant::world

@@ -20,7 +20,9 @@ struct BenchRow {
   int grid = 0;
   infospace::Index n = 0;
   double prior_s = 0.0, factorise_s = 0.0, marginals_s = 0.0;
-  double time_s[3] = {0.0, 0.0, 0.0};  // naive, conservative, exact
+  double prior_cpu_s = 0.0, factorise_cpu_s = 0.0, marginals_cpu_s = 0.0;
+  double time_s[3] = {0.0, 0.0, 0.0};  // naive, conservative, exact; wall clock
+  double cpu_s[3] = {0.0, 0.0, 0.0};   // the same in CPU time of the thread
   std::vector<infospace::Index> chosen[3];
   bool identical = false;
 };
@@ -87,16 +89,21 @@ int bench_deploy(int argc, char** argv) {
       BenchRow row;
       row.grid = grid;
       row.n = static_cast<infospace::Index>(grid) * grid;
+      const double cpu_start = io::thread_cpu_seconds();
       const auto start = std::chrono::steady_clock::now();
       const io::DeployPrior prior = io::make_random_prior(grid, seed);
       row.prior_s = seconds_since(start);
+      row.prior_cpu_s = io::thread_cpu_seconds() - cpu_start;
       io::DeploySession session(row.n);
       row.factorise_s = session.factorise(prior);
       row.marginals_s = session.recover_marginals();
+      row.factorise_cpu_s = session.factorise_cpu_s();
+      row.marginals_cpu_s = session.marginals_cpu_s();
       for (int m = 0; m < 3; ++m) {
         if (!json) std::cerr << "grid " << grid << ": " << infospace::to_string(methods[m]) << "...\n";
         const io::DeployRun run = session.run(methods[m], noise_var, sensors, false);
         row.time_s[m] = run.time_s;
+        row.cpu_s[m] = run.cpu_s;
         for (const infospace::Decision& d : run.decisions) row.chosen[m].push_back(d.cell);
       }
       row.identical = row.chosen[0] == row.chosen[2] && row.chosen[1] == row.chosen[2];
@@ -121,6 +128,14 @@ int bench_deploy(int argc, char** argv) {
                                {"exact_s", r.time_s[2]},
                                {"ratio_naive_conservative", r.time_s[0] / r.time_s[1]},
                                {"ratio_naive_exact", r.time_s[0] / r.time_s[2]},
+                               {"cpu_ratio_naive_conservative", r.cpu_s[0] / r.cpu_s[1]},
+                               {"cpu_ratio_naive_exact", r.cpu_s[0] / r.cpu_s[2]},
+                               {"prior_cpu_s", r.prior_cpu_s},
+                               {"factorise_cpu_s", r.factorise_cpu_s},
+                               {"marginals_cpu_s", r.marginals_cpu_s},
+                               {"naive_cpu_s", r.cpu_s[0]},
+                               {"conservative_cpu_s", r.cpu_s[1]},
+                               {"exact_cpu_s", r.cpu_s[2]},
                                {"identical", r.identical},
                                {"chosen", r.chosen[2]}});
       }
@@ -129,14 +144,22 @@ int bench_deploy(int argc, char** argv) {
     }
     std::printf("deploy benchmark: %d greedy decisions per method, noise variance %g, random SPD prior (seed %llu)\n\n",
                 sensors, noise_var, static_cast<unsigned long long>(seed));
-    std::printf("| grid | n | prior (s) | factorise (s) | diag(Sigma) (s) | naive (s) | conservative (s) | exact (s) "
-                "| naive / conservative | naive / exact | identical decisions |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const BenchRow& r : rows) {
-      std::printf("| %d x %d | %lld | %.3f | %.3f | %.3f | %.4g | %.4g | %.4g | %.0f | %.0f | %s |\n", r.grid, r.grid,
-                  static_cast<long long>(r.n), r.prior_s, r.factorise_s, r.marginals_s, r.time_s[0], r.time_s[1],
-                  r.time_s[2], r.time_s[0] / r.time_s[1], r.time_s[0] / r.time_s[2], r.identical ? "yes" : "NO");
-    }
+    const auto table = [&](const char* clock, bool cpu) {
+      std::printf("%s\n\n", clock);
+      std::printf("| grid | n | prior (s) | factorise (s) | diag(Sigma) (s) | naive (s) | conservative (s) | exact (s) "
+                  "| naive / conservative | naive / exact | identical decisions |\n");
+      std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+      for (const BenchRow& r : rows) {
+        const double* t = cpu ? r.cpu_s : r.time_s;
+        std::printf("| %d x %d | %lld | %.3f | %.3f | %.3f | %.4g | %.4g | %.4g | %.0f | %.0f | %s |\n", r.grid, r.grid,
+                    static_cast<long long>(r.n), cpu ? r.prior_cpu_s : r.prior_s,
+                    cpu ? r.factorise_cpu_s : r.factorise_s, cpu ? r.marginals_cpu_s : r.marginals_s, t[0], t[1], t[2],
+                    t[0] / t[1], t[0] / t[2], r.identical ? "yes" : "NO");
+      }
+      std::printf("\n");
+    };
+    table("wall-clock time:", false);
+    table("CPU time of the benchmark thread (what the machine's other load does not inflate):", true);
     std::printf("\nchosen cells (exact):\n");
     for (const BenchRow& r : rows) {
       std::printf("  %d x %d:", r.grid, r.grid);

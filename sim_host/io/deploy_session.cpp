@@ -1,6 +1,7 @@
 #include "io/deploy_session.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -24,6 +25,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 constexpr double kSparseFillThreshold = 0.25;
 }  // namespace
 
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 DeploySession::DeploySession(Index n)
     : doubles_(infospace::DeployWorkspace::doubles_needed(n)),
       indices_(infospace::DeployWorkspace::indices_needed(n)),
@@ -39,9 +46,11 @@ double DeploySession::factorise(const DeployPrior& prior) {
     throw std::runtime_error("deploy: the prior is not " + std::to_string(n()) + " x " + std::to_string(n()));
   }
   workspace_.scratch() = prior.covariance;
+  const double cpu_start = thread_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   const infospace::FactorOutcome outcome = infospace::information_from_covariance(workspace_.scratch(), workspace_.r());
   const double elapsed = seconds_since(start);
+  factorise_cpu_s_ = thread_cpu_seconds() - cpu_start;
   if (outcome.status != Status::ok) {
     std::ostringstream message;
     message.precision(6);
@@ -63,9 +72,11 @@ double DeploySession::recover_marginals(infospace::Recursion* used) {
   const infospace::Recursion recursion = infospace::upper_fill_fraction(r) < kSparseFillThreshold
                                              ? infospace::Recursion::sparse
                                              : infospace::Recursion::dense;
+  const double cpu_start = thread_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   const Status status = infospace::prepare_marginals(workspace_, recursion);
   const double elapsed = seconds_since(start);
+  marginals_cpu_s_ = thread_cpu_seconds() - cpu_start;
   if (status != Status::ok) throw std::runtime_error(std::string("diag(Sigma) recovery: ") + to_string(status));
   if (used != nullptr) *used = recursion;
   prior_r_ = workspace_.r();
@@ -98,9 +109,11 @@ DeployRun DeploySession::run(infospace::Method method, double noise_variance, in
   result.method = method;
   result.decisions.resize(static_cast<std::size_t>(k));
   const double a = 1.0 / std::sqrt(noise_variance);
+  const double cpu_start = thread_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   const Status status = infospace::greedy_deploy(workspace_, method, a, result.decisions);
   result.time_s = seconds_since(start);
+  result.cpu_s = thread_cpu_seconds() - cpu_start;
   if (status != Status::ok) throw std::runtime_error(std::string("greedy deployment: ") + to_string(status));
   result.log_det_prior = prior_log_det();
   result.log_det_posterior = infospace::log_det_information(infospace::as_const(workspace_.r()));

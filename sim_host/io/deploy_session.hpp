@@ -15,7 +15,8 @@ namespace sextant::io {
 struct DeployRun {
   infospace::Method method = infospace::Method::exact;
   std::vector<infospace::Decision> decisions;
-  double time_s = 0.0;             // the greedy loop only
+  double time_s = 0.0;             // the greedy loop only, wall clock
+  double cpu_s = 0.0;              // the same, CPU time of this thread (robust to a loaded machine)
   double log_det_prior = 0.0;      // log|Lambda| before / after, the original information
   double log_det_posterior = 0.0;
   Eigen::VectorXd posterior_variance;  // diag(Sigma) after the k measurements (if asked for)
@@ -33,11 +34,13 @@ class DeploySession {
   // throws cli::InputError naming the file and the line of the failing row when
   // it came from a file, std::runtime_error otherwise.
   double factorise(const DeployPrior& prior);
+  double factorise_cpu_s() const { return factorise_cpu_s_; }
 
   // diag(Sigma) from R by the recursions (dense, or sparse when R has few
   // nonzeros), timed; then remembers R, diag(Sigma) as the prior every run
   // starts from. Returns the seconds; `used` says which recursion ran.
   double recover_marginals(infospace::Recursion* used = nullptr);
+  double marginals_cpu_s() const { return marginals_cpu_s_; }
 
   // Conservative weights (uniform by default); must sum to 1.
   void set_weights(const Eigen::VectorXd& weights);
@@ -60,7 +63,12 @@ class DeploySession {
   infospace::RowMajorMatrix prior_r_;
   Eigen::VectorXd prior_diag_;
   Eigen::VectorXd weights_;
+  double factorise_cpu_s_ = 0.0;
+  double marginals_cpu_s_ = 0.0;
 };
+
+// CPU time of the calling thread, in seconds.
+double thread_cpu_seconds();
 
 // Cells of `chosen` as (row, col) on an N x N grid.
 inline std::pair<int, int> cell_row_col(infospace::Index cell, int grid) {

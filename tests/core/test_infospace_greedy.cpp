@@ -78,8 +78,10 @@ TEST_CASE("greedy: naive, conservative and exact take identical decisions (10 x 
   CHECK(decisions[2][9].log_det_after == doctest::Approx(log_det_spd(lambda_plus)).epsilon(1e-10));
 }
 
-TEST_CASE("greedy on caller-provided storage (20 x 20): set-up and loop allocate nothing") {
-  const Index n = 400;
+TEST_CASE("greedy on caller-provided storage (12 x 12): set-up and loop allocate nothing") {
+  // Past FixedDeployStorage's limit of 128 cells; kept small enough for the
+  // bare-metal target's 4 MiB of RAM (these suites also run there).
+  const Index n = 144;
   std::vector<double> doubles(DeployWorkspace::doubles_needed(n));
   std::vector<Index> indices(DeployWorkspace::indices_needed(n));
   std::vector<std::uint8_t> flags(DeployWorkspace::flags_needed(n));

@@ -27,6 +27,13 @@ if(SEXTANT_FIRMWARE_SOURCES AND SEXTANT_TARGET STREQUAL "cortex-m7")
   target_link_libraries(sextant_firmware_mps2_an500 PRIVATE sextant_firmware sextant_mps2_an500_runtime
                         sextant_warnings sextant_embedded_flags)
   set_target_properties(sextant_firmware_mps2_an500 PROPERTIES SUFFIX ".elf")
+  # The MCU profile must fit a part with 512 KiB of RAM: the linker checks
+  # .data + .bss + a 32 KiB stack reserve against it (mps2_an500.ld). The
+  # stack actually used is printed when the image exits (size report test).
+  set(SEXTANT_MCU_RAM_BUDGET 524288 CACHE STRING "RAM of the MCU the firmware image must fit (bytes)")
+  set(SEXTANT_MCU_STACK_RESERVE 32768 CACHE STRING "Stack reserve of the firmware image (bytes)")
+  target_link_options(sextant_firmware_mps2_an500 PRIVATE -Wl,--defsym=__ram_budget=${SEXTANT_MCU_RAM_BUDGET}
+                      -Wl,--defsym=__stack_size=${SEXTANT_MCU_STACK_RESERVE})
   # The size report (text, data, bss) after every link.
   add_custom_command(TARGET sextant_firmware_mps2_an500 POST_BUILD
     COMMAND arm-none-eabi-size $<TARGET_FILE:sextant_firmware_mps2_an500> VERBATIM)

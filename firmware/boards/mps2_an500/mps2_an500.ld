@@ -14,7 +14,9 @@ ENTRY(Reset_Handler)
 /* The vector table is reached by nothing but the hardware: keep it. */
 EXTERN(sextant_vector_table)
 
-__stack_size = 256K;
+/* The stack's reserve: 256 KiB for test binaries; images may set less with
+ * -Wl,--defsym=__stack_size=... (the firmware image does). */
+__stack_size = DEFINED(__stack_size) ? __stack_size : 256K;
 
 SECTIONS
 {
@@ -84,6 +86,11 @@ SECTIONS
   __stack_top = ORIGIN(RAM) + LENGTH(RAM);
   __heap_limit = __stack_top - __stack_size;
   ASSERT(__heap_start <= __heap_limit, "RAM overflow: .data + .bss + stack exceed 4 MiB")
+  /* An image may state the RAM a real part offers (-Wl,--defsym=__ram_budget=...):
+   * .data + .bss + the stack's reserve must fit in it. */
+  __ram_budget = DEFINED(__ram_budget) ? __ram_budget : LENGTH(RAM);
+  ASSERT((__heap_start - ORIGIN(RAM)) + __stack_size <= __ram_budget,
+         "RAM budget exceeded: .data + .bss + stack reserve > __ram_budget")
 
   /DISCARD/ : { *(.note.GNU-stack) }
 }

@@ -5,6 +5,7 @@
 // tests. When nothing allocates, --gc-sections removes this function too.
 #include <cerrno>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 
 extern "C" void* _sbrk(std::ptrdiff_t) {
@@ -26,7 +27,54 @@ extern "C" void abort() { std::_Exit(134); }
 
 // The firmware image has no stdio console (newlib's stdio allocates its FILE
 // buffers); it writes debug text with semihosting SYS_WRITE0 directly.
-extern "C" void sextant_console_init() {}
+// Instead, start-up paints the stack's reserve so that _exit can report the
+// deepest the stack went (the size report's "stack used").
+extern "C" {
+extern std::uint32_t __heap_limit;  // bottom of the stack's reserve (linker script)
+extern std::uint32_t __stack_top;
+}
+
+namespace {
+constexpr std::uint32_t kPaint = 0xDEADBEEFu;
+
+void debug_write(const char* text) {
+  register int r0 __asm("r0") = 0x04;  // SYS_WRITE0
+  register const char* r1 __asm("r1") = text;
+  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+}
+
+void debug_write_number(std::uint32_t n) {
+  char digits[12];
+  int i = 11;
+  digits[i] = '\0';
+  do {
+    digits[--i] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n != 0 && i > 0);
+  debug_write(digits + i);
+}
+
+void report_stack_use() {
+  const std::uint32_t* p = &__heap_limit;
+  while (p < &__stack_top && *p == kPaint) ++p;
+  const auto reserve = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
+                                                  reinterpret_cast<std::uintptr_t>(&__heap_limit));
+  const auto used = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
+                                               reinterpret_cast<std::uintptr_t>(p));
+  debug_write("mps2-an500: stack used ");
+  debug_write_number(used);
+  debug_write(" of ");
+  debug_write_number(reserve);
+  debug_write(" bytes\n");
+}
+}  // namespace
+
+extern "C" void sextant_console_init() {
+  // Paint up to a little below the current stack pointer (this frame).
+  std::uint32_t here = 0;
+  volatile std::uint32_t* p = &__heap_limit;
+  while (reinterpret_cast<std::uintptr_t>(p) + 64 < reinterpret_cast<std::uintptr_t>(&here)) *p++ = kPaint;
+}
 
 // newlib's _exit (librdimon) lives in one object with the whole semihosting
 // stdio, whose start-up allocates: the image ends through semihosting's
@@ -36,6 +84,7 @@ extern "C" [[noreturn]] void _exit(int code) {
     unsigned reason;
     int code;
   } block{0x20026u, code};  // ADP_Stopped_ApplicationExit
+  report_stack_use();
   for (;;) {
     register int r0 __asm("r0") = 0x20;  // SYS_EXIT_EXTENDED
     register void* r1 __asm("r1") = &block;

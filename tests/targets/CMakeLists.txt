@@ -1,0 +1,47 @@
+# The checks on cross-built images: the symbol check (no allocator, no
+# exception machinery), the size report, processor-in-the-loop runs and the
+# determinism comparison across targets. The PIL tests need the host's
+# `sextant` (and, for the comparison, the aarch64 image): toolchain/test.sh
+# builds the host and aarch64 presets before the cortex-m7 one.
+set(SEXTANT_HOST_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/host-debug CACHE PATH
+    "Host build whose sextant drives the PIL tests")
+set(SEXTANT_AARCH64_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/aarch64 CACHE PATH
+    "aarch64 build whose firmware image the determinism test runs")
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(host_sextant ${SEXTANT_HOST_BUILD_DIR}/sextant)
+
+if(SEXTANT_TARGET STREQUAL "host" AND TARGET sextant AND TARGET sextant_firmware_linux)
+  # The link path without an emulator: the Linux firmware built for the host.
+  add_test(NAME targets_pil_native COMMAND ${here}/pil_check.sh $<TARGET_FILE:sextant> native
+           $<TARGET_FILE:sextant_firmware_linux> --seed 3)
+  set_tests_properties(targets_pil_native PROPERTIES LABELS targets)
+endif()
+
+if(SEXTANT_TARGET STREQUAL "aarch64" AND TARGET sextant_firmware_linux)
+  add_test(NAME targets_pil_aarch64 COMMAND ${here}/pil_check.sh ${host_sextant} aarch64
+           $<TARGET_FILE:sextant_firmware_linux> --seed 3 --dropout 0.2 --outliers 0.05 --steps 14)
+  set_tests_properties(targets_pil_aarch64 PROPERTIES LABELS targets)
+endif()
+
+if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
+  set(image $<TARGET_FILE:sextant_firmware_mps2_an500>)
+  add_test(NAME targets_nm_firmware_links_no_heap COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm ${image})
+
+  # The check must be able to fail: an image that calls malloc.
+  add_executable(targets_bad_image bad_image.cpp)
+  target_link_libraries(targets_bad_image PRIVATE sextant_mps2_an500_runtime)
+  add_test(NAME targets_nm_check_catches_malloc
+           COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:targets_bad_image>)
+  set_tests_properties(targets_nm_check_catches_malloc PROPERTIES WILL_FAIL TRUE)
+
+  add_test(NAME targets_size_report COMMAND ${here}/size_report.sh arm-none-eabi-size ${image}
+           ${SEXTANT_MCU_RAM_BUDGET} ${SEXTANT_MCU_STACK_RESERVE})
+
+  add_test(NAME targets_pil_mps2_an500 COMMAND ${here}/pil_check.sh ${host_sextant} mps2-an500 ${image}
+           --seed 3 --dropout 0.2 --outliers 0.05 --steps 14)
+
+  add_test(NAME targets_same_actions_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant}
+           ${SEXTANT_AARCH64_BUILD_DIR}/firmware/sextant_firmware_linux ${image})
+  set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_size_report
+                       targets_pil_mps2_an500 targets_same_actions_x86_aarch64_m7 PROPERTIES LABELS targets)
+endif()

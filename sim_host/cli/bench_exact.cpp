@@ -65,6 +65,7 @@ std::string cpu_model() {
 struct Config {
   const char* name;
   exact::Strategy strategy;
+  exact::LbRule lb_rule;
   double fraction;
   int switches;
 };
@@ -94,8 +95,9 @@ int bench_exact(int argc, char** argv) {
 
   return run_guarded("bench exact", [&]() -> int {
     const Config configs[] = {
-        {"gap", exact::Strategy::gap, 0.0, 5},
-        {"random (paper)", exact::Strategy::random, 0.15, 5},
+        {"gap, certified lb", exact::Strategy::gap, exact::LbRule::certified, 0.0, 5},
+        {"random (the paper's), certified lb", exact::Strategy::random, exact::LbRule::certified, 0.15, 5},
+        {"gap, blind lb", exact::Strategy::gap, exact::LbRule::blind, 0.0, 5},
     };
     const auto planner = planning::make_host_planner();
     const double min_s = args.min_time_ms / 1e3;
@@ -121,6 +123,7 @@ int bench_exact(int argc, char** argv) {
           options.depth = depth;
           options.strategy = configs[c].strategy;
           options.initial_original_fraction = configs[c].fraction;
+          options.lb_rule = configs[c].lb_rule;
           options.switch_per_iteration = configs[c].switches;
           options.seed = static_cast<std::uint64_t>(seed);
           planning::AdaptiveRun run;
@@ -133,7 +136,7 @@ int bench_exact(int argc, char** argv) {
             if (run.result.action == full.action) ++agree[c];
           }
         }
-        std::cerr << "\rbench exact: L=" << depth << " seed " << seed << "/" << args.seeds << std::flush;
+        std::cerr << "\rbench exact: L=" << depth << " seed " << seed << "/" << args.seeds << "   " << std::flush;
       }
       std::cerr << "\n";
       for (std::size_t c = 0; c < std::size(configs); ++c) {

@@ -97,7 +97,7 @@ nlohmann::json adaptive_json(const io::PomdpTables& tables, const ExactArgs& arg
           {"outcome", exact::to_string(r.outcome)},
           {"regret_bound", r.regret_bound},
           {"lb_rule", args.lb_rule},
-          {"lb_is_guaranteed", args.lb_rule == "certified"},
+          {"lb_is_guaranteed", args.lb_rule != "paper"},
           {"strategy", args.strategy},
           {"depth", args.depth},
           {"time_s", run.time_s},
@@ -138,8 +138,10 @@ int cmd_exact(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_option("--lb-rule", args.lb_rule,
-                 "certified (a guaranteed lower bound) | paper (Theorem 2's rule, NOT a bound in general)")
-      ->check(CLI::IsMember({"certified", "paper"}))
+                 "certified (a guaranteed lower bound: min below simplified nodes) | paper (Theorem 2's rule,\n"
+                 "NOT a bound in general) | blind (guaranteed too, tighter: blind fixed-action policies below\n"
+                 "simplified nodes; beyond the paper)")
+      ->check(CLI::IsMember({"certified", "paper", "blind"}))
       ->capture_default_str();
   app.add_option("--max-iterations", args.max_iterations, "iteration budget, in [0, 100000000]")
       ->check(CLI::Range(0, 100000000))
@@ -179,7 +181,9 @@ int cmd_exact(int argc, char** argv) {
     options.initial_original_fraction =
         args.initial_original_fraction >= 0.0 ? args.initial_original_fraction : (args.strategy == "random" ? 0.15 : 0.0);
     options.switch_per_iteration = args.switch_per_iteration;
-    options.lb_rule = args.lb_rule == "paper" ? exact::LbRule::paper : exact::LbRule::certified;
+    options.lb_rule = args.lb_rule == "paper"   ? exact::LbRule::paper
+                      : args.lb_rule == "blind" ? exact::LbRule::blind
+                                                : exact::LbRule::certified;
     options.max_iterations = args.max_iterations;
     options.seed = args.seed;
     if (args.stored_depth > args.depth) {

@@ -159,6 +159,7 @@ TEST_CASE("Tiger: the adaptive planner certifies listening and converges to Q*")
 }
 
 TEST_CASE("property: bounds hold, tighten and meet Q* at tau_Z on 500 random problems") {
+  // Variants 0-2: the certified rule from tau_O, 15% and 50% original; variant 3: the blind rule.
   int certified_count = 0, problems = 0, ties = 0;
   for (int seed = 1; seed <= 500; ++seed) {
     const ProblemShape shape = shape_for(seed);
@@ -178,9 +179,10 @@ TEST_CASE("property: bounds hold, tighten and meet Q* at tau_Z on 500 random pro
     CAPTURE(shape.L);
 
     // 1. Refinement from several starts, with both strategies: stop at certification.
-    for (int variant = 0; variant < 3; ++variant) {
+    for (int variant = 0; variant < 4; ++variant) {
       AdaptiveOptions options;
       options.depth = shape.L;
+      options.lb_rule = variant == 3 ? LbRule::blind : LbRule::certified;
       options.strategy = variant == 1 ? Strategy::random : Strategy::gap;
       options.initial_original_fraction = variant == 0 ? 0.0 : (variant == 1 ? 0.15 : 0.5);
       options.switch_per_iteration = 1 + seed % 5;
@@ -209,6 +211,7 @@ TEST_CASE("property: bounds hold, tighten and meet Q* at tau_Z on 500 random pro
       options.strategy = seed % 2 == 0 ? Strategy::random : Strategy::gap;
       options.stop_when_certified = false;
       options.switch_per_iteration = 3;
+      options.lb_rule = seed % 3 == 0 ? LbRule::blind : LbRule::certified;
       options.seed = static_cast<std::uint64_t>(seed);
       BoundChecker checker(q);
       g_planner.plan(m, options, NoDeadline{}, &checker);
@@ -230,6 +233,7 @@ TEST_CASE("property: bounds hold, tighten and meet Q* at tau_Z on 500 random pro
       options.stored_depth = shape.L;
       options.max_iterations = 20;
       options.switch_per_iteration = 2;
+      options.lb_rule = seed % 2 == 0 ? LbRule::blind : LbRule::certified;
       options.seed = static_cast<std::uint64_t>(seed);
       const RandomTopology topology(0.2 + 0.6 * (seed % 5) / 4.0, static_cast<std::uint64_t>(seed));
       BoundChecker checker(q);
@@ -308,5 +312,27 @@ TEST_CASE("the same seed gives the same bounds") {
   for (int a = 0; a < 2; ++a) {
     CHECK(ub[a] == g_planner.root_ub()[static_cast<std::size_t>(a)]);
     CHECK(lb[a] == g_planner.root_lb()[static_cast<std::size_t>(a)]);
+  }
+}
+
+TEST_CASE("the blind lower bound is at least the certified one, and still below Q*") {
+  for (int seed = 1; seed <= 50; ++seed) {
+    test::make_random(g_model, 3, 2, 6, static_cast<std::uint64_t>(seed), 0.95);
+    const TabularPomdp m = g_model.view();
+    double q[2] = {};
+    REQUIRE(exact::solve_full(m, 3, q, g_workspace) == Status::ok);
+    AdaptiveOptions options;
+    options.depth = 3;
+    options.max_iterations = 0;  // compare the two rules on the same topology (tau_O)
+    double certified_lb[2];
+    g_planner.plan(m, options, NoDeadline{}, nullptr);
+    for (int a = 0; a < 2; ++a) certified_lb[a] = g_planner.root_lb()[static_cast<std::size_t>(a)];
+    options.lb_rule = LbRule::blind;
+    g_planner.plan(m, options, NoDeadline{}, nullptr);
+    for (int a = 0; a < 2; ++a) {
+      const double lb = g_planner.root_lb()[static_cast<std::size_t>(a)];
+      CHECK(lb >= certified_lb[a]);
+      CHECK(lb <= q[a] + tolerance(q[a]));
+    }
   }
 }

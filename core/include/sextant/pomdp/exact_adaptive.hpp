@@ -158,7 +158,7 @@ class AdaptiveExactPlanner {
   bool combine_propagated(PropagatedNode& p);  // from stored children; returns whether (ub, lb) changed
   void release_children(Handle p);
   bool children_lb_min(const PosteriorNode& u, const PropagatedNode& p) const {
-    return lb_rule_ == LbRule::certified ? (u.informed || !p.original) : !p.original;
+    return lb_rule_ == LbRule::paper ? !p.original : (u.informed || !p.original);
   }
   std::size_t children_needed(const PropagatedNode& p, int depth);
 
@@ -206,6 +206,7 @@ class AdaptiveExactPlanner {
 
   double v_max_[(kMaxDepth + 1) * kMaxStates] = {};
   double v_min_[(kMaxDepth + 1) * kMaxStates] = {};
+  double v_fixed_[kMaxActions * (kMaxDepth + 1) * kMaxStates] = {};  // lb rule "blind" only
   double beliefs_[kBeliefLevels * kMaxStates] = {};
   double predicted_[kBeliefLevels * kMaxStates] = {};
   double joint_[kMaxStates] = {};

@@ -141,6 +141,22 @@ void AdaptiveExactPlanner<Profile>::build_value_tables() {
       vmin[x] = worst;
     }
   }
+  if (lb_rule_ != LbRule::blind) return;
+  // W_a(t, x): the value of repeating action a from state x at depth t.
+  for (int a = 0; a < A_; ++a) {
+    for (int t = L_; t >= 1; --t) {
+      double* w = v_fixed_ + (static_cast<std::size_t>(a) * (kMaxDepth + 1) + static_cast<std::size_t>(t)) * kMaxStates;
+      const double* next = w + kMaxStates;
+      for (int x = 0; x < S_; ++x) {
+        double future = 0.0;
+        if (t < L_) {
+          const std::span<const double> row = m.transition_row(a, x);
+          for (int y = 0; y < S_; ++y) future += row[static_cast<std::size_t>(y)] * next[y];
+        }
+        w[x] = m.R(x, a) + gamma_ * future;
+      }
+    }
+  }
 }
 
 template <class Profile>
@@ -313,6 +329,18 @@ void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int de
   }
   node.ub = node.reward + gamma_ * future_max;
   node.lb = node.reward + gamma_ * future_min;
+  if (lb_rule_ == LbRule::blind && !posteriors_[node.parent].informed) {
+    // The POMDP policy "act a now, then repeat a' whatever is observed" is
+    // worth r + gamma sum_x' b^-(x') W_a'(x'): a lower bound on Q*(b, a), and
+    // one at least as high as the worst policy's.
+    for (int b = 0; b < A_; ++b) {
+      const double* fixed = v_fixed_ + (static_cast<std::size_t>(b) * (kMaxDepth + 1) + static_cast<std::size_t>(depth + 1)) * kMaxStates;
+      double future = 0.0;
+      for (int y = 0; y < S_; ++y) future += pred[static_cast<std::size_t>(y)] * fixed[y];
+      const double lb = node.reward + gamma_ * future;
+      if (lb > node.lb) node.lb = lb;
+    }
+  }
 }
 
 template <class Profile>

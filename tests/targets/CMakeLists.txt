@@ -10,6 +10,11 @@ set(SEXTANT_AARCH64_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/aarch64 CACHE PATH
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(host_sextant ${SEXTANT_HOST_BUILD_DIR}/sextant)
 
+if(SEXTANT_TARGET STREQUAL "host")
+  # The host board: fault injection and the firmware application's closed loop in process.
+  sextant_add_test(targets_test_sim_board_faults SOURCES test_sim_board_faults.cpp LIBS sextant_host LABELS targets)
+endif()
+
 if(SEXTANT_TARGET STREQUAL "host" AND TARGET sextant AND TARGET sextant_firmware_linux)
   # The link path without an emulator: the Linux firmware built for the host.
   add_test(NAME targets_pil_native COMMAND ${here}/pil_check.sh $<TARGET_FILE:sextant> native

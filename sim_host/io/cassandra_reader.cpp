@@ -8,12 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <iostream>
-#include <iterator>
 #include <optional>
-#include <sstream>
 #include <unordered_map>
 
 #include "cli_common.hpp"
@@ -131,6 +127,10 @@ class Parser {
   void allocate_tables(int line, const std::string& field);
   void check_rows(const std::vector<double>& table, const std::vector<int>& lines, int cols, char kind,
                   const char* row_role, const NameSpace& col_space) const;
+  // Counts the table cells a statement writes. Wildcard statements can each
+  // cover a whole table; a file repeating them would take hours, so the total
+  // is capped (64 times the tables plus 2^26: far beyond any real file).
+  void charge(int line, const std::string& field, std::uint64_t cells);
   void set_rewards(int line, const std::string& field, const Target& a, const Target& s, int s_next, int z,
                    double value);
 
@@ -154,7 +154,11 @@ class Parser {
   std::vector<int> transition_line_;   // per (a, s) row: the last line that wrote it, 0 = never
   std::vector<int> observation_line_;  // per (a, s') row
   std::optional<CassandraRewards> rewards_;
+  std::uint64_t cells_written_ = 0;
+  std::uint64_t cell_budget_ = 0;
 };
+
+std::uint64_t span(const Target& t) { return static_cast<std::uint64_t>(t.last - t.first); }
 
 bool Parser::at_list_end() {
   // A list of names or states ends at anything that is not a name or an
@@ -341,6 +345,7 @@ void Parser::require_declarations(const Token& keyword) {
     observation_.assign(A() * S() * Z(), 0.0);
     transition_line_.assign(A() * S(), 0);
     observation_line_.assign(A() * S(), 0);
+    cell_budget_ = 64 * (A() * S() * S() + A() * S() * Z() + S() * A()) + (std::uint64_t{1} << 26);
     rewards_.emplace(states_.count, actions_.count, observations_.count,
                      kMaxTableEntries - (A() * S() * S() + A() * S() * Z() + S() * A()));
   }
@@ -418,6 +423,7 @@ void Parser::parse_transition(const Token& keyword) {
   const Target a = read_target(actions_, "T: action");
   std::string field = "T: " + target_text(actions_, a);
   const auto write_row = [&](int act, int s, const std::vector<double>& row, int line) {
+    charge(line, field, S());
     std::copy(row.begin(), row.end(), transition_.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(s)) * S()));
     transition_line_[static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(s)] = line;
   };
@@ -464,6 +470,7 @@ void Parser::parse_transition(const Token& keyword) {
     field += ", " + target_text(states_, sn, "next state");
     const int line = lex_.peek().line;
     const double p = read_probability(field);
+    charge(line, field, span(a) * span(s) * span(sn));
     for (int act = a.first; act < a.last; ++act) {
       for (int st = s.first; st < s.last; ++st) {
         const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(st);
@@ -497,6 +504,7 @@ void Parser::parse_observation(const Token& keyword) {
   const Target a = read_target(actions_, "O: action");
   std::string field = "O: " + target_text(actions_, a);
   const auto write_row = [&](int act, int sn, const std::vector<double>& row, int line) {
+    charge(line, field, Z());
     const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(sn);
     std::copy(row.begin(), row.end(), observation_.begin() + static_cast<std::ptrdiff_t>(r * Z()));
     observation_line_[r] = line;
@@ -548,6 +556,7 @@ void Parser::parse_observation(const Token& keyword) {
     field += ", " + target_text(observations_, z);
     const int line = lex_.peek().line;
     const double p = read_probability(field);
+    charge(line, field, span(a) * span(sn) * span(z));
     for (int act = a.first; act < a.last; ++act) {
       for (int st = sn.first; st < sn.last; ++st) {
         const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(st);
@@ -573,8 +582,18 @@ void Parser::parse_observation(const Token& keyword) {
   }
 }
 
+void Parser::charge(int line, const std::string& field, std::uint64_t cells) {
+  cells_written_ += cells;
+  if (cells_written_ > cell_budget_) {
+    fail(line, field, "expected statements that write at most " + std::to_string(cell_budget_) +
+                          " table cells in all (64 times the tables, plus 2^26), got more (wildcard statements repeated)");
+  }
+}
+
 void Parser::set_rewards(int line, const std::string& field, const Target& a, const Target& s, int s_next, int z,
                          double value) {
+  const std::uint64_t per_pair = s_next < 0 && z < 0 ? 1 : (s_next < 0 ? S() : 1) * (z < 0 ? Z() : 1);
+  charge(line, field, span(a) * span(s) * per_pair);
   for (int act = a.first; act < a.last; ++act) {
     for (int st = s.first; st < s.last; ++st) {
       if (!rewards_->set(act, st, s_next, z, value)) {
@@ -710,22 +729,34 @@ PomdpTables parse_cassandra_pomdp(std::string_view text, const std::string& name
   return Parser(text, name_for_messages).run();
 }
 
+namespace {
+
+// Reads all of `file` (C stdio: no iostream buffers to get wrong). Returns
+// false on a read error.
+bool read_all(std::FILE* file, std::string& text) {
+  char buffer[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+  return std::ferror(file) == 0;
+}
+
+}  // namespace
+
 PomdpTables read_cassandra_pomdp(const std::string& path) {
   std::string text;
   if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    if (!read_all(stdin, text)) throw cli::InputError("<stdin>: file: expected a readable input, got a read error");
     return parse_cassandra_pomdp(text, "<stdin>");
   }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw cli::InputError(path + ": file: expected a readable file, got a directory");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw cli::InputError(path + ": file: expected a readable file, got '" + std::strerror(errno) + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw cli::InputError(path + ": file: expected a readable file, got a read error");
-  text = std::move(buffer).str();
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw cli::InputError(path + ": file: expected a readable file, got '" + std::strerror(errno) + "'");
+  const bool ok = read_all(file, text);
+  std::fclose(file);
+  if (!ok) throw cli::InputError(path + ": file: expected a readable file, got a read error");
   return parse_cassandra_pomdp(text, path);
 }
 

@@ -10,7 +10,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -18,6 +18,19 @@
 #include "io/pomdp_file.hpp"
 
 namespace {
+
+// The whole file (C stdio: GCC's -Wnull-dereference trips over inlined
+// iostream buffers at -O2).
+std::string read_text(const std::string& path) {
+  std::string text;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  REQUIRE(file != nullptr);
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+  std::fclose(file);
+  return text;
+}
 
 struct Expectation {
   int line = 0;
@@ -27,10 +40,14 @@ struct Expectation {
 
 // Reads the "# expect-...: " lines of a corpus file.
 Expectation read_expectation(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
   Expectation e;
-  std::string text;
-  while (std::getline(in, text)) {
+  const std::string all = read_text(path.string());
+  std::size_t start = 0;
+  while (start < all.size()) {
+    std::size_t end = all.find('\n', start);
+    if (end == std::string::npos) end = all.size();
+    const std::string text = all.substr(start, end - start);
+    start = end + 1;
     const auto value = [&](const std::string& key) -> std::string {
       const std::string prefix = "# " + key + ": ";
       return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : std::string();
@@ -99,8 +116,7 @@ TEST_CASE("every prefix of a good file fails cleanly or parses; none crashes") {
   // Truncation at every byte of Tiger: the reader either accepts a complete
   // prefix or throws an InputError naming the file. Anything else (another
   // exception type, a crash under the sanitizers) fails the test.
-  std::ifstream in(std::string(SEXTANT_SOURCE_DIR) + "/examples/tiger.pomdp", std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(std::string(SEXTANT_SOURCE_DIR) + "/examples/tiger.pomdp");
   REQUIRE(text.size() > 100);
   int accepted = 0;
   for (std::size_t n = 0; n <= text.size(); ++n) {
@@ -116,8 +132,7 @@ TEST_CASE("every prefix of a good file fails cleanly or parses; none crashes") {
 }
 
 TEST_CASE("single-byte corruptions of a good file never crash") {
-  std::ifstream in(std::string(SEXTANT_SOURCE_DIR) + "/examples/tiger.pomdp", std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(std::string(SEXTANT_SOURCE_DIR) + "/examples/tiger.pomdp");
   const char replacements[] = {'\0', ':', '*', '#', '-', '9', 'x', '\n', ' ', '.'};
   for (std::size_t i = 0; i < text.size(); i += 3) {
     for (char c : replacements) {

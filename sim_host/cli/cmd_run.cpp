@@ -1,11 +1,192 @@
-// Placeholder until its issue lands: says so and fails.
+// `sextant run`: the closed-loop beacon mission in the host simulator
+// (cli.md). The firmware's mission application (firmware/mission.hpp: gate
+// the reading, filter, plan, act, report) runs on the simulator's board
+// (world/sim_board.hpp); the simulated world applies each command to the
+// truth and produces the next reading, after fault injection (the scenario's
+// "faults" or --dropout/--outliers/...). Progress per step on stderr, a summary (or
+// one JSON object) on stdout, and with --out DIR: trajectory.csv,
+// trajectory.svg and bounds.svg (the first planning session's root bounds).
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 
 #include "cli_common.hpp"
+#include "io/scenario.hpp"
+#include "report/svg_bounds.hpp"
+#include "report/svg_trajectory.hpp"
+#include "sextant/firmware/profiles.hpp"
+#include "sparse_cli.hpp"
+#include "world/faults.hpp"
+#include "world/sim_board.hpp"
 
 namespace sextant::cli {
-int cmd_run(int, char**) {
-  std::fprintf(stderr, "sextant run: not built yet\n");
-  return kExitFailure;
+namespace {
+
+
+struct StepRecord {
+  int action = 0;
+  beacon::Point2 truth_before, truth_after, mean;
+  double reward = 0.0;
+  bool collided = false, at_goal = false;
+  double planning_s = 0.0;
+  std::string outcome;
+  int iterations = 0;
+};
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
+
+struct RunChoice {
+  world::ProfileKind profile = world::ProfileKind::default_profile;
+  world::FaultConfig faults{};
+};
+
+int run_with(const io::Scenario& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
+             const RunChoice& choice) {
+  const world::PlannerKind kind = o.planner == "full" ? world::PlannerKind::full : world::PlannerKind::adaptive;
+  // --profile mcu runs exactly what the firmware images run (their settings);
+  // the default profile takes the planner flags.
+  firmware::MissionConfig config = firmware::DefaultFirmware::config();
+  if (choice.profile == world::ProfileKind::mcu) {
+    config = firmware::McuFirmware::config();
+  } else {
+    config.planner = to_params(o);
+    config.filter_particles = o.particles;
+  }
+  if (o.deadline_ms > 0.0) config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
+  if (config.filter_particles > static_cast<int>(firmware::DefaultFirmware::kFilterCapacity)) {
+    throw std::runtime_error("--particles: at most " + std::to_string(firmware::DefaultFirmware::kFilterCapacity));
+  }
+  auto fw = world::make_in_process_firmware(sc.mission, choice.profile, kind, config, o.deadline_ms > 0.0);
+
+  std::vector<StepRecord> records;
+  std::vector<report::TrajectoryStep> plot_steps;
+  report::BoundsSeries first_bounds;
+  bool filter_failures = false;
+  world::LoopOptions lo;
+  lo.steps = steps;
+  lo.seed = o.seed;
+  lo.faults = choice.faults;
+  lo.on_cycle = [&](const world::CycleInfo& c) {
+    const world::CycleOutput& out = *c.output;
+    StepRecord rec;
+    rec.action = out.command.acted ? static_cast<int>(out.command.action) : -1;
+    rec.truth_before = c.truth_before;
+    rec.truth_after = c.truth_after;
+    if (!out.records.empty()) rec.mean = {out.records.back().estimate[0], out.records.back().estimate[1]};
+    rec.reward = c.reward;
+    rec.collided = c.collided;
+    rec.at_goal = c.at_goal;
+    rec.planning_s = c.wall_s;
+    const bool planned = !out.records.empty() && out.records.back().mode == hal::MissionMode::tracking;
+    rec.outcome = planned ? out.plan_outcome : std::string(hal::to_string(out.records.empty()
+                                                                              ? hal::MissionMode::holding
+                                                                              : out.records.back().mode));
+    rec.iterations = planned ? out.plan_iterations : 0;
+    for (const std::string& line : out.logs) {
+      if (line.find("filter:") == 0) filter_failures = true;
+      std::fprintf(stderr, "step %d: firmware: %s\n", c.step + 1, line.c_str());
+    }
+    report::TrajectoryStep ps;
+    ps.truth = rec.truth_before;
+    ps.particles = out.particles;
+    plot_steps.push_back(std::move(ps));
+    if (c.step == 0) {
+      first_bounds.ub = out.iteration_ub;
+      first_bounds.lb = out.iteration_lb;
+    }
+    records.push_back(rec);
+    std::fprintf(stderr,
+                 "step %d/%d: action %d, cycle %.3f s (%s, %d iterations); true (%.2f, %.2f) -> (%.2f, %.2f), "
+                 "belief mean (%.2f, %.2f), reward %.2f%s%s\n",
+                 c.step + 1, steps, rec.action, rec.planning_s, rec.outcome.c_str(), rec.iterations,
+                 rec.truth_before.x, rec.truth_before.y, rec.truth_after.x, rec.truth_after.y, rec.mean.x, rec.mean.y,
+                 rec.reward, c.collided ? ", COLLISION" : "", c.at_goal ? ", goal reached" : "");
+  };
+  const world::LoopResult result = world::run_closed_loop(sc.mission, lo, *fw);
+  const nlohmann::json firmware_json = fw->describe();
+  const bool reached = result.reached_goal;
+  const int collisions = result.collisions;
+  const double total_reward = result.total_reward;
+  const double planning_s = result.planning_time_s;
+  const std::size_t memory_bytes = firmware_json.value("workspace_bytes", std::size_t{0});
+
+  if (!out_dir.empty()) {
+    const std::filesystem::path dir(out_dir);
+    std::filesystem::create_directories(dir);
+    std::ostringstream csv;
+    csv << "step,action,true_x,true_y,next_true_x,next_true_y,belief_mean_x,belief_mean_y,reward,collided,at_goal,"
+           "planning_time_s,outcome,iterations\n";
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const StepRecord& r = records[i];
+      csv << i << "," << r.action << "," << r.truth_before.x << "," << r.truth_before.y << "," << r.truth_after.x << ","
+          << r.truth_after.y << "," << r.mean.x << "," << r.mean.y << "," << r.reward << "," << (r.collided ? 1 : 0)
+          << "," << (r.at_goal ? 1 : 0) << "," << r.planning_s << "," << r.outcome << "," << r.iterations << "\n";
+    }
+    write_file(dir / "trajectory.csv", csv.str());
+    const beacon::Point2 last = records.empty() ? sc.mission.true_start : records.back().truth_after;
+    write_file(dir / "trajectory.svg",
+               report::trajectory_svg(sc.mission, plot_steps, last,
+                                      "beacon mission, " + o.planner + " planner, seed " + std::to_string(o.seed)));
+    write_file(dir / "bounds.svg", report::bounds_svg(first_bounds, "root bounds of the first planning session (" +
+                                                                        o.planner + ")"));
+  }
+
+  if (o.json) {
+    nlohmann::json j;
+    j["reached_goal"] = reached;
+    j["collisions"] = collisions;
+    j["steps"] = static_cast<int>(records.size());
+    j["total_reward"] = total_reward;
+    j["planning_time_s"] = planning_s;
+    j["actions"] = nlohmann::json::array();
+    for (const auto& r : records) j["actions"].push_back(r.action);
+    j["planner"] = o.planner;
+    j["memory_bytes"] = memory_bytes;
+    const nlohmann::json extra = world::loop_result_json(result, firmware_json);
+    for (const char* key : {"holds", "readings", "faults", "firmware"}) j[key] = extra[key];
+    j["filter_weight_failures"] = filter_failures;
+    j["final_position"] = {records.empty() ? sc.mission.true_start.x : records.back().truth_after.x,
+                           records.empty() ? sc.mission.true_start.y : records.back().truth_after.y};
+    print_json(j);
+  } else {
+    std::printf("%s after %zu steps; %d collisions; total reward %.2f; planning time %.3f s (%s planner, %zu bytes)\n",
+                reached ? "goal reached" : "goal NOT reached", records.size(), collisions, total_reward, planning_s,
+                o.planner.c_str(), memory_bytes);
+    if (!out_dir.empty()) std::printf("wrote %s/{trajectory.csv,trajectory.svg,bounds.svg}\n", out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv) {
+  CLI::App app{"The closed-loop beacon mission in the host simulator", "sextant run"};
+  SparseCliOptions o;
+  std::string scenario_path, out_dir;
+  int steps = 0;
+  app.add_option("--scenario", scenario_path, "beacon scenario file (JSON); default: the built-in one");
+  app.add_option("--steps", steps, "steps at most (default: the scenario's)")->check(CLI::Range(1, 1000));
+  app.add_option("--out", out_dir, "write trajectory.csv, trajectory.svg and bounds.svg into this directory");
+  add_planner_options(app, o, false);
+  std::string profile = "default";
+  app.add_option("--profile", profile, "default: the planner flags; mcu: the firmware images' settings")
+      ->check(CLI::IsMember({"default", "mcu"}));
+  world::FaultFlags fault_flags;
+  world::add_fault_flags(app, fault_flags);
+  if (auto code = parse_arguments(app, argc, argv)) return *code;
+  return run_guarded("sextant run", [&]() -> int {
+    const io::Scenario sc = scenario_path.empty() ? io::Scenario{} : io::read_scenario(scenario_path);
+    const int n = steps > 0 ? steps : sc.mission.steps;
+    RunChoice choice;
+    choice.profile = profile == "mcu" ? world::ProfileKind::mcu : world::ProfileKind::default_profile;
+    choice.faults = world::apply_fault_flags(world::faults_from_json(sc.faults, sc.source), fault_flags);
+    return run_with(sc, o, n, out_dir, choice);
+  });
+}
+
 }  // namespace sextant::cli

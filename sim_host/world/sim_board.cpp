@@ -12,8 +12,21 @@
 
 namespace sextant::world {
 
+namespace {
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
+std::uint64_t SimBoard::now_us() const {
+  if (!realtime_) return now_us_;
+  return now_us_ + static_cast<std::uint64_t>((steady_ns() - cycle_start_ns_) / 1000);
+}
+
 void SimBoard::begin_cycle(const link::TickMsg& tick) {
   now_us_ = tick.time_us;
+  cycle_start_ns_ = steady_ns();
   pending_.clear();
   if (tick.has_reading) pending_.push_back(tick.reading);
   command_ = link::CommandMsg{tick.step, false, 0};
@@ -51,9 +64,8 @@ class InProcessFirmware final : public FirmwareEndpoint {
  public:
   using App = firmware::MissionApp<Planner, Firmware::kFilterCapacity>;
 
-  InProcessFirmware(const beacon::BeaconMission& mission, bool adaptive)
-      : config_(Firmware::config()), planner_(std::make_unique<Planner>()) {
-    config_.use_adaptive_planner = adaptive;
+  InProcessFirmware(const beacon::BeaconMission& mission, const firmware::MissionConfig& config, bool realtime)
+      : config_(config), board_(realtime), planner_(std::make_unique<Planner>()) {
     app_ = std::make_unique<App>(mission, config_, *planner_, board_.hal());
   }
 
@@ -67,6 +79,20 @@ class InProcessFirmware final : public FirmwareEndpoint {
     out.command = board_.command();
     out.records = board_.take_records();
     out.logs = board_.take_logs();
+    for (const beacon::Point2& x : app_->belief().states()) out.particles.push_back(x);
+    const auto& plan = app_->last_plan();
+    out.plan_outcome = sparse::to_string(plan.outcome);
+    out.plan_iterations = plan.iterations;
+    out.num_actions = plan.num_actions;
+    if constexpr (requires { planner_->iterations(); }) {
+      for (const auto& it : planner_->iterations()) {
+        out.iteration_ub.emplace_back(it.ub, it.ub + plan.num_actions);
+        out.iteration_lb.emplace_back(it.lb, it.lb + plan.num_actions);
+      }
+    } else {
+      out.iteration_ub.emplace_back(plan.q, plan.q + plan.num_actions);
+      out.iteration_lb.emplace_back(plan.q, plan.q + plan.num_actions);
+    }
     return out;
   }
   void stop() override {}
@@ -88,12 +114,14 @@ class InProcessFirmware final : public FirmwareEndpoint {
 };
 
 template <typename Firmware>
-std::unique_ptr<FirmwareEndpoint> make_for(const beacon::BeaconMission& mission, PlannerKind planner) {
+std::unique_ptr<FirmwareEndpoint> make_for(const beacon::BeaconMission& mission, PlannerKind planner,
+                                           firmware::MissionConfig config, bool realtime) {
+  config.use_adaptive_planner = planner == PlannerKind::adaptive;
   if (planner == PlannerKind::full) {
     using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
-    return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, false);
+    return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, config, realtime);
   }
-  return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, true);
+  return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, config, realtime);
 }
 
 // What the sensor reports at the true position `x` (before faults).
@@ -112,8 +140,15 @@ hal::BeaconReading clean_reading(const beacon::BeaconModel& model, beacon::Point
 
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
                                                            ProfileKind profile, PlannerKind planner) {
-  if (profile == ProfileKind::mcu) return make_for<firmware::McuFirmware>(mission, planner);
-  return make_for<firmware::DefaultFirmware>(mission, planner);
+  if (profile == ProfileKind::mcu) return make_for<firmware::McuFirmware>(mission, planner, firmware::McuFirmware::config(), false);
+  return make_for<firmware::DefaultFirmware>(mission, planner, firmware::DefaultFirmware::config(), false);
+}
+
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+                                                           ProfileKind profile, PlannerKind planner,
+                                                           const firmware::MissionConfig& config, bool realtime) {
+  if (profile == ProfileKind::mcu) return make_for<firmware::McuFirmware>(mission, planner, config, realtime);
+  return make_for<firmware::DefaultFirmware>(mission, planner, config, realtime);
 }
 
 LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptions& options,
@@ -140,18 +175,26 @@ LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptio
     }
     const auto t0 = std::chrono::steady_clock::now();
     CycleOutput out = firmware.cycle(tick);
-    result.planning_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cycle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.planning_time_s += cycle_s;
     for (hal::TelemetryRecord& r : out.records) result.telemetry.push_back(r);
     for (std::string& line : out.logs) result.logs.push_back("step " + std::to_string(k) + ": " + line);
     ++result.steps;
 
     const std::uint64_t next = now + options.period_us;  // the motion takes one period
+    CycleInfo info;
+    info.step = k;
+    info.output = &out;
+    info.truth_before = world.position();
+    info.wall_s = cycle_s;
     if (out.command.acted) {
       if (out.command.action >= static_cast<std::uint32_t>(model.num_actions())) {
         throw std::runtime_error("firmware commanded action " + std::to_string(out.command.action) +
                                  ", beyond the mission's " + std::to_string(model.num_actions()) + " actions");
       }
       const WorldStep ws = world.apply(static_cast<int>(out.command.action));
+      info.reward = ws.reward;
+      info.collided = ws.collided;
       result.total_reward += ws.reward;
       if (ws.collided) ++result.collisions;
       result.actions.push_back(static_cast<int>(out.command.action));
@@ -165,6 +208,9 @@ LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptio
       clean = clean_reading(model, world.position(), z, next);
     }
     result.truth.push_back(world.position());
+    info.truth_after = world.position();
+    info.at_goal = world.at_goal();
+    if (options.on_cycle) options.on_cycle(info);
     if (world.at_goal()) {
       result.reached_goal = true;
       break;

@@ -9,6 +9,7 @@
 // per cycle (the time and at most one reading), one command back.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,13 +27,19 @@ namespace sextant::world {
 // The HAL drivers of the simulated robot (host side: may allocate).
 class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::Clock, public hal::Telemetry {
  public:
+  // realtime: the clock adds the wall time spent inside the cycle to the
+  // tick's simulated time, so a planning deadline expires in real time
+  // (`sextant run --deadline-ms`); otherwise the clock stands still during a
+  // cycle and planning ends by its iteration budget (deterministic).
+  explicit SimBoard(bool realtime = false) : realtime_(realtime) {}
+
   void begin_cycle(const link::TickMsg& tick);
   [[nodiscard]] link::CommandMsg command() const { return command_; }
 
   bool poll(hal::BeaconReading& out) override;
   Status apply(std::uint32_t action) override;
   void hold() override;
-  std::uint64_t now_us() const override { return now_us_; }
+  std::uint64_t now_us() const override;
   void record(const hal::TelemetryRecord& record) override;
   void log(hal::LogLevel level, const char* message) override;
 
@@ -41,8 +48,10 @@ class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::
   std::vector<std::string> take_logs();
 
  private:
+  bool realtime_;
   std::deque<hal::BeaconReading> pending_;
   std::uint64_t now_us_ = 0;
+  std::int64_t cycle_start_ns_ = 0;
   link::CommandMsg command_{};
   std::vector<hal::TelemetryRecord> records_;
   std::vector<std::string> logs_;
@@ -53,6 +62,13 @@ struct CycleOutput {
   link::CommandMsg command{};
   std::vector<hal::TelemetryRecord> records;
   std::vector<std::string> logs;
+  // In process only (the host can look inside): the belief after the cycle,
+  // and the planning session's outcome and per-iteration root bounds.
+  std::vector<beacon::Point2> particles;
+  std::string plan_outcome;
+  int plan_iterations = 0;
+  int num_actions = 0;
+  std::vector<std::vector<double>> iteration_ub, iteration_lb;
 };
 
 // The firmware, wherever it runs.
@@ -70,15 +86,31 @@ class FirmwareEndpoint {
 enum class PlannerKind { full, adaptive };
 enum class ProfileKind { default_profile, mcu };
 
-// The mission application in this process, on a SimBoard.
+// The mission application in this process, on a SimBoard, with the
+// profile's settings (firmware/profiles.hpp) or the caller's.
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
                                                            ProfileKind profile, PlannerKind planner);
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+                                                           ProfileKind profile, PlannerKind planner,
+                                                           const firmware::MissionConfig& config, bool realtime);
+
+// What the loop saw in one cycle (for progress lines, CSV and plots).
+struct CycleInfo {
+  int step = 0;
+  const CycleOutput* output = nullptr;
+  beacon::Point2 truth_before, truth_after;
+  double reward = 0.0;
+  bool collided = false;
+  bool at_goal = false;
+  double wall_s = 0.0;
+};
 
 struct LoopOptions {
   int steps = 10;
   std::uint64_t seed = 1;
   std::uint64_t period_us = 1'000'000;  // simulated time per cycle
   FaultConfig faults{};
+  std::function<void(const CycleInfo&)> on_cycle;  // optional
 };
 
 struct LoopResult {

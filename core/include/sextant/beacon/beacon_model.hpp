@@ -1,0 +1,106 @@
+#pragma once
+// Beacon navigation (algorithm.md section 8; the paper's Experiment 3): a
+// robot in the plane moves by unit actions with Gaussian noise, is rewarded
+// for being near the goal and penalised inside obstacles, and observes its
+// position relative to the nearest beacon with noise whose variance follows a
+// chosen law. Satisfies sparse::GenerativeModel with State = Observation = Point2.
+#include <cmath>
+#include <cstdint>
+
+#include "sextant/base/fixed_vector.hpp"
+#include "sextant/base/random.hpp"
+#include "sextant/base/status.hpp"
+#include "sextant/sparse/draws.hpp"
+
+namespace sextant::beacon {
+
+inline constexpr std::size_t kMaxBeacons = 8;
+inline constexpr std::size_t kMaxObstacles = 16;
+inline constexpr std::size_t kMaxActions = 4;  // the planners' default and MCU profiles hold 4
+
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct Obstacle {
+  Point2 center;
+  double radius = 1.0;
+  double penalty = 50.0;  // subtracted from the reward inside the disc
+};
+
+enum class NoiseLaw : std::uint8_t {
+  grows_with_distance,  // the default: Sigma = base_var * max(1, d) * I
+  paper_literal,        // the paper's formula: base_var / d * I for d > 1, base_var * I otherwise
+  constant,             // base_var * I
+};
+
+const char* to_string(NoiseLaw law);
+
+struct BeaconParams {
+  FixedVector<Point2, kMaxBeacons> beacons;
+  FixedVector<Obstacle, kMaxObstacles> obstacles;
+  Point2 goal{};
+  double reward_scale = 50.0;  // reward scale / (||x - goal|| + epsilon)
+  double goal_epsilon = 0.001;
+  double motion_noise_var = 0.01;  // per axis
+  NoiseLaw noise_law = NoiseLaw::grows_with_distance;
+  double noise_base_var = 0.01;
+  FixedVector<Point2, kMaxActions> actions;
+  double discount = 1.0;
+};
+
+// Checks counts, finiteness and ranges; invalid_argument on the first violation.
+Status validate(const BeaconParams& params);
+
+class BeaconModel {
+ public:
+  using State = Point2;
+  using Observation = Point2;
+  using Noise = sparse::NormalPair;  // the motion noise, in standard units
+
+  // `params` must outlive the model and pass validate().
+  explicit BeaconModel(const BeaconParams& params);
+
+  int num_actions() const { return static_cast<int>(params_->actions.size()); }
+  double discount() const { return params_->discount; }
+  bool state_only_reward() const { return true; }
+  double max_abs_reward() const { return max_abs_reward_; }
+  const BeaconParams& params() const { return *params_; }
+
+  // x' = x + a + sqrt(motion_noise_var) * (n1, n2), one Philox block.
+  Noise draw_noise(const RandomStream& stream, std::uint32_t index) const { return sparse::normal_pair(stream, index); }
+  State apply(const State& x, int a, const Noise& n) const {
+    const Point2& move = params_->actions[static_cast<std::size_t>(a)];
+    return {x.x + move.x + motion_sigma_ * n.first, x.y + move.y + motion_sigma_ * n.second};
+  }
+  State step(const State& x, int a, const RandomStream& stream, std::uint32_t index) const {
+    return apply(x, a, draw_noise(stream, index));
+  }
+  // z = x' - x_b + sqrt(var(d)) * (n1, n2) for the nearest beacon b.
+  Observation sample_observation(const State& x, int a, const RandomStream& stream, std::uint32_t index) const;
+  double log_observation(const Observation& z, const State& x, int a) const;
+  // scale / (||x - goal|| + epsilon) minus the penalty of every obstacle containing x.
+  // Inline: the deepest level of the tree evaluates it |A|^d C^d times.
+  double reward(const State& x, int) const {
+    const double gx = x.x - params_->goal.x, gy = x.y - params_->goal.y;
+    double r = params_->reward_scale / (std::sqrt(gx * gx + gy * gy) + params_->goal_epsilon);
+    for (const Obstacle& o : params_->obstacles) {
+      const double dx = x.x - o.center.x, dy = x.y - o.center.y;
+      if (dx * dx + dy * dy <= o.radius * o.radius) r -= o.penalty;
+    }
+    return r;
+  }
+
+  // The nearest beacon's index (0 when there are none) and its distance.
+  int nearest_beacon(const State& x, double& distance) const;
+  double observation_variance(double distance) const;
+  bool in_obstacle(const State& x) const;
+
+ private:
+  const BeaconParams* params_;
+  double motion_sigma_;
+  double max_abs_reward_;
+};
+
+}  // namespace sextant::beacon

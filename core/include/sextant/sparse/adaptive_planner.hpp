@@ -1,0 +1,501 @@
+#pragma once
+// The adaptive sparse-sampling planner (algorithm.md sections 2-7): the
+// sparse-sampling tree of the full planner with a topology beta on its
+// propagated nodes. A simplified node (beta = 0) has the children delta(x_j)
+// (the full-observability model o = x'), built by moving one particle each;
+// everything below a delta is O(1) per node. The root bounds ub_hat / lb_hat
+// follow section 3 (certified rule: min below the first simplified node; the
+// paper's rule as an option). While the root actions are not separated,
+// simplified nodes are switched back to original (strategy random or gap)
+// and only their subtrees are recomputed, then the change is walked up.
+//
+// Memory (section 7): posterior nodes above the stored depth live in a fixed
+// pool (their per-action r, ub, lb and the beta of their propagated nodes);
+// deeper subtrees are recomputed from their random streams, and particle sets
+// are regenerated along a path when a node is switched. The topology of an
+// unstored node is the initial rule (a hash of its key), so only stored nodes
+// can be switched. Because every draw is keyed by the node, the planner at
+// tau_Z (initial fraction 1) reproduces the full planner number for number.
+#include <cstdint>
+#include <limits>
+
+#include "sextant/base/deadline.hpp"
+#include "sextant/base/fixed_vector.hpp"
+#include "sextant/base/pool.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/sparse_engine.hpp"
+
+namespace sextant::sparse {
+
+template <GenerativeModel Model, typename Profile>
+class AdaptiveSparsePlanner {
+  static constexpr int kA = Profile::kMaxActions;
+  static_assert(kA <= 8, "beta_mask holds 8 actions");
+
+ public:
+  using State = typename Model::State;
+  using Result = SparseResult<kA>;
+  using Record = IterationRecord<kA>;
+
+  struct TreeNode {
+    std::uint64_t key = 0;
+    Handle parent{};
+    std::uint32_t child_index = 0;
+    std::uint8_t parent_action = 0;
+    std::uint8_t depth = 0;
+    std::uint8_t root_action = 0;
+    std::uint8_t beta_mask = 0;  // bit a: propagated node (this, a) is original
+    bool informed = false;
+    Handle children[kA] = {};  // first of C consecutive children; invalid when not stored
+    double r[kA] = {};
+    double ub[kA] = {};
+    double lb[kA] = {};
+    std::uint64_t original[kA] = {};  // original propagated nodes in the subtree of (this, a)
+    double v_ub = 0.0;
+    double v_lb = 0.0;
+  };
+
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline& deadline = NoDeadline{}, IterationObserver observer = {}) {
+    Result result;
+    records_.clear();
+    if (!engine_.begin(model, params, deadline) || root.size() == 0 || params.switch_per_iteration < 1 ||
+        params.max_iterations < 0 || params.stored_depth < 0 || !(params.initial_original_fraction >= 0.0) ||
+        !(params.initial_original_fraction <= 1.0)) {
+      result.status = Status::invalid_argument;
+      return result;
+    }
+    engine_.set_root(root);
+    const int num_actions = engine_.num_actions();
+    result.num_actions = num_actions;
+    stored_depth_ = params.stored_depth == 0 ? Profile::kMaxStoredDepth : params.stored_depth;
+    if (stored_depth_ > Profile::kMaxStoredDepth) stored_depth_ = Profile::kMaxStoredDepth;
+    if (stored_depth_ > params.depth) stored_depth_ = params.depth;
+    build_tree();
+    result.total_nodes = count_propagated_nodes(params.depth, params.obs_samples, num_actions);
+    result.stored_nodes = stored_count_;
+    result.pool_exhausted = pool_exhausted_;
+    result.guarantee = theorem3_guarantee(params.depth, params.obs_samples, num_actions, model.max_abs_reward(),
+                                          model.discount(), params.guarantee_confidence);
+
+    // Iteration 0: the initial topology.
+    poll_deadline_ = true;
+    const Bounds root_bounds = posterior(0, kRootKey, false, Handle{0});
+    poll_deadline_ = false;
+    if (engine_.aborted()) {
+      result.status = Status::deadline_reached;
+      result.outcome = Outcome::deadline;
+      result.bounds_valid = false;
+      return result;
+    }
+    total_original_ = root_bounds.original;
+    record();
+    observer.notify(0);
+
+    const int max_iterations =
+        params.max_iterations < Profile::kMaxIterations ? params.max_iterations : Profile::kMaxIterations;
+    int iteration = 0;
+    for (;;) {
+      if (separated()) {
+        result.outcome = Outcome::separated;
+        break;
+      }
+      if (iteration >= max_iterations) {
+        result.outcome = Outcome::iteration_budget;
+        result.status = Status::budget_exhausted;
+        break;
+      }
+      if (deadline.expired()) {
+        result.outcome = Outcome::deadline;
+        result.status = Status::deadline_reached;
+        break;
+      }
+      if (!collect_candidates()) {
+        if (pool_exhausted_) {
+          result.outcome = Outcome::pool_exhausted;
+          result.status = Status::capacity_exceeded;
+        } else if (stored_depth_ < params.depth) {
+          result.outcome = Outcome::stored_depth_limit;
+          result.status = Status::budget_exhausted;
+        } else {
+          result.outcome = Outcome::tie;  // tau_Z within the tree and still overlapping: equal estimates
+        }
+        break;
+      }
+      const std::size_t chosen = choose(iteration);
+      for (std::size_t c = 0; c < chosen; ++c) switch_to_original(candidates_[c].node, candidates_[c].action);
+      ++iteration;
+      record();
+      observer.notify(iteration);
+    }
+
+    const TreeNode& r = pool_[Handle{0}];
+    result.iterations = iteration;
+    result.original_nodes = total_original_;
+    result.action = leader();
+    double rival = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < num_actions; ++a) {
+      result.ub[a] = r.ub[a];
+      result.lb[a] = r.lb[a];
+      result.q[a] = 0.5 * (r.ub[a] + r.lb[a]);
+      if (a != result.action && r.ub[a] > rival) rival = r.ub[a];
+    }
+    result.regret_bound = num_actions > 1 ? rival - r.lb[result.action] : 0.0;
+    result.certified = result.outcome == Outcome::separated && params.lb_rule == LbRule::certified;
+    return result;
+  }
+
+  // Root bounds of iteration 0, 1, ... of the last session.
+  std::span<const Record> iterations() const { return records_.span(); }
+  std::uint64_t weight_failures() const { return engine_.weight_failures(); }
+  std::size_t pool_high_water() const { return pool_.high_water(); }
+
+ private:
+  struct Bounds {
+    double ub = 0.0;
+    double lb = 0.0;
+    std::uint64_t original = 0;
+  };
+  struct Candidate {
+    std::uint32_t node = 0;
+    std::uint32_t action = 0;
+    double score = 0.0;
+    int depth = 0;
+  };
+
+  // --- topology -------------------------------------------------------------
+
+  // The initial beta of propagated node (u, a) at depth k. With a state-only
+  // reward the deepest level starts (and stays) simplified unless the whole
+  // tree is original: there ub = lb whatever beta is (section 5).
+  bool initial_beta(std::uint64_t key_u, int a, int k) const {
+    const SparseParams& p = engine_.params();
+    if (p.initial_original_fraction >= 1.0) return true;
+    if (k == p.depth - 1 && engine_.state_only()) return false;
+    if (p.initial_original_fraction <= 0.0) return false;
+    const RandomStream s(p.seed, propagated_key(key_u, a), Purpose::topology);
+    return s.uniform(0) < p.initial_original_fraction;
+  }
+
+  bool switchable(const TreeNode& n, int a) const {
+    if ((n.beta_mask >> a) & 1u) return false;
+    return !(n.depth == engine_.params().depth - 1 && engine_.state_only());
+  }
+
+  std::uint8_t initial_mask(std::uint64_t key, int depth) const {
+    std::uint8_t mask = 0;
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      if (initial_beta(key, a, depth)) mask = static_cast<std::uint8_t>(mask | (1u << a));
+    }
+    return mask;
+  }
+
+  // Allocates the stored nodes breadth first; children of (u, a) take C
+  // consecutive slots. A full pool leaves the rest unstored (reported).
+  void build_tree() {
+    pool_.clear();
+    pool_exhausted_ = false;
+    const SparseParams& p = engine_.params();
+    const Handle root = pool_.allocate();
+    SEXTANT_CHECK(root.index == 0);
+    TreeNode& rn = pool_[root];
+    rn.key = kRootKey;
+    rn.beta_mask = initial_mask(kRootKey, 0);
+    std::uint32_t allocated = 1;
+    for (std::uint32_t idx = 0; idx < allocated; ++idx) {
+      if (pool_[Handle{idx}].depth + 1 >= stored_depth_) continue;
+      for (int a = 0; a < engine_.num_actions() && !pool_exhausted_; ++a) {
+        if (pool_.size() + static_cast<std::size_t>(p.obs_samples) > Profile::kPoolNodes) {
+          pool_exhausted_ = true;
+          break;
+        }
+        for (int j = 0; j < p.obs_samples; ++j) {
+          const Handle h = pool_.allocate();
+          SEXTANT_CHECK(h.index == allocated);  // bump allocation after clear(): consecutive
+          ++allocated;
+          const TreeNode& u = pool_[Handle{idx}];
+          TreeNode& c = pool_[h];
+          c.key = child_key(u.key, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
+          c.parent = Handle{idx};
+          c.parent_action = static_cast<std::uint8_t>(a);
+          c.child_index = static_cast<std::uint32_t>(j);
+          c.depth = static_cast<std::uint8_t>(u.depth + 1);
+          c.root_action = u.depth == 0 ? static_cast<std::uint8_t>(a) : u.root_action;
+          c.beta_mask = initial_mask(c.key, c.depth);
+          if (j == 0) pool_[Handle{idx}].children[a] = h;
+        }
+      }
+    }
+    stored_count_ = allocated;
+  }
+
+  // --- evaluation -----------------------------------------------------------
+
+  static void node_values(const double* ub, const double* lb, int num_actions, bool informed, double& v_ub,
+                          double& v_lb) {
+    v_ub = -std::numeric_limits<double>::infinity();
+    v_lb = informed ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < num_actions; ++a) {
+      v_ub = ub[a] > v_ub ? ub[a] : v_ub;
+      if (informed) {
+        v_lb = lb[a] < v_lb ? lb[a] : v_lb;
+      } else {
+        v_lb = lb[a] > v_lb ? lb[a] : v_lb;
+      }
+    }
+  }
+
+  bool child_informed(bool informed_u, bool beta) const {
+    return engine_.params().lb_rule == LbRule::paper ? !beta : (informed_u || !beta);
+  }
+
+  // The posterior at depth k < d, whose belief is in the engine's level k.
+  Bounds posterior(int k, std::uint64_t key, bool informed, Handle h) {
+    if (poll_deadline_ && engine_.check_deadline(k)) return {};
+    engine_.prepare(k, key);
+    double r[kA] = {}, ub[kA] = {}, lb[kA] = {};
+    engine_.rewards(k, r);
+    const int num_actions = engine_.num_actions();
+    std::uint64_t original = 0;
+    for (int a = 0; a < num_actions; ++a) {
+      const bool beta = h.valid() ? ((pool_[h].beta_mask >> a) & 1u) != 0 : initial_beta(key, a, k);
+      const Bounds q = propagated(k, a, key, informed, h, beta, r[a]);
+      ub[a] = q.ub;
+      lb[a] = q.lb;
+      original += q.original;
+      if (h.valid()) {
+        TreeNode& n = pool_[h];
+        n.r[a] = r[a];
+        n.ub[a] = q.ub;
+        n.lb[a] = q.lb;
+        n.original[a] = q.original;
+      }
+    }
+    Bounds v;
+    node_values(ub, lb, num_actions, informed, v.ub, v.lb);
+    v.original = original;
+    if (h.valid()) {
+      TreeNode& n = pool_[h];
+      n.informed = informed;
+      n.v_ub = v.ub;
+      n.v_lb = v.lb;
+    }
+    return v;
+  }
+
+  // Q bounds of propagated node (u, a) at depth k; u's belief is in level k.
+  Bounds propagated(int k, int a, std::uint64_t key_u, bool informed_u, Handle h_u, bool beta, double r) {
+    const SparseParams& p = engine_.params();
+    const double gamma = engine_.discount();
+    const bool informed_children = child_informed(informed_u, beta);
+    Bounds q;
+    q.original = beta ? 1 : 0;
+    if (beta) engine_.propagate_all(k, a);
+    double sum_ub = 0.0, sum_lb = 0.0;
+    if (k == p.depth - 1) {
+      if (beta) {
+        if (engine_.state_only()) engine_.cache_prop_rewards(k);
+        if (engine_.use_leaf_expectation()) {
+          q.ub = q.lb = r + gamma * engine_.propagated_expected_reward(k);
+          return q;
+        }
+      }
+      for (int j = 0; j < p.obs_samples; ++j) {
+        const LeafValue v = beta ? engine_.original_leaf(k, a, j, key_u) : engine_.simplified_leaf(k, a, j);
+        sum_ub += v.max;
+        sum_lb += informed_children ? v.min : v.max;
+      }
+    } else {
+      const Handle first = h_u.valid() ? pool_[h_u].children[a] : Handle{};
+      for (int j = 0; j < p.obs_samples; ++j) {
+        if (beta) {
+          engine_.make_original_child(k, a, j, key_u);
+        } else {
+          engine_.make_simplified_child(k, a, j);
+        }
+        const Handle child = first.valid() ? Handle{first.index + static_cast<std::uint32_t>(j)} : Handle{};
+        const Bounds b = posterior(k + 1, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)),
+                                   informed_children, child);
+        sum_ub += b.ub;
+        sum_lb += b.lb;
+        q.original += b.original;
+      }
+    }
+    q.ub = r + gamma * (sum_ub * engine_.inv_c());
+    q.lb = r + gamma * (sum_lb * engine_.inv_c());
+    return q;
+  }
+
+  // --- refinement -----------------------------------------------------------
+
+  int leader() const {
+    const TreeNode& r = pool_[Handle{0}];
+    int best = 0;
+    for (int a = 1; a < engine_.num_actions(); ++a) {
+      if (r.lb[a] > r.lb[best]) best = a;
+    }
+    return best;
+  }
+
+  bool separated() const {
+    const TreeNode& r = pool_[Handle{0}];
+    const int l = leader();
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      if (a != l && !(r.lb[l] > r.ub[a])) return false;
+    }
+    return true;
+  }
+
+  // Fills candidates_ with the switchable stored nodes (gap: only in the
+  // subtrees of the leader and of the actions overlapping it). False if none.
+  bool collect_candidates() {
+    candidates_.clear();
+    const bool gap = engine_.params().strategy == Strategy::gap;
+    const TreeNode& root = pool_[Handle{0}];
+    const int l = leader();
+    bool in_play[kA] = {};
+    for (int a = 0; a < engine_.num_actions(); ++a) in_play[a] = (a == l) || !(root.lb[l] > root.ub[a]);
+    const double weight_per_level = engine_.inv_c() * engine_.discount();
+    for (int pass = 0; pass < 2 && candidates_.empty(); ++pass) {
+      const bool filter = gap && pass == 0;
+      for (std::uint32_t idx = 0; idx < stored_count_; ++idx) {
+        const TreeNode& n = pool_[Handle{idx}];
+        double reach = 1.0;
+        for (int k = 0; k < n.depth; ++k) reach *= weight_per_level;
+        for (int a = 0; a < engine_.num_actions(); ++a) {
+          if (!switchable(n, a)) continue;
+          const int root_action = n.depth == 0 ? a : n.root_action;
+          if (filter && !in_play[root_action]) continue;
+          const Candidate c{idx, static_cast<std::uint32_t>(a), reach * (n.ub[a] - n.lb[a]), n.depth};
+          SEXTANT_CHECK(candidates_.push_back(c));
+        }
+      }
+      if (!gap) break;
+    }
+    return !candidates_.empty();
+  }
+
+  // Moves the nodes to switch this iteration to the front; returns how many.
+  std::size_t choose(int iteration) {
+    const std::size_t m = candidates_.size();
+    const std::size_t k = static_cast<std::size_t>(engine_.params().switch_per_iteration) < m
+                              ? static_cast<std::size_t>(engine_.params().switch_per_iteration)
+                              : m;
+    if (engine_.params().strategy == Strategy::random) {
+      const RandomStream s(engine_.params().seed, child_key(kRootKey, static_cast<std::uint32_t>(iteration), 0),
+                           Purpose::topology);
+      for (std::size_t t = 0; t < k; ++t) {
+        const std::size_t pick = t + s.below(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(m - t));
+        const Candidate tmp = candidates_[t];
+        candidates_[t] = candidates_[pick];
+        candidates_[pick] = tmp;
+      }
+    } else {
+      for (std::size_t t = 0; t < k; ++t) {  // partial selection sort: highest score, then shallowest
+        std::size_t best = t;
+        for (std::size_t i = t + 1; i < m; ++i) {
+          const Candidate& c = candidates_[i];
+          const Candidate& b = candidates_[best];
+          if (c.score > b.score || (!(c.score < b.score) && c.depth < b.depth)) best = i;
+        }
+        const Candidate tmp = candidates_[t];
+        candidates_[t] = candidates_[best];
+        candidates_[best] = tmp;
+      }
+    }
+    return k;
+  }
+
+  // Regenerates the particle sets along the path root -> h into the engine's levels.
+  void regenerate_path(Handle h) {
+    Handle path[Profile::kMaxDepth + 1];
+    int length = 0;
+    for (Handle c = h; c.valid(); c = pool_[c].parent) path[length++] = c;
+    // path[length-1] is the root; walk down.
+    for (int i = length - 1; i > 0; --i) {
+      const TreeNode& u = pool_[path[i]];
+      const TreeNode& c = pool_[path[i - 1]];
+      const int k = u.depth;
+      const int a = c.parent_action;
+      engine_.prepare(k, u.key);
+      if ((u.beta_mask >> a) & 1u) {
+        engine_.propagate_all(k, a);
+        engine_.make_original_child(k, a, static_cast<int>(c.child_index), u.key);
+      } else {
+        engine_.make_simplified_child(k, a, static_cast<int>(c.child_index));
+      }
+    }
+  }
+
+  void switch_to_original(std::uint32_t index, std::uint32_t action) {
+    const Handle h{index};
+    const int a = static_cast<int>(action);
+    TreeNode& n = pool_[h];
+    n.beta_mask = static_cast<std::uint8_t>(n.beta_mask | (1u << a));
+    regenerate_path(h);
+    engine_.prepare(n.depth, n.key);
+    const Bounds q = propagated(n.depth, a, n.key, n.informed, h, true, n.r[a]);
+    const std::uint64_t old_original = n.original[a];
+    n.ub[a] = q.ub;
+    n.lb[a] = q.lb;
+    n.original[a] = q.original;
+    const std::uint64_t added = q.original - old_original;
+    total_original_ += added;
+
+    const int num_actions = engine_.num_actions();
+    const double gamma = engine_.discount();
+    double v_ub = 0.0, v_lb = 0.0;
+    node_values(n.ub, n.lb, num_actions, n.informed, v_ub, v_lb);
+    bool changed = !(v_ub <= n.v_ub && v_ub >= n.v_ub) || !(v_lb <= n.v_lb && v_lb >= n.v_lb);
+    n.v_ub = v_ub;
+    n.v_lb = v_lb;
+    // Walk up; bounds stop changing at the first unchanged ancestor (the
+    // paper's early stop), the original-node counts go all the way.
+    for (Handle c = h; pool_[c].parent.valid();) {
+      const Handle ph = pool_[c].parent;
+      TreeNode& p = pool_[ph];
+      const int pa = pool_[c].parent_action;
+      p.original[pa] += added;
+      if (changed) {
+        double sum_ub = 0.0, sum_lb = 0.0;
+        const std::uint32_t first = p.children[pa].index;
+        for (int j = 0; j < engine_.params().obs_samples; ++j) {
+          const TreeNode& child = pool_[Handle{first + static_cast<std::uint32_t>(j)}];
+          sum_ub += child.v_ub;
+          sum_lb += child.v_lb;
+        }
+        p.ub[pa] = p.r[pa] + gamma * (sum_ub * engine_.inv_c());
+        p.lb[pa] = p.r[pa] + gamma * (sum_lb * engine_.inv_c());
+        node_values(p.ub, p.lb, num_actions, p.informed, v_ub, v_lb);
+        changed = !(v_ub <= p.v_ub && v_ub >= p.v_ub) || !(v_lb <= p.v_lb && v_lb >= p.v_lb);
+        p.v_ub = v_ub;
+        p.v_lb = v_lb;
+      }
+      c = ph;
+    }
+  }
+
+  void record() {
+    Record rec;
+    const TreeNode& r = pool_[Handle{0}];
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      rec.ub[a] = r.ub[a];
+      rec.lb[a] = r.lb[a];
+    }
+    rec.original_nodes = total_original_;
+    (void)records_.push_back(rec);  // full only past kMaxIterations, where the loop stops
+  }
+
+  SparseEngine<Model, Profile> engine_;
+  Pool<TreeNode, Profile::kPoolNodes> pool_;
+  FixedVector<Candidate, Profile::kPoolNodes * static_cast<std::size_t>(kA)> candidates_;
+  FixedVector<Record, static_cast<std::size_t>(Profile::kMaxIterations) + 1> records_;
+  std::uint32_t stored_count_ = 0;
+  int stored_depth_ = 1;
+  bool pool_exhausted_ = false;
+  bool poll_deadline_ = false;
+  std::uint64_t total_original_ = 0;
+};
+
+}  // namespace sextant::sparse

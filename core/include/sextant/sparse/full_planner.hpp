@@ -1,0 +1,115 @@
+#pragma once
+// The full sparse-sampling planner (Kearns et al. 2002 with particle beliefs;
+// the paper's baseline): every propagated node original (tau_Z), C sampled
+// observations each, the posterior reweighted. A plain depth-first recursion
+// over the engine's per-depth buffers: O(depth * N) memory, no tree.
+//
+// Q_hat(u, a) = r(b_u, a) + gamma * (1/C) sum_j V_hat(child_j),
+// V_hat = max_a Q_hat below depth d and max_a r(b, a) at depth d.
+#include <cstdint>
+#include <limits>
+
+#include "sextant/base/deadline.hpp"
+#include "sextant/sparse/sparse_engine.hpp"
+
+namespace sextant::sparse {
+
+// Propagated nodes of a depth-d tree: sum_{k<d} |A|^(k+1) C^k.
+inline std::uint64_t count_propagated_nodes(int depth, int obs_samples, int num_actions) {
+  std::uint64_t total = 0, level = static_cast<std::uint64_t>(num_actions);
+  for (int k = 0; k < depth; ++k) {
+    total += level;
+    level *= static_cast<std::uint64_t>(num_actions) * static_cast<std::uint64_t>(obs_samples);
+  }
+  return total;
+}
+
+template <GenerativeModel Model, typename Profile>
+class FullSparsePlanner {
+ public:
+  using State = typename Model::State;
+  using Result = SparseResult<Profile::kMaxActions>;
+
+  // One planning session from `root`. No heap; the deadline is polled at the
+  // two shallowest levels and ends the session with the actions finished so far.
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline& deadline = NoDeadline{}) {
+    Result result;
+    if (!engine_.begin(model, params, deadline) || root.size() == 0) {
+      result.status = Status::invalid_argument;
+      return result;
+    }
+    engine_.set_root(root);
+    const int num_actions = engine_.num_actions();
+    result.num_actions = num_actions;
+    engine_.prepare(0, kRootKey);
+    double r[Profile::kMaxActions] = {};
+    engine_.rewards(0, r);
+    int finished = 0;
+    for (int a = 0; a < num_actions; ++a) {
+      const double q = q_value(0, a, kRootKey, r[a]);
+      if (engine_.aborted()) break;
+      result.q[a] = result.ub[a] = result.lb[a] = q;
+      ++finished;
+    }
+    result.outcome = Outcome::complete;
+    if (finished < num_actions) {
+      result.status = Status::deadline_reached;
+      result.outcome = Outcome::deadline;
+      result.bounds_valid = false;
+    }
+    result.action = 0;
+    for (int a = 1; a < finished; ++a) {
+      if (result.q[a] > result.q[result.action]) result.action = a;
+    }
+    result.certified = false;  // estimates, not bounds: nothing to certify
+    double rival = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < finished; ++a) {
+      if (a != result.action && result.q[a] > rival) rival = result.q[a];
+    }
+    result.regret_bound = finished > 1 ? rival - result.q[result.action] : 0.0;
+    result.total_nodes = count_propagated_nodes(params.depth, params.obs_samples, num_actions);
+    result.original_nodes = result.total_nodes;
+    result.guarantee = theorem3_guarantee(params.depth, params.obs_samples, num_actions, model.max_abs_reward(),
+                                          model.discount(), params.guarantee_confidence);
+    return result;
+  }
+
+  std::uint64_t weight_failures() const { return engine_.weight_failures(); }
+
+ private:
+  double posterior_value(int k, std::uint64_t key) {
+    if (engine_.check_deadline(k)) return 0.0;
+    engine_.prepare(k, key);
+    double r[Profile::kMaxActions] = {};
+    engine_.rewards(k, r);
+    double best = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      const double q = q_value(k, a, key, r[a]);
+      best = q > best ? q : best;
+    }
+    return best;
+  }
+
+  double q_value(int k, int a, std::uint64_t key_u, double r) {
+    const SparseParams& p = engine_.params();
+    engine_.propagate_all(k, a);
+    double sum = 0.0;
+    if (k == p.depth - 1) {
+      if (engine_.state_only()) engine_.cache_prop_rewards(k);
+      if (engine_.use_leaf_expectation()) return r + engine_.discount() * engine_.propagated_expected_reward(k);
+      for (int j = 0; j < p.obs_samples; ++j) sum += engine_.original_leaf(k, a, j, key_u).max;
+    } else {
+      for (int j = 0; j < p.obs_samples; ++j) {
+        engine_.make_original_child(k, a, j, key_u);
+        sum += posterior_value(k + 1, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)));
+      }
+    }
+    return r + engine_.discount() * (sum * engine_.inv_c());
+  }
+
+  SparseEngine<Model, Profile> engine_;
+};
+
+}  // namespace sextant::sparse

@@ -1,0 +1,43 @@
+#pragma once
+// The generative model interface of the particle-belief planners, in the
+// spirit of DESPOT's deterministic simulative model: the randomness comes in
+// as an argument (a counter-based stream and a draw index), so a draw is a
+// pure function of (seed, node key, purpose, index) and the planners can share
+// random numbers (algorithm.md section 6). Static polymorphism: a model is any
+// type meeting the concept; nothing virtual sits in the hot path.
+#include <concepts>
+#include <cstdint>
+
+#include "sextant/base/random.hpp"
+
+namespace sextant::sparse {
+
+template <typename M>
+concept GenerativeModel = requires(const M& m, const typename M::State& x, const typename M::Observation& z, int a,
+                                   const RandomStream& stream, std::uint32_t index) {
+  typename M::State;
+  typename M::Observation;
+  // The randomness of one transition, drawn apart from the state and the
+  // action: the planners draw it once per (node, particle) and apply it under
+  // every action (common random numbers across actions).
+  typename M::Noise;
+  { m.draw_noise(stream, index) } -> std::same_as<typename M::Noise>;
+  { m.apply(x, a, m.draw_noise(stream, index)) } -> std::same_as<typename M::State>;
+  { m.num_actions() } -> std::convertible_to<int>;
+  { m.discount() } -> std::convertible_to<double>;
+  // x' ~ T(.|x, a) from draw `index` of `stream`: apply(x, a, draw_noise(stream, index)).
+  { m.step(x, a, stream, index) } -> std::same_as<typename M::State>;
+  // z ~ O(.|x', a) from draw `index` of `stream`.
+  { m.sample_observation(x, a, stream, index) } -> std::same_as<typename M::Observation>;
+  // log O(z|x', a); -infinity when impossible.
+  { m.log_observation(z, x, a) } -> std::convertible_to<double>;
+  // R(x, a): the expected immediate reward of taking a in x.
+  { m.reward(x, a) } -> std::convertible_to<double>;
+  // True when R(x, a) does not depend on a (then the deepest level of the tree
+  // needs no refinement: algorithm.md section 5).
+  { m.state_only_reward() } -> std::convertible_to<bool>;
+  // max |R(x, a)|: for the Theorem 3 guarantee.
+  { m.max_abs_reward() } -> std::convertible_to<double>;
+};
+
+}  // namespace sextant::sparse

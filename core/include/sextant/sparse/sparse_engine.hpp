@@ -1,0 +1,328 @@
+#pragma once
+// The building blocks both sparse-sampling planners share (algorithm.md
+// section 6): one posterior and one propagated buffer per depth (particle sets
+// are regenerated along a path, never stored per node), and the functions
+// that build a node's children from the common random numbers.
+//
+// Every draw is a pure function of (seed, node key, purpose, index):
+//   posterior u: motion key m_u = child_key(key_u, kPropagatedTag, kPropagatedTag);
+//     particle i (or successor i of a delta) moves with the noise of draw i of
+//     (m_u, transition), child j picks its particle with draw j of
+//     (m_u, particle_pick) - shared by every action (common random numbers
+//     across actions: each action's estimate keeps its distribution, the
+//     comparison between actions gets less noisy, and the noise is drawn once
+//     per node instead of once per action);
+//   child j of (u, a): key = child_key(key_u, a, j);
+//     its observation is draw 0 of (key, observation), its resampling draw 0 of (key, resample).
+// So a simplified child j (delta(x_j)) holds exactly the state from which the
+// original child j draws its observation, and the full planner and the
+// adaptive planner at tau_Z compute the same numbers in the same order.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "sextant/base/deadline.hpp"
+#include "sextant/base/random.hpp"
+#include "sextant/sparse/generative_model.hpp"
+#include "sextant/sparse/particle_belief.hpp"
+#include "sextant/sparse/sparse_types.hpp"
+
+namespace sextant::sparse {
+
+inline constexpr std::uint64_t kRootKey = 0x5EA7A17ull;
+inline constexpr std::uint32_t kPropagatedTag = 0xFFFFFFFFu;
+
+// The key of propagated node (u, a): names it for the topology draws.
+inline std::uint64_t propagated_key(std::uint64_t key_u, int action) {
+  return child_key(key_u, static_cast<std::uint32_t>(action), kPropagatedTag);
+}
+// The key of u's motion and pick streams (shared by its actions).
+inline std::uint64_t motion_key(std::uint64_t key_u) { return child_key(key_u, kPropagatedTag, kPropagatedTag); }
+
+// Max and min of max_a r(b, a) / min_a r(b, a) at a leaf (depth d).
+struct LeafValue {
+  double max = 0.0;
+  double min = 0.0;
+};
+
+template <GenerativeModel Model, typename Profile>
+class SparseEngine {
+ public:
+  using State = typename Model::State;
+  using Observation = typename Model::Observation;
+  using Noise = typename Model::Noise;
+  static constexpr std::size_t kN = Profile::kMaxParticles;
+  static constexpr std::size_t kNoise =
+      kN > static_cast<std::size_t>(Profile::kMaxObsSamples) ? kN : static_cast<std::size_t>(Profile::kMaxObsSamples);
+  static constexpr int kA = Profile::kMaxActions;
+
+  struct Level {
+    ParticleBelief<State, kN> post;      // the posterior's particles (when !delta)
+    bool delta = false;                  // the posterior is delta(delta_state)
+    State delta_state{};
+    std::array<double, kN> cumulative{};  // cumulative weights of post, for picks
+    std::array<Noise, kNoise> noise{};    // transition noise i of this node (all actions)
+    std::uint64_t key = 0;
+    std::array<State, kN> prop{};         // propagated states of the current action
+    std::array<double, kN> prop_reward{};  // R(prop_i) when the reward is state-only
+    std::size_t prop_size = 0;
+  };
+
+  // Sets up a session; false if a parameter is outside the profile.
+  bool begin(const Model& model, const SparseParams& params, const Deadline& deadline) {
+    model_ = &model;
+    params_ = params;
+    deadline_ = &deadline;
+    aborted_ = false;
+    weight_failures_ = 0;
+    num_actions_ = model.num_actions();
+    state_only_ = model.state_only_reward();
+    discount_ = model.discount();
+    inv_c_ = 1.0 / static_cast<double>(params.obs_samples);
+    return params.depth >= 1 && params.depth <= Profile::kMaxDepth && params.obs_samples >= 1 &&
+           params.obs_samples <= Profile::kMaxObsSamples && params.particles >= 1 &&
+           static_cast<std::size_t>(params.particles) <= kN && num_actions_ >= 1 && num_actions_ <= kA;
+  }
+
+  // Copies the root belief into level 0, resampled systematically to N
+  // particles when it holds a different number.
+  template <std::size_t M>
+  void set_root(const ParticleBelief<State, M>& root) {
+    Level& l = levels_[0];
+    const std::size_t n = static_cast<std::size_t>(params_.particles);
+    l.delta = false;
+    l.post.set_size(n);
+    if (root.size() == n) {
+      for (std::size_t i = 0; i < n; ++i) {
+        l.post.state(i) = root.state(i);
+        l.post.set_log_weight(i, root.log_weight(i));
+      }
+    } else {
+      const RandomStream stream(params_.seed, kRootKey, Purpose::resample);
+      const double offset = stream.uniform(0) / static_cast<double>(n);
+      double total = 0.0;
+      for (std::size_t i = 0; i < root.size(); ++i) total += root.weight(i);
+      std::size_t source = 0;
+      double cumulative = root.weight(0);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double position = (offset + static_cast<double>(k) / static_cast<double>(n)) * total;
+        while (position >= cumulative && source + 1 < root.size()) cumulative += root.weight(++source);
+        l.post.state(k) = root.state(source);
+        l.post.set_log_weight(k, 0.0);
+      }
+    }
+    if (l.post.normalise() != Status::ok) ++weight_failures_;
+  }
+
+  // --- per-node operations -------------------------------------------------
+
+  // Before expanding the posterior at depth k (key `key`): its transition
+  // noise (N draws, or max(N, C) under a delta) and cumulative weights.
+  void prepare(int k, std::uint64_t key) {
+    Level& l = levels_[k];
+    l.key = key;
+    const RandomStream motion(params_.seed, motion_key(key), Purpose::transition);
+    const std::size_t n = l.delta ? kNoiseCount(params_) : l.post.size();
+    for (std::size_t i = 0; i < n; ++i) l.noise[i] = model_->draw_noise(motion, static_cast<std::uint32_t>(i));
+    if (l.delta) return;
+    double c = 0.0;
+    for (std::size_t i = 0; i < l.post.size(); ++i) {
+      c += l.post.weight(i);
+      l.cumulative[i] = c;
+    }
+  }
+
+  // r(b_k, a) for every action.
+  void rewards(int k, double* out) const {
+    const Level& l = levels_[k];
+    const int computed = state_only_ ? 1 : num_actions_;
+    if (l.delta) {
+      for (int a = 0; a < computed; ++a) out[a] = model_->reward(l.delta_state, a);
+      for (int a = computed; a < num_actions_; ++a) out[a] = out[0];
+      return;
+    }
+    for (int a = 0; a < computed; ++a) {
+      double s = 0.0;
+      for (std::size_t i = 0; i < l.post.size(); ++i) s += l.post.weight(i) * model_->reward(l.post.state(i), a);
+      out[a] = s;
+    }
+    for (int a = computed; a < num_actions_; ++a) out[a] = out[0];
+  }
+
+  // Moves every particle of depth k's posterior (or N successors of its delta
+  // state) by action a. Needs prepare(k).
+  void propagate_all(int k, int a) {
+    Level& l = levels_[k];
+    if (l.delta) {
+      l.prop_size = static_cast<std::size_t>(params_.particles);
+      for (std::size_t i = 0; i < l.prop_size; ++i) l.prop[i] = model_->apply(l.delta_state, a, l.noise[i]);
+    } else {
+      l.prop_size = l.post.size();
+      for (std::size_t i = 0; i < l.prop_size; ++i) l.prop[i] = model_->apply(l.post.state(i), a, l.noise[i]);
+    }
+  }
+
+  // R(prop_i) for the propagated states (state-only rewards; for leaves).
+  void cache_prop_rewards(int k) {
+    Level& l = levels_[k];
+    for (std::size_t i = 0; i < l.prop_size; ++i) l.prop_reward[i] = model_->reward(l.prop[i], 0);
+  }
+
+  // The weighted mean reward of the propagated particles: r(b^-) (leaf_expectation).
+  double propagated_expected_reward(int k) const {
+    const Level& l = levels_[k];
+    double s = 0.0;
+    if (l.delta) {
+      for (std::size_t i = 0; i < l.prop_size; ++i) s += l.prop_reward[i];
+      return s / static_cast<double>(l.prop_size);
+    }
+    for (std::size_t i = 0; i < l.prop_size; ++i) s += l.post.weight(i) * l.prop_reward[i];
+    return s;
+  }
+
+  // Child j of the original propagated node (k, a): needs propagate_all(k, a).
+  // Writes the posterior at depth k + 1.
+  void make_original_child(int k, int a, int j, std::uint64_t key_u) {
+    Level& l = levels_[k];
+    Level& c = levels_[k + 1];
+    const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
+    const std::size_t i = pick(k, j);
+    const Observation z =
+        model_->sample_observation(l.prop[i], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+    c.delta = false;
+    c.post.set_size(l.prop_size);
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      const double prior = l.delta ? 0.0 : l.post.log_weight(m);
+      c.post.state(m) = l.prop[m];
+      c.post.set_log_weight(m, prior + model_->log_observation(z, l.prop[m], a));
+    }
+    if (c.post.normalise() != Status::ok) ++weight_failures_;
+    c.post.resample_if_degenerate(RandomStream(params_.seed, key, Purpose::resample), 0);
+  }
+
+  // Child j of the simplified propagated node (k, a): delta(x_j), where only
+  // the picked particle is moved (O(1) instead of O(N)); under a delta
+  // posterior x_j is drawn straight from T(.|x, a).
+  void make_simplified_child(int k, int a, int j) {
+    levels_[k + 1].delta = true;
+    levels_[k + 1].delta_state = simplified_child_state(k, a, j);
+  }
+
+  // max_a / min_a r(b_child, a) of original child j at the deepest level
+  // (needs propagate_all(k, a) and, for state-only rewards, cache_prop_rewards(k)).
+  // The child is not resampled: only its rewards are needed.
+  LeafValue original_leaf(int k, int a, int j, std::uint64_t key_u) {
+    Level& l = levels_[k];
+    const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
+    const std::size_t i = pick(k, j);
+    const Observation z =
+        model_->sample_observation(l.prop[i], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+    std::array<double, kN>& lw = scratch_log_weights_;
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      const double prior = l.delta ? 0.0 : l.post.log_weight(m);
+      lw[m] = prior + model_->log_observation(z, l.prop[m], a);
+      if (lw[m] > top) top = lw[m];
+    }
+    const bool failed = !std::isfinite(top);
+    if (failed) ++weight_failures_;
+    double r[kA] = {};
+    double total = 0.0;
+    const int computed = state_only_ ? 1 : num_actions_;
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      const double w = failed ? 1.0 : (std::isnan(lw[m]) ? 0.0 : std::exp(lw[m] - top));
+      total += w;
+      if (state_only_) {
+        r[0] += w * l.prop_reward[m];
+      } else {
+        for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
+      }
+    }
+    LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    for (int b = 0; b < computed; ++b) {
+      const double rb = r[b] / total;
+      v.max = rb > v.max ? rb : v.max;
+      v.min = rb < v.min ? rb : v.min;
+    }
+    return v;
+  }
+
+  // max_a / min_a R(x_j, a) of simplified child j at the deepest level.
+  LeafValue simplified_leaf(int k, int a, int j) const {
+    const State x = simplified_child_state(k, a, j);
+    if (state_only_) {
+      const double r = model_->reward(x, 0);
+      return {r, r};
+    }
+    LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    for (int b = 0; b < num_actions_; ++b) {
+      const double r = model_->reward(x, b);
+      v.max = r > v.max ? r : v.max;
+      v.min = r < v.min ? r : v.min;
+    }
+    return v;
+  }
+
+  // Checked at shallow nodes only (a few hundred calls per session).
+  bool check_deadline(int k) {
+    if (!aborted_ && k <= 1 && deadline_->expired()) aborted_ = true;
+    return aborted_;
+  }
+
+  Level& level(int k) { return levels_[k]; }
+  const SparseParams& params() const { return params_; }
+  const Model& model() const { return *model_; }
+  int num_actions() const { return num_actions_; }
+  bool state_only() const { return state_only_; }
+  bool use_leaf_expectation() const { return params_.leaf_expectation && state_only_; }
+  double discount() const { return discount_; }
+  double inv_c() const { return inv_c_; }
+  bool aborted() const { return aborted_; }
+  std::uint64_t weight_failures() const { return weight_failures_; }
+
+ private:
+  // The particle child j of (k, a) starts from: by weight, or uniformly under a delta.
+  static std::size_t kNoiseCount(const SparseParams& p) {
+    return static_cast<std::size_t>(p.particles > p.obs_samples ? p.particles : p.obs_samples);
+  }
+
+  std::size_t pick(int k, int j) const {
+    const Level& l = levels_[k];
+    const RandomStream picks(params_.seed, motion_key(l.key), Purpose::particle_pick);
+    if (l.delta) return picks.below(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(l.prop_size));
+    const std::size_t n = l.post.size();
+    const double target = picks.uniform(static_cast<std::uint32_t>(j)) * l.cumulative[n - 1];
+    std::size_t lo = 0, hi = n - 1;  // first index with cumulative > target
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (l.cumulative[mid] > target) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    return lo;
+  }
+
+  State simplified_child_state(int k, int a, int j) const {
+    const Level& l = levels_[k];
+    if (l.delta) return model_->apply(l.delta_state, a, l.noise[static_cast<std::size_t>(j)]);
+    const std::size_t i = pick(k, j);
+    return model_->apply(l.post.state(i), a, l.noise[i]);
+  }
+
+  std::array<Level, Profile::kMaxDepth + 1> levels_{};
+  std::array<double, kN> scratch_log_weights_{};
+  const Model* model_ = nullptr;
+  const Deadline* deadline_ = nullptr;
+  SparseParams params_{};
+  int num_actions_ = 0;
+  bool state_only_ = false;
+  bool aborted_ = false;
+  double discount_ = 1.0;
+  double inv_c_ = 1.0;
+  std::uint64_t weight_failures_ = 0;
+};
+
+}  // namespace sextant::sparse

@@ -1,0 +1,105 @@
+#pragma once
+// Parameters and results of the sparse-sampling planners (algorithm.md
+// sections 4-6). Capacities come from a profile (profile_*.hpp); these are the
+// run-time choices within them.
+#include <cstdint>
+
+#include "sextant/base/status.hpp"
+#include "sextant/sparse/theorem3.hpp"
+
+namespace sextant::sparse {
+
+enum class LbRule : std::uint8_t {
+  certified,  // section 3: min below the first simplified node (a valid lower bound)
+  paper,      // the paper's Theorem 2: min/max by each node's own beta (NOT certified)
+};
+enum class Strategy : std::uint8_t { random, gap };
+
+// How a planning session ended.
+enum class Outcome : std::uint8_t {
+  complete,            // the full planner evaluated the whole tree
+  separated,           // the adaptive planner separated the actions (certified under LbRule::certified)
+  tie,                 // tau_Z reached and two actions have equal estimates
+  iteration_budget,    // max_iterations used up first
+  deadline,            // the deadline expired first
+  pool_exhausted,      // no switchable node left because the tree pool was full
+  stored_depth_limit,  // no switchable node left above the stored depth
+};
+
+constexpr const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::complete: return "complete";
+    case Outcome::separated: return "separated";
+    case Outcome::tie: return "tie";
+    case Outcome::iteration_budget: return "iteration budget";
+    case Outcome::deadline: return "deadline";
+    case Outcome::pool_exhausted: return "pool exhausted";
+    case Outcome::stored_depth_limit: return "stored depth limit";
+  }
+  return "unknown";
+}
+
+struct SparseParams {
+  int depth = 3;          // d: observation levels below the root
+  int obs_samples = 50;   // C (the paper's K): children per propagated node
+  // N: particles of every particle set in the tree (the root belief is
+  // resampled to N when it holds a different number).
+  int particles = 50;
+  Strategy strategy = Strategy::random;
+  double initial_original_fraction = 0.15;
+  int switch_per_iteration = 5;
+  LbRule lb_rule = LbRule::certified;
+  int max_iterations = 1000;
+  // Posterior nodes at depths < stored_depth are kept in the pool (their
+  // propagated nodes can be switched); deeper ones are recomputed. 0 = as deep
+  // as the profile allows (min(depth, Profile::kMaxStoredDepth)).
+  int stored_depth = 0;
+  // At the deepest level of a state-only reward, replace the C sampled children
+  // of an original propagated node by the weighted mean reward of its N
+  // propagated particles (an exact identity in expectation: E_z r(b_z) = r(b^-)).
+  // An estimator change that speeds up the full planner too; off by default.
+  bool leaf_expectation = false;
+  std::uint64_t seed = 1;
+  // Confidence for the reported Theorem 3 guarantee.
+  double guarantee_confidence = 0.95;
+};
+
+// Root bounds after one iteration of the adaptive planner (iteration 0 is the
+// initial topology; tau_O when the initial fraction is 0).
+template <int MaxActions>
+struct IterationRecord {
+  double ub[MaxActions] = {};
+  double lb[MaxActions] = {};
+  std::uint64_t original_nodes = 0;
+};
+
+// Called after each iteration (the host timestamps iterations with it; core has no clock).
+struct IterationObserver {
+  void (*callback)(void* context, int iteration) = nullptr;
+  void* context = nullptr;
+  void notify(int iteration) const {
+    if (callback != nullptr) callback(context, iteration);
+  }
+};
+
+template <int MaxActions>
+struct SparseResult {
+  Status status = Status::ok;  // invalid_argument, deadline_reached, budget_exhausted, capacity_exceeded
+  Outcome outcome = Outcome::complete;
+  int num_actions = 0;
+  int action = 0;
+  bool certified = false;
+  double regret_bound = 0.0;     // max_{a != action} ub(a) - lb(action); < 0 when certified
+  double q[MaxActions] = {};     // full planner: the estimates; adaptive: midpoint of the final bounds
+  double ub[MaxActions] = {};
+  double lb[MaxActions] = {};
+  bool bounds_valid = true;      // false when the deadline hit before the first evaluation finished
+  int iterations = 0;            // refinement iterations after iteration 0
+  std::uint64_t original_nodes = 0;
+  std::uint64_t total_nodes = 0;  // propagated nodes in the tree
+  std::uint64_t stored_nodes = 0;
+  bool pool_exhausted = false;
+  Theorem3Guarantee guarantee{};
+};
+
+}  // namespace sextant::sparse

@@ -1,0 +1,109 @@
+#include "sextant/beacon/beacon_model.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "sextant/sparse/draws.hpp"
+#include "sextant/sparse/generative_model.hpp"
+
+namespace sextant::beacon {
+
+static_assert(sparse::GenerativeModel<BeaconModel>);
+
+const char* to_string(NoiseLaw law) {
+  switch (law) {
+    case NoiseLaw::grows_with_distance: return "grows-with-distance";
+    case NoiseLaw::paper_literal: return "paper-literal";
+    case NoiseLaw::constant: return "constant";
+  }
+  return "unknown";
+}
+
+namespace {
+bool finite(const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+}  // namespace
+
+Status validate(const BeaconParams& p) {
+  if (p.beacons.empty() || p.actions.empty()) return Status::invalid_argument;
+  for (const Point2& b : p.beacons) {
+    if (!finite(b)) return Status::invalid_argument;
+  }
+  for (const Obstacle& o : p.obstacles) {
+    if (!finite(o.center) || !(o.radius > 0.0) || !std::isfinite(o.radius) || !std::isfinite(o.penalty)) {
+      return Status::invalid_argument;
+    }
+  }
+  for (const Point2& a : p.actions) {
+    if (!finite(a)) return Status::invalid_argument;
+  }
+  if (!finite(p.goal) || !(p.reward_scale >= 0.0) || !std::isfinite(p.reward_scale) || !(p.goal_epsilon > 0.0) ||
+      !std::isfinite(p.goal_epsilon)) {
+    return Status::invalid_argument;
+  }
+  if (!(p.motion_noise_var > 0.0) || !std::isfinite(p.motion_noise_var) || !(p.noise_base_var > 0.0) ||
+      !std::isfinite(p.noise_base_var)) {
+    return Status::invalid_argument;
+  }
+  if (!(p.discount > 0.0 && p.discount <= 1.0)) return Status::invalid_argument;
+  return Status::ok;
+}
+
+BeaconModel::BeaconModel(const BeaconParams& params)
+    : params_(&params), motion_sigma_(std::sqrt(params.motion_noise_var)) {
+  double penalties = 0.0;
+  for (const Obstacle& o : params.obstacles) penalties += std::fabs(o.penalty);
+  max_abs_reward_ = params.reward_scale / params.goal_epsilon + penalties;
+}
+
+int BeaconModel::nearest_beacon(const State& x, double& distance) const {
+  int best = 0;
+  double best_sq = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < params_->beacons.size(); ++i) {
+    const double dx = x.x - params_->beacons[i].x, dy = x.y - params_->beacons[i].y;
+    const double sq = dx * dx + dy * dy;
+    if (sq < best_sq) {
+      best_sq = sq;
+      best = static_cast<int>(i);
+    }
+  }
+  distance = std::sqrt(best_sq);
+  return best;
+}
+
+double BeaconModel::observation_variance(double d) const {
+  const double base = params_->noise_base_var;
+  switch (params_->noise_law) {
+    case NoiseLaw::grows_with_distance: return base * (d > 1.0 ? d : 1.0);
+    case NoiseLaw::paper_literal: return d > 1.0 ? base / d : base;
+    case NoiseLaw::constant: return base;
+  }
+  return base;
+}
+
+BeaconModel::Observation BeaconModel::sample_observation(const State& x, int, const RandomStream& stream,
+                                                         std::uint32_t index) const {
+  double d = 0.0;
+  const Point2& b = params_->beacons[static_cast<std::size_t>(nearest_beacon(x, d))];
+  const double sigma = std::sqrt(observation_variance(d));
+  const sparse::NormalPair n = sparse::normal_pair(stream, index);
+  return {x.x - b.x + sigma * n.first, x.y - b.y + sigma * n.second};
+}
+
+double BeaconModel::log_observation(const Observation& z, const State& x, int) const {
+  double d = 0.0;
+  const Point2& b = params_->beacons[static_cast<std::size_t>(nearest_beacon(x, d))];
+  const double var = observation_variance(d);
+  const double ex = z.x - (x.x - b.x), ey = z.y - (x.y - b.y);
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  return -(ex * ex + ey * ey) / (2.0 * var) - std::log(kTwoPi * var);
+}
+
+bool BeaconModel::in_obstacle(const State& x) const {
+  for (const Obstacle& o : params_->obstacles) {
+    const double dx = x.x - o.center.x, dy = x.y - o.center.y;
+    if (dx * dx + dy * dy <= o.radius * o.radius) return true;
+  }
+  return false;
+}
+
+}  // namespace sextant::beacon

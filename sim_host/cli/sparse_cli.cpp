@@ -1,0 +1,151 @@
+#include "sparse_cli.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sextant::cli {
+
+void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_required) {
+  auto* planner = app.add_option("--planner", o.planner, "full | adaptive")->check(CLI::IsMember({"full", "adaptive"}));
+  if (planner_required) planner->required();
+  app.add_option("--depth", o.depth, "observation levels below the root (d)")
+      ->check(CLI::Range(1, Profile::kMaxDepth));
+  app.add_option("--obs-samples", o.obs_samples, "observation samples per propagated node (C, the paper's K)")
+      ->check(CLI::Range(1, Profile::kMaxObsSamples));
+  app.add_option("--particles", o.particles, "particles per belief (N)")
+      ->check(CLI::Range(1, static_cast<int>(Profile::kMaxParticles)));
+  app.add_option("--strategy", o.strategy, "topology refinement: random | gap")
+      ->check(CLI::IsMember({"random", "gap"}));
+  app.add_option("--initial-original-fraction", o.initial_original_fraction,
+                 "fraction of propagated nodes original at the start (1 = tau_Z, 0 = tau_O)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--switch-per-iteration", o.switch_per_iteration, "simplified nodes switched back per iteration")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--lb-rule", o.lb_rule, "certified (default) | paper (not certified)")
+      ->check(CLI::IsMember({"certified", "paper"}));
+  app.add_option("--max-iterations", o.max_iterations, "refinement iterations after iteration 0")
+      ->check(CLI::Range(0, Profile::kMaxIterations));
+  app.add_option("--deadline-ms", o.deadline_ms, "planning deadline in milliseconds (0: none)")
+      ->check(CLI::Range(0.0, 1e9));
+  app.add_option("--seed", o.seed, "random seed");
+  app.add_option("--stored-depth", o.stored_depth, "posterior levels kept in the pool (0: as deep as the profile allows)")
+      ->check(CLI::Range(0, Profile::kMaxStoredDepth));
+  app.add_flag("--leaf-expectation", o.leaf_expectation,
+               "deepest level of a state-only reward: weighted mean reward of the propagated particles "
+               "instead of C sampled children (speeds up both planners)");
+  app.add_flag("--json", o.json, "print one JSON object on stdout");
+}
+
+sparse::SparseParams to_params(const SparseCliOptions& o) {
+  sparse::SparseParams p;
+  p.depth = o.depth;
+  p.obs_samples = o.obs_samples;
+  p.particles = o.particles;
+  p.strategy = o.strategy == "gap" ? sparse::Strategy::gap : sparse::Strategy::random;
+  p.initial_original_fraction = o.initial_original_fraction;
+  p.switch_per_iteration = o.switch_per_iteration;
+  p.lb_rule = o.lb_rule == "paper" ? sparse::LbRule::paper : sparse::LbRule::certified;
+  p.max_iterations = o.max_iterations;
+  p.stored_depth = o.stored_depth;
+  p.leaf_expectation = o.leaf_expectation;
+  p.seed = o.seed;
+  return p;
+}
+
+SteadyDeadline::SteadyDeadline(double ms)
+    : end_(std::chrono::steady_clock::now() +
+           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double, std::milli>(ms))),
+      never_(!(ms > 0.0)) {}
+
+bool SteadyDeadline::expired() const { return !never_ && std::chrono::steady_clock::now() >= end_; }
+
+void IterationClock::on_iteration(void* self, int) {
+  auto* c = static_cast<IterationClock*>(self);
+  c->times.push_back(c->elapsed());
+}
+
+double IterationClock::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+namespace {
+nlohmann::json numbers(const double* v, int n) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < n; ++i) a.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr));
+  return a;
+}
+}  // namespace
+
+nlohmann::json result_json(const std::string& planner, const SparseResult& r,
+                           std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
+                           const std::vector<double>& times, double time_s, const sparse::SparseParams& params) {
+  nlohmann::json j;
+  j["planner"] = planner;
+  j["action"] = r.action;
+  j["time_s"] = time_s;
+  j["status"] = to_string(r.status);
+  j["outcome"] = to_string(r.outcome);
+  j["bounds_valid"] = r.bounds_valid;
+  j["total_nodes"] = r.total_nodes;
+  j["original_nodes"] = r.original_nodes;
+  j["depth"] = params.depth;
+  j["obs_samples"] = params.obs_samples;
+  j["particles"] = params.particles;
+  j["seed"] = params.seed;
+  j["leaf_expectation"] = params.leaf_expectation;
+  j["theorem3"] = {{"v_max", r.guarantee.v_max},
+                   {"lambda", r.guarantee.lambda},
+                   {"error_bound", r.guarantee.error_bound},
+                   {"confidence", r.guarantee.confidence}};
+  if (planner == "full") {
+    j["q"] = numbers(r.q, r.num_actions);
+  } else {
+    j["certified"] = r.certified;
+    j["regret_bound"] = std::isfinite(r.regret_bound) ? nlohmann::json(r.regret_bound) : nlohmann::json(nullptr);
+    j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : "certified";
+    j["strategy"] = params.strategy == sparse::Strategy::gap ? "gap" : "random";
+    j["ub"] = numbers(r.ub, r.num_actions);
+    j["lb"] = numbers(r.lb, r.num_actions);
+    j["stored_nodes"] = r.stored_nodes;
+    j["pool_exhausted"] = r.pool_exhausted;
+    nlohmann::json its = nlohmann::json::array();
+    for (std::size_t i = 0; i < iterations.size(); ++i) {
+      its.push_back({{"ub", numbers(iterations[i].ub, r.num_actions)},
+                     {"lb", numbers(iterations[i].lb, r.num_actions)},
+                     {"original_nodes", iterations[i].original_nodes},
+                     {"time_s", i < times.size() ? times[i] : time_s}});
+    }
+    j["iterations"] = its;
+  }
+  return j;
+}
+
+std::string result_text(const std::string& planner, const SparseResult& r,
+                        std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
+                        const std::vector<double>& times, double time_s, const sparse::SparseParams& params) {
+  std::ostringstream s;
+  s.precision(6);
+  s << planner << " sparse sampling: d=" << params.depth << " C=" << params.obs_samples << " N=" << params.particles
+    << " seed=" << params.seed << (params.leaf_expectation ? " (leaf expectation)" : "") << "\n";
+  if (planner == "full") {
+    for (int a = 0; a < r.num_actions; ++a) s << "  Q_hat(a" << a << ") = " << r.q[a] << "\n";
+  } else {
+    for (std::size_t i = 0; i < iterations.size(); ++i) {
+      s << "  iteration " << i << " (" << iterations[i].original_nodes << " original nodes, "
+        << (i < times.size() ? times[i] : time_s) << " s):";
+      for (int a = 0; a < r.num_actions; ++a) s << " a" << a << " [" << iterations[i].lb[a] << ", " << iterations[i].ub[a] << "]";
+      s << "\n";
+    }
+  }
+  s << "action " << r.action << "; outcome: " << to_string(r.outcome);
+  if (planner == "adaptive") {
+    s << "; " << (r.certified ? "certified" : "not certified") << ", regret bound " << r.regret_bound;
+    if (params.lb_rule == sparse::LbRule::paper) s << " (paper lb rule: not a certified bound)";
+  }
+  s << "\n" << r.original_nodes << " of " << r.total_nodes << " propagated nodes original; " << time_s << " s\n";
+  s << "Theorem 3: |error| <= " << r.guarantee.error_bound << " with probability >= " << r.guarantee.confidence
+    << " (lambda " << r.guarantee.lambda << ", V_max " << r.guarantee.v_max << ")\n";
+  return s.str();
+}
+
+}  // namespace sextant::cli

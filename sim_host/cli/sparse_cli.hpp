@@ -1,0 +1,75 @@
+#pragma once
+// What `sextant plan`, `sextant run` and `sextant bench sparse` share: the
+// planner options of cli.md, the host deadline and clock, the planners
+// (allocated once, before planning) and the JSON of a result.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sextant/base/deadline.hpp"
+#include "sextant/beacon/beacon_model.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_default.hpp"
+
+namespace sextant::cli {
+
+struct SparseCliOptions {
+  std::string planner = "adaptive";
+  int depth = 3;
+  int obs_samples = 50;
+  int particles = 50;
+  std::string strategy = "random";
+  double initial_original_fraction = 0.15;
+  int switch_per_iteration = 5;
+  std::string lb_rule = "certified";
+  int max_iterations = 1000;
+  double deadline_ms = 0.0;  // 0: none
+  std::uint64_t seed = 1;
+  int stored_depth = 0;
+  bool leaf_expectation = false;
+  bool json = false;
+};
+
+// Registers the planner options (with their ranges) on `app`.
+void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_required);
+sparse::SparseParams to_params(const SparseCliOptions& o);
+
+using Profile = sparse::DefaultProfile;
+using SparseResult = sparse::SparseResult<Profile::kMaxActions>;
+
+// A deadline on the steady clock.
+class SteadyDeadline final : public Deadline {
+ public:
+  explicit SteadyDeadline(double milliseconds);
+  [[nodiscard]] bool expired() const override;
+
+ private:
+  std::chrono::steady_clock::time_point end_;
+  bool never_;
+};
+
+// Seconds since construction, per adaptive iteration (IterationObserver target).
+struct IterationClock {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::vector<double> times;
+  static void on_iteration(void* self, int iteration);
+  sparse::IterationObserver observer() { return {&IterationClock::on_iteration, this}; }
+  double elapsed() const;
+};
+
+// cli.md's JSON for a full or adaptive result (plus outcome and guarantee keys).
+nlohmann::json result_json(const std::string& planner, const SparseResult& r,
+                           std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
+                           const std::vector<double>& iteration_times, double time_s,
+                           const sparse::SparseParams& params);
+// The readable form of the same.
+std::string result_text(const std::string& planner, const SparseResult& r,
+                        std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
+                        const std::vector<double>& iteration_times, double time_s,
+                        const sparse::SparseParams& params);
+
+}  // namespace sextant::cli

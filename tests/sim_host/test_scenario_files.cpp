@@ -1,0 +1,109 @@
+// Scenario files: the built-in default equals examples/beacon-default.json,
+// overlays keep the defaults they do not mention, and every bad file in
+// tests/data/scenarios/bad is rejected with a message naming the file and
+// the JSON path of the offending field.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "cli_common.hpp"
+#include "io/scenario.hpp"
+
+using sextant::io::parse_scenario;
+using sextant::io::read_scenario;
+using sextant::io::scenario_to_json;
+
+namespace {
+const std::string kData = std::string(SEXTANT_SOURCE_DIR) + "/tests/data/scenarios/";
+
+std::string error_of(const std::string& file) {
+  try {
+    (void)read_scenario(kData + "bad/" + file);
+  } catch (const sextant::cli::InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+}  // namespace
+
+TEST_CASE("examples/beacon-default.json is the built-in default scenario") {
+  const auto from_file = read_scenario(std::string(SEXTANT_SOURCE_DIR) + "/examples/beacon-default.json");
+  const sextant::io::Scenario built_in;
+  CHECK(scenario_to_json(from_file.mission) == scenario_to_json(built_in.mission));
+}
+
+TEST_CASE("the JSON form reads back to the same scenario") {
+  const sextant::io::Scenario built_in;
+  const auto text = scenario_to_json(built_in.mission).dump();
+  CHECK(scenario_to_json(parse_scenario(text, "round-trip").mission) == scenario_to_json(built_in.mission));
+}
+
+TEST_CASE("given keys overlay the default; the rest stays") {
+  const auto sc = read_scenario(kData + "good/beacons_only.json");
+  const sextant::io::Scenario d;
+  REQUIRE(sc.mission.model.beacons.size() == 2);
+  CHECK(sc.mission.model.beacons[1].x == doctest::Approx(8.0));
+  CHECK(sc.mission.model.obstacles.size() == d.mission.model.obstacles.size());
+  CHECK(sc.mission.steps == d.mission.steps);
+
+  const auto o = read_scenario(kData + "good/overlay.json");
+  REQUIRE(o.mission.model.obstacles.size() == 3);
+  CHECK(o.mission.model.obstacles[0].penalty == doctest::Approx(20.0));
+  CHECK(o.mission.model.obstacles[1].radius == doctest::Approx(1.0));  // obstacle defaults
+  CHECK(o.mission.model.goal.x == doctest::Approx(6.0));
+  CHECK(o.mission.model.reward_scale == doctest::Approx(50.0));
+  CHECK(o.mission.model.noise_law == sextant::beacon::NoiseLaw::paper_literal);
+  CHECK(o.mission.steps == 12);
+  CHECK(o.faults.contains("anything"));
+
+  const auto all = read_scenario(kData + "good/all_fields.json");
+  CHECK(all.mission.model.actions.size() == 2);
+  CHECK(all.mission.initial_cov[0][1] == doctest::Approx(0.05));
+  CHECK(all.mission.model.discount == doctest::Approx(0.95));
+  CHECK(all.mission.model.noise_base_var == doctest::Approx(0.04));
+}
+
+TEST_CASE("bad scenario files are rejected with the file and the field") {
+  struct Case {
+    const char* file;
+    const char* fragment;
+  };
+  const Case cases[] = {
+      {"negative_radius.json", "obstacles[2].radius: expected a number in (0, 1e+06], got -1"},
+      {"no_beacons.json", "beacons: expected an array of 1 to 8 entries"},
+      {"too_many_beacons.json", "beacons: expected an array of 1 to 8 entries"},
+      {"beacon_not_number.json", "beacons[0][1]: expected a number"},
+      {"beacon_three_coords.json", "beacons[0]: expected a point [x, y]"},
+      {"negative_reward_scale.json", "goal.reward_scale: expected a number in [0, 1e+09], got -5"},
+      {"zero_epsilon.json", "goal.epsilon: expected a number"},
+      {"unknown_law.json", "observation_noise.law: expected one of"},
+      {"zero_base_var.json", "observation_noise.base_var: expected a number in (0, 100]"},
+      {"cov_not_pd.json", "initial_belief.cov: expected a symmetric positive definite"},
+      {"cov_not_symmetric.json", "initial_belief.cov: expected a symmetric positive definite"},
+      {"negative_motion_var.json", "motion_noise_var: expected a number in (0, 100]"},
+      {"too_many_actions.json", "actions: expected an array of 1 to 4 entries"},
+      {"zero_steps.json", "steps: expected an integer in [1, 1000], got 0"},
+      {"fractional_steps.json", "steps: expected an integer in [1, 1000], got 2.5"},
+      {"negative_goal_radius.json", "goal_radius: expected a number"},
+      {"unknown_key.json", "beacon: unknown key"},
+      {"unknown_obstacle_key.json", "obstacles[0].size: unknown key"},
+      {"obstacle_without_center.json", "obstacles[0].center: expected a point [x, y] (required)"},
+      {"overflow_number.json", "expected valid JSON"},
+      {"truncated.json", "expected valid JSON"},
+      {"not_object.json", "(top level): expected an object"},
+      {"discount_above_one.json", "discount: expected a number in (0, 1], got 1.5"},
+      {"faults_not_object.json", "faults: expected an object, got 3"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = c.file;
+    CAPTURE(file);
+    const std::string message = error_of(c.file);
+    CAPTURE(message);
+    CHECK(message.find(std::string("bad/") + c.file + ": ") != std::string::npos);
+    CHECK(message.find(c.fragment) != std::string::npos);
+  }
+}
+
+TEST_CASE("a missing file is an input error") {
+  CHECK_THROWS_AS((void)read_scenario(kData + "does-not-exist.json"), sextant::cli::InputError);
+}

@@ -1,0 +1,96 @@
+// The simulated world: ground truth moves by the motion model, readings come
+// from the truth with the scenario's noise law, collisions and the goal are
+// detected; and the particle filter tracks the truth in the default scenario.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "alloc_guard.hpp"
+#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/sparse/particle_filter.hpp"
+#include "world/beacon_world.hpp"
+
+using namespace sextant;
+using beacon::Point2;
+
+TEST_CASE("the world is deterministic for a seed and moves by the action") {
+  const beacon::BeaconMission m = beacon::default_mission();
+  world::BeaconWorld w1(m, 3), w2(m, 3), w3(m, 4);
+  const world::WorldStep a = w1.apply(0), b = w2.apply(0), c = w3.apply(0);
+  CHECK(a.position.x == doctest::Approx(b.position.x).epsilon(1e-15));
+  CHECK(a.reading.y == doctest::Approx(b.reading.y).epsilon(1e-15));
+  CHECK_FALSE(std::fabs(a.position.x - c.position.x) < 1e-12);
+  CHECK(std::fabs(a.position.x - (m.true_start.x + 1.0)) < 0.5);  // action 0 is (1, 0), sigma 0.1
+  CHECK(std::fabs(a.position.y - m.true_start.y) < 0.5);
+}
+
+TEST_CASE("motion and reading noise have the scenario's variances") {
+  beacon::BeaconMission m = beacon::default_mission();
+  m.model.beacons.clear();
+  (void)m.model.beacons.push_back({0.0, 0.0});
+  m.model.noise_law = beacon::NoiseLaw::grows_with_distance;
+  m.model.noise_base_var = 0.01;
+  m.true_start = {3.0, 0.0};  // after action (1, 0): distance ~4 from the beacon -> var 0.04
+  double sum_motion = 0.0, sum_motion_sq = 0.0, sum_read = 0.0, sum_read_sq = 0.0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    world::BeaconWorld w(m, static_cast<std::uint64_t>(i) + 1);
+    const world::WorldStep s = w.apply(0);
+    const double dm = s.position.x - 4.0;
+    const double dr = s.reading.x - s.position.x;  // beacon at the origin: reading = x + noise
+    sum_motion += dm;
+    sum_motion_sq += dm * dm;
+    sum_read += dr;
+    sum_read_sq += dr * dr;
+  }
+  CHECK(std::fabs(sum_motion / n) < 0.01);
+  CHECK(sum_motion_sq / n == doctest::Approx(0.01).epsilon(0.1));
+  CHECK(std::fabs(sum_read / n) < 0.02);
+  CHECK(sum_read_sq / n == doctest::Approx(0.04).epsilon(0.1));
+}
+
+TEST_CASE("collisions and the goal are detected from the truth") {
+  beacon::BeaconMission m = beacon::default_mission();
+  m.model.obstacles.clear();
+  (void)m.model.obstacles.push_back({{1.0, 0.0}, 0.5, 50.0});
+  m.true_start = {0.0, 0.0};
+  m.model.goal = {2.0, 0.0};
+  m.goal_radius = 0.5;
+  world::BeaconWorld w(m, 9);
+  const world::WorldStep s1 = w.apply(0);
+  CHECK(s1.collided);
+  CHECK_FALSE(s1.at_goal);
+  const world::WorldStep s2 = w.apply(0);
+  CHECK_FALSE(s2.collided);
+  CHECK(s2.at_goal);
+  CHECK(s2.reward < 0.0);  // the reward of the position it left: inside the obstacle
+}
+
+TEST_CASE("the particle filter tracks the truth in the default scenario") {
+  const beacon::BeaconMission m = beacon::default_mission();
+  const beacon::BeaconModel model(m.model);
+  world::BeaconWorld w(m, 21);
+  sparse::ParticleBelief<Point2, 200> belief;
+  REQUIRE(beacon::sample_initial_belief(m, 200, 5, belief) == Status::ok);
+  const int actions[] = {0, 1, 0, 1, 0, 1, 0, 1};
+  for (int step = 0; step < 8; ++step) {
+    const world::WorldStep s = w.apply(actions[step]);
+    sparse::FilterReport report;
+    {
+      test::AllocationGuard guard;
+      report = sparse::filter_update(model, belief, actions[step], s.reading, 77, static_cast<std::uint32_t>(step));
+      CHECK(guard.allocations() == 0);
+    }
+    CHECK(report.status == Status::ok);
+    double mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < belief.size(); ++i) {
+      mx += belief.weight(i) * belief.state(i).x;
+      my += belief.weight(i) * belief.state(i).y;
+    }
+    const double error = std::hypot(mx - s.position.x, my - s.position.y);
+    CAPTURE(step);
+    CAPTURE(error);
+    // The reading's standard deviation is 0.1 * sqrt(max(1, d)) <= 0.25 here.
+    CHECK(error < 0.3);
+  }
+}

@@ -88,29 +88,6 @@ TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3") {
   }
 }
 
-TEST_CASE("switching every node back to original reaches the full planner's numbers") {
-  // Start at tau_O and let the refinement run with a huge budget: once every
-  // switchable node is original (stored depth = depth) the root bounds must
-  // equal the full planner's estimates exactly, which exercises the
-  // incremental re-evaluation and the walk up.
-  Fixture f(8);
-  SparseParams p = small_params(2, 4, 8, 5);
-  p.initial_original_fraction = 0.0;
-  p.switch_per_iteration = 3;
-  p.max_iterations = 100000;
-  p.leaf_expectation = true;  // the deepest level then never needs switching and is computed alike
-  p.strategy = Strategy::random;
-  // Make separation impossible: compare with a variant that never stops early.
-  SparseParams p_full = p;
-  p_full.initial_original_fraction = 1.0;
-  const Full::Result full = f.full->plan(f.model, f.root, p_full);
-  const Adaptive::Result adaptive = f.adaptive->plan(f.model, f.root, p);
-  if (adaptive.outcome == Outcome::tie || (adaptive.outcome == Outcome::separated && adaptive.original_nodes == 0)) {
-    MESSAGE("separated before switching everything; see the next case");
-  }
-  CHECK(adaptive.action == full.action);
-}
-
 TEST_CASE("the same seed gives the same result; another seed another one") {
   Fixture f(20);
   SparseParams p = small_params(2, 8, 20, 31);

@@ -97,7 +97,7 @@ class AdaptiveSparsePlanner {
         params.max_iterations < Profile::kMaxIterations ? params.max_iterations : Profile::kMaxIterations;
     int iteration = 0;
     for (;;) {
-      if (separated()) {
+      if (params.stop_at_separation && separated()) {
         result.outcome = Outcome::separated;
         break;
       }
@@ -112,7 +112,9 @@ class AdaptiveSparsePlanner {
         break;
       }
       if (!collect_candidates()) {
-        if (pool_exhausted_) {
+        if (separated()) {
+          result.outcome = Outcome::separated;
+        } else if (pool_exhausted_) {
           result.outcome = Outcome::pool_exhausted;
           result.status = Status::capacity_exceeded;
         } else if (stored_depth_ < params.depth) {

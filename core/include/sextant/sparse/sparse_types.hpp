@@ -50,6 +50,9 @@ struct SparseParams {
   int switch_per_iteration = 5;
   LbRule lb_rule = LbRule::certified;
   int max_iterations = 1000;
+  // false: keep refining after the actions separate, until no switchable node
+  // is left (tests, and plots of the bounds converging).
+  bool stop_at_separation = true;
   // Posterior nodes at depths < stored_depth are kept in the pool (their
   // propagated nodes can be switched); deeper ones are recomputed. 0 = as deep
   // as the profile allows (min(depth, Profile::kMaxStoredDepth)).

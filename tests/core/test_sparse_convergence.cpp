@@ -1,0 +1,166 @@
+// On small discrete problems the sparse-sampling estimates approach the
+// exact values (the lead's exact planner, sextant/pomdp/exact_full.hpp) as C
+// and N grow; and the adaptive planner's bounds bracket the exact Q* in the
+// limit. Fixed seeds; tolerances stated below. Also exercises the tabular
+// model behind the generative interface (alias tables).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "alloc_guard.hpp"
+#include "sextant/pomdp/exact_full.hpp"
+#include "sextant/pomdp/tabular_generative.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_default.hpp"
+#include "test_models.hpp"
+
+using namespace sextant;
+using namespace sextant::sparse;
+
+namespace {
+
+using Storage = test::ModelStorage<4, 2, 3>;
+using Full = FullSparsePlanner<TabularGenerative, DefaultProfile>;
+using Adaptive = AdaptiveSparsePlanner<TabularGenerative, DefaultProfile>;
+
+struct Tables {
+  AliasEntry alias[2 * 4 * 4 + 2 * 4 * 3];
+  double log_obs[2 * 4 * 3];
+  std::uint32_t scratch_i[4];
+  double scratch_v[4];
+};
+
+// N particles from b0 by inverse CDF.
+void root_from(const TabularPomdp& m, int n, ParticleBelief<int, DefaultProfile::kMaxParticles>& root) {
+  root.set_size(static_cast<std::size_t>(n));
+  const RandomStream draw(5, 0xB0, Purpose::filter);
+  for (int i = 0; i < n; ++i) {
+    const double u = draw.uniform(static_cast<std::uint32_t>(i));
+    double c = 0.0;
+    int s = 0;
+    for (; s < m.num_states - 1; ++s) {
+      c += m.initial_belief[static_cast<std::size_t>(s)];
+      if (u < c) break;
+    }
+    root.state(static_cast<std::size_t>(i)) = s;
+    root.set_log_weight(static_cast<std::size_t>(i), 0.0);
+  }
+  (void)root.normalise();
+}
+
+}  // namespace
+
+TEST_CASE("alias tables sample rows with the right frequencies") {
+  const double p[5] = {0.5, 0.0, 0.2, 0.25, 0.05};
+  AliasEntry out[5];
+  std::uint32_t idx[5];
+  double scaled[5];
+  build_alias_row(p, out, idx, scaled);
+  Storage s;
+  test::make_random(s, 4, 2, 3, 1, 0.9);
+  int counts[5] = {};
+  const RandomStream stream(3, 4, Purpose::generic);
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const philox::Block b = stream.block(static_cast<std::uint32_t>(i));
+    const auto column = static_cast<std::uint32_t>((static_cast<std::uint64_t>(b[0]) * 5u) >> 32);
+    const bool keep = b[1] < out[column].threshold || out[column].threshold == 0xFFFFFFFFu;
+    ++counts[keep ? column : out[column].alias];
+  }
+  for (int k = 0; k < 5; ++k) CHECK(counts[k] / static_cast<double>(n) == doctest::Approx(p[k]).epsilon(0.02).scale(1.0));
+  CHECK(counts[1] == 0);
+}
+
+TEST_CASE("sparse-sampling estimates approach the exact Q as C = N grows (tolerance 0.1 at C = N = 100)") {
+  auto full = std::make_unique<Full>();
+  double mean_error_small = 0.0, mean_error_large = 0.0;
+  const int seeds = 6;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Storage s;
+    test::make_random(s, 4, 2, 3, static_cast<std::uint64_t>(seed), 0.9);
+    const TabularPomdp m = s.view();
+    static Tables t;
+    TabularGenerative model;
+    REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+    double q[2] = {};
+    double ws[exact::full_workspace_doubles(4, 2)];
+    REQUIRE(exact::solve_full(m, 2, q, ws) == Status::ok);
+    for (int size : {8, 100}) {
+      ParticleBelief<int, DefaultProfile::kMaxParticles> root;
+      root_from(m, size, root);
+      SparseParams p;
+      p.depth = 2;
+      p.obs_samples = size;
+      p.particles = size;
+      p.seed = static_cast<std::uint64_t>(seed) * 7;
+      Full::Result r;
+      {
+        test::AllocationGuard guard;
+        r = full->plan(model, root, p);
+        CHECK(guard.allocations() == 0);
+      }
+      const double error = 0.5 * (std::fabs(r.q[0] - q[0]) + std::fabs(r.q[1] - q[1]));
+      (size == 8 ? mean_error_small : mean_error_large) += error / seeds;
+    }
+  }
+  MESSAGE("mean |Q_hat - Q*|: C=N=8: " << mean_error_small << ", C=N=100: " << mean_error_large);
+  CHECK(mean_error_large < 0.1);
+  CHECK(mean_error_large < mean_error_small);
+}
+
+TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z ends at the full numbers") {
+  // An action-dependent reward: the deepest level is switchable, so letting
+  // the refinement run to tau_Z (every stored node switched, stored depth =
+  // depth) must land exactly on the full planner's estimates, which exercises
+  // the incremental re-evaluation and the walk up.
+  Storage s;
+  test::make_random(s, 4, 2, 3, 3, 0.9);
+  const TabularPomdp m = s.view();
+  static Tables t;
+  TabularGenerative model;
+  REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+  REQUIRE_FALSE(model.state_only_reward());
+  ParticleBelief<int, DefaultProfile::kMaxParticles> root;
+  root_from(m, 10, root);
+  auto full = std::make_unique<Full>();
+  auto adaptive = std::make_unique<Adaptive>();
+  SparseParams p;
+  p.depth = 2;
+  p.obs_samples = 6;
+  p.particles = 10;
+  p.seed = 99;
+  p.initial_original_fraction = 1.0;
+  const Full::Result f = full->plan(model, root, p);
+  const Adaptive::Result at_z = adaptive->plan(model, root, p);
+  for (int a = 0; a < 2; ++a) {
+    CHECK_FALSE(at_z.ub[a] < f.q[a]);
+    CHECK_FALSE(at_z.ub[a] > f.q[a]);
+  }
+  for (Strategy strategy : {Strategy::random, Strategy::gap}) {
+    p.initial_original_fraction = 0.0;
+    p.strategy = strategy;
+    p.switch_per_iteration = 1;
+    p.max_iterations = 1000;
+    p.stop_at_separation = false;
+    Adaptive::Result r;
+    {
+      test::AllocationGuard guard;
+      r = adaptive->plan(model, root, p);
+      CHECK(guard.allocations() == 0);
+    }
+    CHECK((r.outcome == Outcome::tie || r.outcome == Outcome::separated));  // ran out of switchable nodes: tau_Z
+    CHECK(r.original_nodes == r.total_nodes);
+    for (int a = 0; a < 2; ++a) {
+      CHECK_FALSE(r.ub[a] < f.q[a]);
+      CHECK_FALSE(r.ub[a] > f.q[a]);
+      CHECK_FALSE(r.lb[a] < f.q[a]);
+      CHECK_FALSE(r.lb[a] > f.q[a]);
+    }
+    // Iteration 0 is tau_O.
+    const auto its = adaptive->iterations();
+    REQUIRE(its.size() == static_cast<std::size_t>(r.iterations) + 1);
+    CHECK(its[0].original_nodes == 0);
+  }
+}

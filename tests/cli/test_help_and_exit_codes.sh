@@ -1,0 +1,46 @@
+# The contract's exit codes at the top level (cli.md): every subcommand (and
+# every `bench` benchmark) answers --help with exit 0 and help text on stdout,
+# and an unknown flag with exit 2 and a message on stderr. The lists are read
+# from `sextant --help` and `sextant bench --help`, so a new subcommand is
+# covered without editing this file.
+source "$(dirname "$0")/lib.sh"
+
+expect_exit 0 --help
+expect_contains "$SCRATCH/out" "Subcommands:"
+# Subcommand names: the indented first words of the lines after "Subcommands:".
+mapfile -t subcommands < <(awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' "$SCRATCH/out")
+(( ${#subcommands[@]} >= 7 )) || fail "expected at least 7 subcommands in 'sextant --help', got ${#subcommands[@]}"
+for required in random-pomdp exact plan run pil deploy bench; do
+  printf '%s\n' "${subcommands[@]}" | grep -qx "$required" || fail "'sextant --help' does not list $required"
+done
+
+expect_exit 0 bench --help
+mapfile -t benchmarks < <(awk '/^Benchmarks:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' "$SCRATCH/out")
+(( ${#benchmarks[@]} >= 3 )) || fail "expected at least 3 benchmarks in 'sextant bench --help', got ${#benchmarks[@]}"
+
+commands=("${subcommands[@]}")
+for b in "${benchmarks[@]}"; do commands+=("bench $b"); done
+
+failures=0
+for c in "${commands[@]}"; do
+  read -r -a words <<<"$c"
+  run_sextant "${words[@]}" --help
+  if [[ "$status" != 0 || ! -s "$SCRATCH/out" ]]; then
+    echo "FAIL: 'sextant $c --help' exited $status (expected 0 with help on stdout): $(head -c 300 "$SCRATCH/err")" >&2
+    failures=$((failures + 1))
+  fi
+  run_sextant "${words[@]}" --no-such-flag-xyz
+  if [[ "$status" != 2 || ! -s "$SCRATCH/err" ]]; then
+    echo "FAIL: 'sextant $c --no-such-flag-xyz' exited $status (expected 2 with a message on stderr)" >&2
+    failures=$((failures + 1))
+  fi
+done
+
+# Top level: no subcommand or an unknown one is a usage error.
+expect_exit 2
+expect_exit 2 no-such-subcommand
+expect_contains "$SCRATCH/err" "no-such-subcommand"
+expect_exit 2 bench no-such-benchmark
+
+(( failures == 0 )) || fail "$failures of $(( 2 * ${#commands[@]} )) checks failed"
+echo "ok: ${#commands[@]} commands"

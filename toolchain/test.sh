@@ -13,6 +13,7 @@ run_preset() {
   cmake --preset "$1" >/dev/null
   cmake --build --preset "$1" -j "$jobs"
   ctest --preset "$1" -j "$jobs"
+  echo "== $1: done at ${SECONDS} s since the start ==" >&2
 }
 
 run_preset host-debug

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Determinism across targets: the same seed must give the same actions (and
-# the same total reward, to the last printed digit) on x86 (the Linux firmware
-# built for the host, run natively), aarch64 (qemu-aarch64) and the Cortex-M7
-# (qemu-system-arm mps2-an500). Runs several seeds, with sensor faults on so
+# the same total reward, to the last printed digit) on x86 (the mission
+# application in process, `sextant run --profile mcu`, and the Linux firmware
+# built for the host behind the link), aarch64 (qemu-aarch64) and the
+# Cortex-M7 (qemu-system-arm mps2-an500). Runs several seeds, with sensor faults on so
 # that the gate and the sensor-loss logic take part.
 #   compare_actions.sh SEXTANT AARCH64_IMAGE M7_IMAGE
 set -euo pipefail
@@ -16,12 +17,13 @@ extract() { grep -o '"actions":\[[^]]*\]' <<<"$1"; grep -o '"total_reward":[^,}]
 failures=0
 for seed in 1 2 3 4; do
   flags=(--seed "$seed" --steps 14 --dropout 0.2 --outliers 0.05 --json)
+  in_process=$(extract "$("$sextant" run --profile mcu "${flags[@]}" 2>/dev/null)")
   native=$(extract "$("$sextant" pil --target native "${flags[@]}")")
   aarch64=$(extract "$("$sextant" pil --target aarch64 --firmware "$aarch64_image" "${flags[@]}")")
   m7=$(extract "$("$sextant" pil --target mps2-an500 --firmware "$m7_image" "${flags[@]}")")
-  echo "seed $seed: x86: $native" | tr '\n' ' '; echo
-  for name in aarch64 m7; do
-    if [ "${!name}" != "$native" ]; then
+  echo "seed $seed: x86 in process: $in_process" | tr '\n' ' '; echo
+  for name in native aarch64 m7; do
+    if [ "${!name}" != "$in_process" ]; then
       echo "FAIL: seed $seed: $name differs: ${!name}" | tr '\n' ' ' >&2; echo >&2
       failures=$((failures + 1))
     fi

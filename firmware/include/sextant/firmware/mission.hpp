@@ -155,6 +155,9 @@ class MissionApp {
   [[nodiscard]] hal::MissionMode mode() const { return mode_; }
   [[nodiscard]] std::uint32_t steps() const { return step_; }
   [[nodiscard]] std::array<double, 2> estimate() const { return mean(); }
+  // The last planning session's result (valid after a cycle that planned).
+  [[nodiscard]] const typename Planner::Result& last_plan() const { return last_plan_; }
+  [[nodiscard]] const Planner& planner() const { return *planner_; }
 
  private:
   static constexpr std::uint64_t kFilterKey = 0xF17E5A7Bull;
@@ -164,7 +167,7 @@ class MissionApp {
     p.seed = mix64(seed_ ^ mix64(static_cast<std::uint64_t>(step_) + 0x5E55ull));
     const std::uint64_t t0 = hal_.clock.now_us();
     const hal::ClockDeadline deadline(hal_.clock, config_.plan_budget_us);
-    const typename Planner::Result result = planner_->plan(model_, belief_, p, deadline);
+    const typename Planner::Result& result = last_plan_ = planner_->plan(model_, belief_, p, deadline);
     report.plan_time_us = hal_.clock.now_us() - t0;
     report.planned = true;
     report.plan_status = result.status;
@@ -252,6 +255,7 @@ class MissionApp {
   Planner* planner_;
   hal::Hal hal_;
   Belief belief_{};
+  typename Planner::Result last_plan_{};
   ReadingGate gate_;
   GateCounts counts_{};
   hal::MissionMode mode_ = hal::MissionMode::tracking;

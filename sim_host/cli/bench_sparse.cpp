@@ -1,11 +1,234 @@
-// Placeholder until its issue lands: says so and fails.
+// `sextant bench sparse`: full vs adaptive sparse sampling in one process
+// (docs/bench-sparse.md). Experiment 2: random tabular POMDPs (|X| = 1000,
+// |Z| = 2000, |A| = 2; d = 3, K = N = 50 and 90). Experiment 3: the beacon
+// mission's first planning session (d = 3, C = N = 50) over many seeds, and
+// the 10-step mission, where at every step the full planner plans from the
+// same belief as the adaptive one (action agreement per session).
+//
+// Times are the planning thread's CPU time (the machine is shared; wall
+// time under load says little), medians over seeds. "plain full" samples the
+// deepest level like the paper; "improved full" uses --leaf-expectation (the
+// weighted mean reward of the propagated particles at the deepest level),
+// and is compared with the adaptive planner using the same shortcut.
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
+#include <iostream>
 
 #include "cli_common.hpp"
+#include "io/random_pomdp.hpp"
+#include "io/scenario.hpp"
+#include "sextant/beacon/mission.hpp"
+#include "sextant/pomdp/tabular_generative.hpp"
+#include "sparse_cli.hpp"
+#include "world/beacon_world.hpp"
 
 namespace sextant::cli {
-int bench_sparse(int, char**) {
-  std::fprintf(stderr, "sextant bench sparse: not built yet\n");
-  return kExitFailure;
+namespace {
+
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Series {
+  std::vector<double> full, adaptive;
+  int agree = 0, sessions = 0;
+  nlohmann::json json(const std::string& name) const {
+    const double mf = median(full), ma = median(adaptive);
+    return {{"name", name},          {"sessions", sessions},
+            {"median_full_s", mf},   {"median_adaptive_s", ma},
+            {"ratio", ma > 0 ? mf / ma : 0.0}, {"same_action", agree},
+            {"same_action_fraction", sessions > 0 ? static_cast<double>(agree) / sessions : 0.0}};
+  }
+};
+
+void print_row(const nlohmann::json& r) {
+  std::fprintf(stderr, "  %-44s sessions %3d  full %8.4f s  adaptive %8.4f s  ratio %6.2f  same action %d/%d\n",
+               r["name"].get<std::string>().c_str(), r["sessions"].get<int>(), r["median_full_s"].get<double>(),
+               r["median_adaptive_s"].get<double>(), r["ratio"].get<double>(), r["same_action"].get<int>(),
+               r["sessions"].get<int>());
+}
+
+template <typename Model, typename Belief>
+void compare(const Model& model, const Belief& root, sparse::SparseParams full_params, sparse::SparseParams adaptive_params,
+             sparse::FullSparsePlanner<Model, Profile>& full, sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive,
+             Series& out) {
+  double t0 = cpu_now();
+  const SparseResult f = full.plan(model, root, full_params);
+  double t1 = cpu_now();
+  const SparseResult a = adaptive.plan(model, root, adaptive_params);
+  double t2 = cpu_now();
+  out.full.push_back(t1 - t0);
+  out.adaptive.push_back(t2 - t1);
+  ++out.sessions;
+  if (f.action == a.action) ++out.agree;
+}
+
+}  // namespace
+
+int bench_sparse(int argc, char** argv) {
+  CLI::App app{"Full vs adaptive sparse sampling: the paper's Experiments 2 and 3", "sextant bench sparse"};
+  int seeds = 50, plain_seeds = 5, mission_seeds = 20, exp2_seeds = 3;
+  std::string strategy = "random";
+  bool json = false, skip_exp2 = false, skip_mission = false;
+  app.add_option("--seeds", seeds, "Experiment 3 first planning sessions")->check(CLI::Range(1, 10000));
+  app.add_option("--plain-full-seeds", plain_seeds, "of those, how many also run the plain full planner (slow)")
+      ->check(CLI::Range(0, 10000));
+  app.add_option("--mission-seeds", mission_seeds, "Experiment 3 10-step missions")->check(CLI::Range(0, 10000));
+  app.add_option("--exp2-seeds", exp2_seeds, "Experiment 2 random POMDPs per (K, N)")->check(CLI::Range(0, 1000));
+  app.add_option("--strategy", strategy, "adaptive refinement strategy")->check(CLI::IsMember({"random", "gap"}));
+  app.add_flag("--skip-exp2", skip_exp2, "skip Experiment 2");
+  app.add_flag("--skip-mission", skip_mission, "skip the missions");
+  app.add_flag("--json", json, "print one JSON object on stdout");
+  if (auto code = parse_arguments(app, argc, argv)) return *code;
+  return run_guarded("sextant bench sparse", [&]() -> int {
+    nlohmann::json rows = nlohmann::json::array();
+    const sparse::Strategy strat = strategy == "gap" ? sparse::Strategy::gap : sparse::Strategy::random;
+
+    // --- Experiment 3: first planning session -----------------------------
+    {
+      const io::Scenario sc;
+      const beacon::BeaconModel model(sc.mission.model);
+      auto full = std::make_unique<sparse::FullSparsePlanner<beacon::BeaconModel, Profile>>();
+      auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>>();
+      auto root = std::make_unique<sparse::ParticleBelief<beacon::Point2, Profile::kMaxParticles>>();
+      Series plain, improved, adaptive_vs_improved;
+      std::fprintf(stderr, "Experiment 3, first planning session (d=3, C=N=50), %d seeds...\n", seeds);
+      for (int s = 1; s <= seeds; ++s) {
+        (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
+        sparse::SparseParams p;
+        p.depth = 3;
+        p.obs_samples = 50;
+        p.particles = 50;
+        p.strategy = strat;
+        p.seed = static_cast<std::uint64_t>(s);
+        sparse::SparseParams le = p;
+        le.leaf_expectation = true;
+        if (s <= plain_seeds) compare(model, *root, p, p, *full, *adaptive, plain);
+        compare(model, *root, le, le, *full, *adaptive, improved);
+        compare(model, *root, le, p, *full, *adaptive, adaptive_vs_improved);
+      }
+      rows.push_back(plain.json("exp3 first session: plain full vs adaptive"));
+      rows.push_back(improved.json("exp3 first session: improved full vs adaptive+le"));
+      rows.push_back(adaptive_vs_improved.json("exp3 first session: improved full vs adaptive"));
+      for (std::size_t i = rows.size() - 3; i < rows.size(); ++i) print_row(rows[i]);
+
+      // --- Experiment 3: 10-step missions (adaptive drives; full replans the same belief)
+      if (!skip_mission && mission_seeds > 0) {
+        std::fprintf(stderr, "Experiment 3, 10-step missions (leaf expectation), %d seeds...\n", mission_seeds);
+        Series steps;
+        std::vector<double> mission_full, mission_adaptive;
+        int reached = 0, collisions = 0;
+        for (int s = 1; s <= mission_seeds; ++s) {
+          sparse::SparseParams p;
+          p.depth = 3;
+          p.obs_samples = 50;
+          p.particles = 50;
+          p.strategy = strat;
+          p.leaf_expectation = true;
+          using Adaptive = sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>;
+          beacon::Mission<Adaptive, Profile::kMaxParticles> mission(model, *adaptive, p, static_cast<std::uint64_t>(s));
+          (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
+          mission.start(*root);
+          world::BeaconWorld world(sc.mission, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
+          double total_full = 0.0, total_adaptive = 0.0;
+          beacon::Point2 reading;
+          bool have = false;
+          for (int k = 0; k < sc.mission.steps; ++k) {
+            const double t0 = cpu_now();
+            const auto st = mission.step(have ? &reading : nullptr);
+            const double t1 = cpu_now();
+            sparse::SparseParams fp = p;
+            fp.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
+            const SparseResult f = full->plan(model, mission.belief(), fp);
+            const double t2 = cpu_now();
+            total_adaptive += t1 - t0;
+            total_full += t2 - t1;
+            steps.adaptive.push_back(t1 - t0);
+            steps.full.push_back(t2 - t1);
+            ++steps.sessions;
+            if (f.action == st.action) ++steps.agree;
+            const world::WorldStep w = world.apply(st.action);
+            if (w.collided) ++collisions;
+            reading = w.reading;
+            have = true;
+            if (w.at_goal) {
+              ++reached;
+              break;
+            }
+          }
+          mission_full.push_back(total_full);
+          mission_adaptive.push_back(total_adaptive);
+        }
+        nlohmann::json r = steps.json("exp3 mission steps: improved full vs adaptive+le");
+        r["missions"] = mission_seeds;
+        r["reached_goal"] = reached;
+        r["collisions"] = collisions;
+        r["median_mission_full_s"] = median(mission_full);
+        r["median_mission_adaptive_s"] = median(mission_adaptive);
+        rows.push_back(r);
+        print_row(r);
+        std::fprintf(stderr, "  missions: %d/%d reached the goal, %d collisions; median mission planning time full %.3f s, "
+                             "adaptive %.3f s\n",
+                     reached, mission_seeds, collisions, median(mission_full), median(mission_adaptive));
+      }
+    }
+
+    // --- Experiment 2: random tabular POMDPs ---------------------------------
+    if (!skip_exp2 && exp2_seeds > 0) {
+      for (int size : {50, 90}) {
+        Series series;
+        std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size, exp2_seeds);
+        for (int s = 1; s <= exp2_seeds; ++s) {
+          const io::PomdpTables tables = io::make_random_pomdp(1000, 2, 2000, static_cast<std::uint64_t>(s), 0.95);
+          const TabularPomdp view = tables.view();
+          const TabularGenerative::Sizes sizes = TabularGenerative::sizes(view);
+          std::vector<AliasEntry> alias(sizes.alias_entries);
+          std::vector<double> log_obs(sizes.log_observation), scratch_v(sizes.scratch_values);
+          std::vector<std::uint32_t> scratch_i(sizes.scratch_indices);
+          TabularGenerative model;
+          if (model.build(view, alias, log_obs, scratch_i, scratch_v) != Status::ok) throw std::runtime_error("model");
+          auto root = std::make_unique<sparse::ParticleBelief<int, Profile::kMaxParticles>>();
+          root->set_size(static_cast<std::size_t>(size));
+          const RandomStream draw(static_cast<std::uint64_t>(s), 0xB0ull, Purpose::filter);
+          for (int i = 0; i < size; ++i) {
+            const double u = draw.uniform(static_cast<std::uint32_t>(i));
+            double c = 0.0;
+            int st = 0;
+            for (; st < view.num_states - 1; ++st) {
+              c += view.initial_belief[static_cast<std::size_t>(st)];
+              if (u < c) break;
+            }
+            root->state(static_cast<std::size_t>(i)) = st;
+            root->set_log_weight(static_cast<std::size_t>(i), 0.0);
+          }
+          (void)root->normalise();
+          auto full = std::make_unique<sparse::FullSparsePlanner<TabularGenerative, Profile>>();
+          auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<TabularGenerative, Profile>>();
+          sparse::SparseParams p;
+          p.depth = 3;
+          p.obs_samples = size;
+          p.particles = size;
+          p.strategy = strat;
+          p.seed = static_cast<std::uint64_t>(s);
+          compare(model, *root, p, p, *full, *adaptive, series);
+        }
+        rows.push_back(series.json("exp2 K=N=" + std::to_string(size) + ": full vs adaptive"));
+        print_row(rows.back());
+      }
+    }
+    if (json) print_json({{"bench", "sparse"}, {"strategy", strategy}, {"rows", rows}});
+    return kExitOk;
+  });
+}
+
 }  // namespace sextant::cli

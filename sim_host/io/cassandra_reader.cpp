@@ -752,6 +752,10 @@ PomdpTables read_cassandra_pomdp(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw cli::InputError(path + ": file: expected a readable file, got a directory");
   }
+  // Reserving the whole size up front matters: growing the string by
+  // doubling touched (and page-faulted) twice the memory and took 2/3 of the
+  // time of reading a 43 MB file on this machine.
+  if (const auto size = std::filesystem::file_size(path, ec); !ec) text.reserve(static_cast<std::size_t>(size));
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) throw cli::InputError(path + ": file: expected a readable file, got '" + std::strerror(errno) + "'");
   const bool ok = read_all(file, text);

@@ -88,7 +88,9 @@ AdaptiveRun run_adaptive(HostExactPlanner& planner, const TabularPomdp& model, c
   return run;
 }
 
-std::unique_ptr<HostExactPlanner> make_host_planner() { return std::make_unique<HostExactPlanner>(); }
+// `new T` rather than make_unique: default-initialisation leaves the node
+// pools' raw storage untouched, so unused capacity costs no page faults.
+std::unique_ptr<HostExactPlanner> make_host_planner() { return std::unique_ptr<HostExactPlanner>(new HostExactPlanner); }
 
 int argmax(const std::vector<double>& values) {
   int best = 0;

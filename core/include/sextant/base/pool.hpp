@@ -4,9 +4,10 @@
 // stored in a pool can be copied or inspected without fixing up pointers).
 // Exhaustion is an outcome the caller sees (an invalid handle and the
 // `exhausted()` flag), never undefined behaviour.
-#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "sextant/base/panic.hpp"
 
@@ -38,7 +39,7 @@ class Pool {
       exhausted_ = true;
       return Handle{};
     }
-    slots_[slot] = T{};
+    ::new (static_cast<void*>(storage_ + slot * sizeof(T))) T{};
     next_free_[slot] = kInUse;
     ++in_use_;
     if (in_use_ > high_water_) high_water_ = in_use_;
@@ -62,11 +63,11 @@ class Pool {
 
   T& operator[](Handle h) {
     SEXTANT_CHECK(owns(h));
-    return slots_[h.index];
+    return *std::launder(static_cast<T*>(static_cast<void*>(storage_ + h.index * sizeof(T))));
   }
   const T& operator[](Handle h) const {
     SEXTANT_CHECK(owns(h));
-    return slots_[h.index];
+    return *std::launder(static_cast<const T*>(static_cast<const void*>(storage_ + h.index * sizeof(T))));
   }
 
   [[nodiscard]] bool owns(Handle h) const { return h.index < bump_ && next_free_[h.index] == kInUse; }
@@ -78,8 +79,13 @@ class Pool {
  private:
   static constexpr std::uint32_t kInUse = 0xFFFFFFFEu;
 
-  std::array<T, Capacity> slots_{};
-  std::array<std::uint32_t, Capacity> next_free_{};
+  // Raw storage, constructed slot by slot in allocate(): a pool of a million
+  // nodes costs nothing until it is used (no up-front initialisation, and the
+  // host's lazily mapped pages stay untouched). Slots and free-list entries
+  // at or beyond bump_ are never read.
+  static_assert(std::is_trivially_destructible_v<T>, "pool slots are reused without destruction");
+  alignas(T) unsigned char storage_[sizeof(T) * Capacity];
+  std::uint32_t next_free_[Capacity];
   std::uint32_t bump_ = 0;
   std::uint32_t free_head_ = Handle::kInvalid;
   std::size_t in_use_ = 0;

@@ -118,10 +118,11 @@ class AdaptiveExactPlanner {
     bool original = false;  // beta
   };
 
+  // Trivial on purpose: the candidate array is large and needs no set-up.
   struct Candidate {
-    Handle prop;
-    double score = 0.0;
-    int depth = 0;
+    std::uint32_t prop;  // Handle::index of the propagated node
+    double score;
+    int depth;
   };
 
   // --- set-up -------------------------------------------------------------
@@ -215,7 +216,7 @@ class AdaptiveExactPlanner {
   double root_lb_[kMaxActions] = {};
   Handle path_[kMaxDepth + 2] = {};
   double discount_powers_[kMaxDepth + 1] = {};
-  Candidate candidates_[Profile::propagated_nodes] = {};
+  Candidate candidates_[Profile::propagated_nodes];  // written before read
   std::size_t candidate_count_ = 0;
 };
 

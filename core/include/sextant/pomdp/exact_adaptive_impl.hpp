@@ -94,10 +94,10 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
     }
     std::size_t switched = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (switch_to_original(chosen[i].prop)) {
+      if (switch_to_original(Handle{chosen[i].prop})) {
         ++switched;
       } else {
-        push_candidate(chosen[i].prop);  // still simplified: keep it for later
+        push_candidate(Handle{chosen[i].prop});  // still simplified: keep it for later
       }
     }
     if (switched == 0) {
@@ -464,7 +464,7 @@ bool AdaptiveExactPlanner<Profile>::ranks_before(const Candidate& a, const Candi
   if (a.score > b.score) return true;
   if (a.score < b.score) return false;
   if (a.depth != b.depth) return a.depth < b.depth;  // ties: shallower first
-  return a.prop.index < b.prop.index;
+  return a.prop < b.prop;
 }
 
 template <class Profile>
@@ -473,7 +473,7 @@ void AdaptiveExactPlanner<Profile>::push_candidate(Handle h) {
   if (!is_candidate(p)) return;
   const PosteriorNode& u = posteriors_[p.parent];
   // The score never changes: a collapsed node's bounds depend on its belief only.
-  Candidate c{h, u.reach * discount_powers_[u.depth] * (p.ub - p.lb), u.depth};
+  Candidate c{h.index, u.reach * discount_powers_[u.depth] * (p.ub - p.lb), u.depth};
   SEXTANT_CHECK(candidate_count_ < Profile::propagated_nodes);  // one entry per propagated node at most
   if (strategy_ == Strategy::random) {
     candidates_[candidate_count_++] = c;
@@ -539,7 +539,7 @@ std::size_t AdaptiveExactPlanner<Profile>::select_gap(Candidate* out, std::size_
   std::size_t n = 0;
   while (n < k && candidate_count_ > 0) {
     const Candidate c = pop_best();
-    if (prune_dominated_ && dominated(c.prop)) continue;  // dropped for good
+    if (prune_dominated_ && dominated(Handle{c.prop})) continue;  // dropped for good
     out[n++] = c;
   }
   return n;

@@ -1,0 +1,55 @@
+# `sextant exact`: the JSON contract of cli.md, agreement of the two planners
+# on Tiger, the labelled paper rule, and the exit codes for bad input.
+source "$(dirname "$0")/lib.sh"
+
+tiger="$SEXTANT_SOURCE_DIR/examples/tiger.pomdp"
+json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
+
+# Full planner: Q*(b0, listen) at L = 3 is the published 1.79554421875.
+expect_exit 0 exact --pomdp "$tiger" --depth 3 --planner full --json
+[[ "$(json_get 'd["planner"]')" == full ]] || fail "planner key"
+[[ "$(json_get 'd["action"]')" == 0 ]] || fail "full planner should choose listen"
+[[ "$(json_get 'round(d["q"][0], 9)')" == 1.795544219 ]] || fail "Q*(listen) at L=3: $(json_get 'd["q"][0]')"
+json_get 'd["time_s"] >= 0' | grep -q True || fail "time_s"
+
+# Adaptive planner: certified, same action, bounds bracket Q* at every iteration.
+for rule in certified blind; do
+  for strategy in gap random; do
+    expect_exit 0 exact --pomdp "$tiger" --depth 3 --strategy "$strategy" --lb-rule "$rule" --json
+    [[ "$(json_get 'd["planner"]')" == adaptive ]] || fail "planner key"
+    [[ "$(json_get 'd["certified"]')" == True ]] || fail "$strategy/$rule: not certified"
+    [[ "$(json_get 'd["action"]')" == 0 ]] || fail "$strategy/$rule: wrong action"
+    json_get 'd["regret_bound"] < 0' | grep -q True || fail "a certified regret bound is negative"
+    json_get 'all(it["lb"][0] <= 1.79554421875 + 1e-9 <= it["ub"][0] + 2e-9 for it in d["iterations"])' \
+      | grep -q True || fail "$strategy/$rule: bounds do not bracket Q*(listen)"
+    json_get 'all(set(it) >= {"ub", "lb", "original_nodes", "time_s"} for it in d["iterations"])' \
+      | grep -q True || fail "iteration keys"
+  done
+done
+
+# tau_O is iteration 0 of the gap strategy: no original node yet.
+expect_exit 0 exact --pomdp "$tiger" --depth 2 --json
+[[ "$(json_get 'd["iterations"][0]["original_nodes"]')" == 0 ]] || fail "iteration 0 should be tau_O"
+
+# The paper's rule is labelled as not guaranteed, in JSON and in text.
+expect_exit 0 exact --pomdp "$tiger" --depth 2 --lb-rule paper --json
+[[ "$(json_get 'd["lb_is_guaranteed"]')" == False ]] || fail "paper rule must say it is not guaranteed"
+expect_exit 0 exact --pomdp "$tiger" --depth 2 --lb-rule paper
+expect_contains "$SCRATCH/out" "not a guaranteed bound"
+
+# Text output names the actions.
+expect_exit 0 exact --pomdp "$tiger" --depth 2
+expect_contains "$SCRATCH/out" "certified: listen"
+
+# Usage errors: 2. Bad files: 3, naming the file.
+expect_exit 2 exact --pomdp "$tiger" --depth 99
+expect_exit 2 exact --pomdp "$tiger" --depth 2 --planner bogus
+expect_exit 2 exact --pomdp "$tiger" --depth 2 --initial-original-fraction 1.5
+expect_exit 2 exact --depth 2
+expect_exit 2 exact --pomdp "$tiger" --depth 2 --stored-depth 3
+expect_exit 3 exact --pomdp "$SCRATCH/missing.pomdp" --depth 2
+expect_contains "$SCRATCH/err" "missing.pomdp"
+printf 'states: 2\nactions: 1\nobservations: 1\nT: 0\n0.5 0.4\n0.5 0.5\n' >"$SCRATCH/bad.pomdp"
+expect_exit 3 exact --pomdp "$SCRATCH/bad.pomdp" --depth 2
+expect_contains "$SCRATCH/err" "bad.pomdp:"
+[[ ! -s "$SCRATCH/out" ]] || fail "nothing may be printed on stdout for a bad file"

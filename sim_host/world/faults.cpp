@@ -99,6 +99,8 @@ FaultInjector::FaultInjector(const FaultConfig& config, std::uint64_t seed) : co
 
 std::optional<hal::BeaconReading> FaultInjector::inject(std::uint32_t step, const hal::BeaconReading& clean) {
   history_[step % kHistory] = clean;
+  history_step_[step % kHistory] = step;
+  history_valid_[step % kHistory] = true;
   const RandomStream draws(seed_, child_key(0xFA17ull, step, 0), Purpose::world);
   // One draw per fault kind, fixed indices: changing one probability does
   // not reshuffle the others.
@@ -107,8 +109,11 @@ std::optional<hal::BeaconReading> FaultInjector::inject(std::uint32_t step, cons
     return std::nullopt;
   }
   hal::BeaconReading r = clean;
-  if (draws.uniform(1) < config_.delay && step >= static_cast<std::uint32_t>(config_.delay_steps)) {
-    r = history_[(step - static_cast<std::uint32_t>(config_.delay_steps)) % kHistory];  // keeps its old timestamp
+  const auto lag = static_cast<std::uint32_t>(config_.delay_steps);
+  const std::uint32_t old_slot = (step - lag) % kHistory;
+  const bool have_old = step >= lag && history_valid_[old_slot] && history_step_[old_slot] == step - lag;
+  if (draws.uniform(1) < config_.delay && have_old) {
+    r = history_[old_slot];  // keeps its old timestamp
     ++counts_.delayed;
   } else if (draws.uniform(2) < config_.stuck && last_delivered_) {
     r.measurement = last_delivered_->measurement;

@@ -112,7 +112,7 @@ TEST_CASE("the scenario's faults object is validated field by field") {
 
 TEST_CASE("with 20% dropouts and 5% outliers the MCU profile still reaches the goal on most seeds") {
   const beacon::BeaconMission mission = beacon::default_mission();
-  int reached = 0, rejected_outliers = 0, outliers = 0;
+  int reached = 0;
   constexpr int kSeeds = 20;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     auto fw = make_in_process_firmware(mission, ProfileKind::mcu, PlannerKind::adaptive);
@@ -123,12 +123,13 @@ TEST_CASE("with 20% dropouts and 5% outliers the MCU profile still reaches the g
     o.faults.outlier = 0.05;
     const LoopResult r = run_closed_loop(mission, o, *fw);
     if (r.reached_goal) ++reached;
-    outliers += static_cast<int>(r.faults.outliers);
-    if (!r.telemetry.empty()) rejected_outliers += static_cast<int>(r.telemetry.back().readings_rejected);
+    // Only outliers can be rejected here (dropouts never arrive): the gate
+    // rejected each 3 m outlier and no clean reading.
+    REQUIRE_FALSE(r.telemetry.empty());
+    CHECK(r.telemetry.back().readings_rejected == r.faults.outliers);
   }
   MESSAGE("reached the goal on " << reached << " of " << kSeeds << " seeds");
   CHECK(reached >= 16);  // measured 20/20 at the time of writing (docs/targets.md)
-  CHECK(rejected_outliers >= outliers);  // every displaced reading was gated (3 m is far outside the spread)
 }
 
 TEST_CASE("a sensor that goes silent makes the robot hold and say so, and it resumes") {

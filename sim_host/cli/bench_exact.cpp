@@ -3,6 +3,7 @@
 // adaptive planners on the same problems in the same process.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -34,12 +35,24 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Timing {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  // of this thread: not inflated when the machine is shared
+};
+
 // Repeats `run` until at least `min_s` has passed (at least once) and returns
 // the mean time of one run: the full planner at L = 2 takes microseconds.
 template <class F>
-double time_per_run(F&& run, double min_s) {
+Timing time_per_run(F&& run, double min_s) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
   int reps = 0;
   double elapsed = 0.0;
   do {
@@ -47,7 +60,7 @@ double time_per_run(F&& run, double min_s) {
     ++reps;
     elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   } while (elapsed < min_s && reps < 100000);
-  return elapsed / reps;
+  return {elapsed / reps, (thread_cpu_seconds() - cpu_start) / reps};
 }
 
 std::string cpu_model() {
@@ -103,22 +116,24 @@ int bench_exact(int argc, char** argv) {
     const double min_s = args.min_time_ms / 1e3;
     nlohmann::json rows = nlohmann::json::array();
     std::ostringstream table;
-    table << "| L | strategy | full median ms | adaptive median ms | speed-up (ratio of medians) | median per-seed speed-up "
-             "| median iterations | certified | certified = argmax Q* |\n"
-             "|---|---|---|---|---|---|---|---|---|\n";
+    table << "| L | configuration | full median CPU ms | adaptive median CPU ms | speed-up (ratio of medians) "
+             "| median per-seed speed-up | full median wall ms | adaptive median wall ms | median iterations | certified "
+             "| certified = argmax Q* |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const int depth : args.depths) {
-      std::vector<double> full_times;
-      std::vector<std::vector<double>> adaptive_times(std::size(configs)), ratios(std::size(configs)),
-          iterations(std::size(configs));
-      std::vector<int> certified(std::size(configs), 0), agree(std::size(configs), 0);
+      std::vector<double> full_wall, full_cpu;
+      const std::size_t n_configs = std::size(configs);
+      std::vector<std::vector<double>> wall(n_configs), cpu(n_configs), ratios(n_configs), iterations(n_configs);
+      std::vector<int> certified(n_configs, 0), agree(n_configs, 0);
       for (int seed = 1; seed <= args.seeds; ++seed) {
         const io::PomdpTables tables =
             io::make_random_pomdp(args.states, args.actions, args.observations, static_cast<std::uint64_t>(seed));
         const TabularPomdp model = tables.view();
         planning::FullRun full;
-        const double full_s = time_per_run([&] { full = planning::run_full(model, depth); }, min_s);
-        full_times.push_back(full_s);
-        for (std::size_t c = 0; c < std::size(configs); ++c) {
+        const Timing full_t = time_per_run([&] { full = planning::run_full(model, depth); }, min_s);
+        full_wall.push_back(full_t.wall_s);
+        full_cpu.push_back(full_t.cpu_s);
+        for (std::size_t c = 0; c < n_configs; ++c) {
           exact::AdaptiveOptions options;
           options.depth = depth;
           options.strategy = configs[c].strategy;
@@ -127,9 +142,10 @@ int bench_exact(int argc, char** argv) {
           options.switch_per_iteration = configs[c].switches;
           options.seed = static_cast<std::uint64_t>(seed);
           planning::AdaptiveRun run;
-          const double s = time_per_run([&] { run = planning::run_adaptive(*planner, model, options, false); }, min_s);
-          adaptive_times[c].push_back(s);
-          ratios[c].push_back(full_s / s);
+          const Timing t = time_per_run([&] { run = planning::run_adaptive(*planner, model, options, false); }, min_s);
+          wall[c].push_back(t.wall_s);
+          cpu[c].push_back(t.cpu_s);
+          ratios[c].push_back(full_t.cpu_s / t.cpu_s);
           iterations[c].push_back(run.result.iterations);
           if (run.result.certified) {
             ++certified[c];
@@ -139,17 +155,20 @@ int bench_exact(int argc, char** argv) {
         std::cerr << "\rbench exact: L=" << depth << " seed " << seed << "/" << args.seeds << "   " << std::flush;
       }
       std::cerr << "\n";
-      for (std::size_t c = 0; c < std::size(configs); ++c) {
-        const double full_ms = median(full_times) * 1e3, adaptive_ms = median(adaptive_times[c]) * 1e3;
+      for (std::size_t c = 0; c < n_configs; ++c) {
+        const double full_ms = median(full_cpu) * 1e3, adaptive_ms = median(cpu[c]) * 1e3;
         char line[512];
-        std::snprintf(line, sizeof line, "| %d | %s | %.3f | %.3f | %.1fx | %.1fx | %.0f | %d/%d | %d/%d |\n", depth,
-                      configs[c].name, full_ms, adaptive_ms, full_ms / adaptive_ms, median(ratios[c]),
-                      median(iterations[c]), certified[c], args.seeds, agree[c], certified[c]);
+        std::snprintf(line, sizeof line, "| %d | %s | %.3f | %.3f | %.1fx | %.1fx | %.3f | %.3f | %.0f | %d/%d | %d/%d |\n",
+                      depth, configs[c].name, full_ms, adaptive_ms, full_ms / adaptive_ms, median(ratios[c]),
+                      median(full_wall) * 1e3, median(wall[c]) * 1e3, median(iterations[c]), certified[c], args.seeds,
+                      agree[c], certified[c]);
         table << line;
         rows.push_back({{"depth", depth},
                         {"strategy", configs[c].name},
-                        {"full_median_s", median(full_times)},
-                        {"adaptive_median_s", median(adaptive_times[c])},
+                        {"full_median_cpu_s", median(full_cpu)},
+                        {"adaptive_median_cpu_s", median(cpu[c])},
+                        {"full_median_s", median(full_wall)},
+                        {"adaptive_median_s", median(wall[c])},
                         {"speedup_of_medians", full_ms / adaptive_ms},
                         {"median_per_seed_speedup", median(ratios[c])},
                         {"median_iterations", median(iterations[c])},
@@ -166,7 +185,7 @@ int bench_exact(int argc, char** argv) {
                   {"observations", args.observations},
                   {"rows", rows}});
     } else {
-      std::cout << "machine: " << cpu_model() << " (one thread)\n"
+      std::cout << "machine: " << cpu_model() << " (one thread; CPU = this thread's CPU time, wall = elapsed)\n"
                 << "problems: |X| = " << args.states << ", |A| = " << args.actions << ", |Z| = " << args.observations
                 << ", seeds 1.." << args.seeds << ", rewards uniform in [0, 1], discount 0.95\n\n"
                 << table.str();

@@ -1,5 +1,5 @@
 // `sextant bench sparse`: full vs adaptive sparse sampling in one process
-// (docs/bench-sparse.md). Experiment 2: random tabular POMDPs (|X| = 1000,
+// (docs/benchmarks.md). Experiment 2: random tabular POMDPs (|X| = 1000,
 // |Z| = 2000, |A| = 2; d = 3, K = N = 50 and 90). Experiment 3: the beacon
 // mission's first planning session (d = 3, C = N = 50) over many seeds, and
 // the 10-step mission, where at every step the full planner plans from the

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash toolchain/bootstrap.sh
 cmake --preset host-release >/dev/null
-cmake --build --preset host-release -j 2 >&2
+cmake --build --preset host-release -j 2 --target sextant >&2
 sextant=build/host-release/sextant
 
 mkdir -p out/mission

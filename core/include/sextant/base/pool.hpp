@@ -85,7 +85,7 @@ class Pool {
   // at or beyond bump_ are never read.
   static_assert(std::is_trivially_destructible_v<T>, "pool slots are reused without destruction");
   alignas(T) unsigned char storage_[sizeof(T) * Capacity];
-  std::uint32_t next_free_[Capacity];
+  std::uint32_t next_free_[Capacity] = {};  // zeroed: cheap (4 bytes a slot), and keeps -Wmaybe-uninitialized quiet
   std::uint32_t bump_ = 0;
   std::uint32_t free_head_ = Handle::kInvalid;
   std::size_t in_use_ = 0;

@@ -24,6 +24,8 @@ if(SEXTANT_SANITIZE)
   if(NOT SEXTANT_TARGET STREQUAL "host")
     message(FATAL_ERROR "SEXTANT_SANITIZE is for host builds only")
   endif()
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # No vptr check: it needs RTTI, and core/ and firmware/ are built without it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -99,28 +99,118 @@ TEST_CASE("below(n) is uniform on 0..n-1") {
   CHECK(chi_square(bins, kDraws) < 22.46);
 }
 
-TEST_CASE("normal draws: moments and chi-square over equiprobable bins") {
-  const RandomStream s(77, 3, Purpose::observation);
-  constexpr int kDraws = 200000;
+namespace {
+
+// The statistics a Gaussian sampler must reproduce, over `draws` values of
+// `draw(i)`: mean, variance, kurtosis, a 40-bin chi-square of phi(x), and the
+// mass beyond the ziggurat's tail start r (drawn by the separate tail path).
+template <typename Draw>
+void check_standard_normal(Draw draw, int draws) {
   constexpr int kBins = 40;
   std::array<int, kBins> bins{};
   double sum = 0.0, sum_sq = 0.0, sum_4 = 0.0;
-  for (int i = 0; i < kDraws; ++i) {
-    const double x = s.normal(static_cast<std::uint32_t>(i));
+  int beyond_tail = 0, beyond_two = 0;
+  for (int i = 0; i < draws; ++i) {
+    const double x = draw(i);
     sum += x;
     sum_sq += x * x;
     sum_4 += x * x * x * x;
+    if (std::fabs(x) > sextant::ziggurat::kTailStart) ++beyond_tail;
+    if (std::fabs(x) > 2.0) ++beyond_two;
     // Probability integral transform: phi(x) is uniform if x is standard normal.
     auto bin = static_cast<int>(phi(x) * kBins);
     if (bin == kBins) bin = kBins - 1;
     ++bins[static_cast<std::size_t>(bin)];
   }
-  const double mean = sum / kDraws;
-  CHECK(std::fabs(mean) < 0.012);                       // ~5 standard errors
-  CHECK(sum_sq / kDraws == doctest::Approx(1.0).epsilon(0.015));
-  CHECK(sum_4 / kDraws == doctest::Approx(3.0).epsilon(0.05));  // kurtosis
+  const double n = draws;
+  CHECK(std::fabs(sum / n) < 5.0 / std::sqrt(n));  // 5 standard errors
+  CHECK(sum_sq / n == doctest::Approx(1.0).epsilon(0.015));
+  CHECK(sum_4 / n == doctest::Approx(3.0).epsilon(0.05));  // kurtosis
   // 39 degrees of freedom: the 99.9% quantile is 72.05.
-  CHECK(chi_square(bins, kDraws) < 72.05);
+  CHECK(chi_square(bins, draws) < 72.05);
+  // P(|x| > 2) = 0.0455; P(|x| > r) = 2.581e-4 (binomial, within ~5 sigma).
+  const double p2 = 0.0455003, pt = std::erfc(sextant::ziggurat::kTailStart / std::sqrt(2.0));
+  CHECK(std::fabs(beyond_two - p2 * n) < 5.0 * std::sqrt(p2 * n));
+  CHECK(std::fabs(beyond_tail - pt * n) < 5.0 * std::sqrt(pt * n) + 1.0);
+}
+
+}  // namespace
+
+TEST_CASE("the ziggurat's exp and log agree with libm to a few ulp") {
+  namespace z = sextant::ziggurat::detail;
+  for (double x = -40.0; x <= 40.0; x += 0.37) CHECK(z::exp(x) == doctest::Approx(std::exp(x)).epsilon(1e-14));
+  for (double y = 1e-12; y < 1e6; y *= 1.9) CHECK(z::log(y) == doctest::Approx(std::log(y)).epsilon(1e-14).scale(1.0));
+  CHECK(z::sqrt(2.0) == doctest::Approx(std::sqrt(2.0)).epsilon(1e-15));
+}
+
+TEST_CASE("the ziggurat's layers have equal area and close at the top") {
+  const auto& t = sextant::ziggurat::kTables;
+  const double v = sextant::ziggurat::kLayerArea;
+  for (std::size_t i = 1; i + 1 < t.x.size() - 1; ++i) CHECK(t.x[i] * (t.f[i + 1] - t.f[i]) == doctest::Approx(v).epsilon(1e-9));
+  CHECK(t.x[0] * t.f[1] == doctest::Approx(v).epsilon(1e-12));  // base strip: rectangle under f(r) + tail
+  CHECK(t.x[255] * (1.0 - t.f[255]) == doctest::Approx(v).epsilon(1e-6));  // the top layer closes at f = 1
+}
+
+// 64 bits that select `layer`, a sign, and position u in [0, 1) of the layer's width.
+std::uint64_t ziggurat_bits(unsigned layer, bool negative, double u) {
+  const auto position = static_cast<std::uint64_t>(u * 9007199254740992.0);  // 53 bits
+  return (position << 11) | (negative ? 0x100u : 0u) | layer;
+}
+
+TEST_CASE("the ziggurat's three paths: rectangle, wedge (accept and reject), tail") {
+  namespace zig = sextant::ziggurat;
+  const auto& t = zig::kTables;
+  // Each case lists the words more() hands out; the draw must use exactly `used`.
+  struct Feed {
+    std::array<std::uint64_t, 4> words{};
+    int used = 0;
+    std::uint64_t operator()() { return words[static_cast<std::size_t>(used++)]; }
+  };
+  // Inside layer 100's inner rectangle: returned at once, no further bits.
+  Feed none;
+  const double inner = zig::normal(ziggurat_bits(100, true, 0.5), none);
+  CHECK(none.used == 0);
+  CHECK(inner == doctest::Approx(-0.5 * t.x[100]));
+  // Layer 200 near its outer edge: x in the wedge, where f(x) < f(x[200]) + tiny.
+  const double u_edge = 0.999;
+  const double x_edge = u_edge * t.x[200];
+  REQUIRE(x_edge > t.x[201]);
+  // Height at the bottom of the wedge: under the curve, accepted with one more word.
+  Feed low{{0, 0, 0, 0}};
+  CHECK(zig::normal(ziggurat_bits(200, false, u_edge), low) == doctest::Approx(x_edge));
+  CHECK(low.used == 1);
+  // Height at the top of the wedge: above the curve, rejected; the next word restarts the draw.
+  const std::uint64_t restart = ziggurat_bits(10, false, 0.25);
+  Feed high{{~0ull, restart, 0, 0}};
+  CHECK(zig::normal(ziggurat_bits(200, false, u_edge), high) == doctest::Approx(0.25 * t.x[10]));
+  CHECK(high.used == 2);
+  // Layer 0 beyond r: the tail, a value beyond r with two words per attempt.
+  Feed tail{{0x8000000000000000ull, 0xFFFFFFFFFFFFF800ull, 0, 0}};  // t = ln 2 / r, y large: accepted
+  const double x_tail = zig::normal(ziggurat_bits(0, true, 0.9999), tail);
+  CHECK(x_tail == doctest::Approx(-(zig::kTailStart + std::log(2.0) / zig::kTailStart)));
+  CHECK(tail.used == 2);
+}
+
+TEST_CASE("normal draws: moments, chi-square over equiprobable bins, tail mass") {
+  const RandomStream s(77, 3, Purpose::observation);
+  check_standard_normal([&](int i) { return s.normal(static_cast<std::uint32_t>(i)); }, 400000);
+}
+
+TEST_CASE("normal pairs: both halves standard normal and uncorrelated") {
+  const RandomStream s(5, 19, Purpose::transition);
+  check_standard_normal([&](int i) { return s.normal_pair(static_cast<std::uint32_t>(i))[0]; }, 200000);
+  check_standard_normal([&](int i) { return s.normal_pair(static_cast<std::uint32_t>(i))[1]; }, 200000);
+  double sxy = 0.0, sx2y2 = 0.0;
+  constexpr int kDraws = 200000;
+  for (int i = 0; i < kDraws; ++i) {
+    const auto p = s.normal_pair(static_cast<std::uint32_t>(i));
+    sxy += p[0] * p[1];
+    sx2y2 += p[0] * p[0] * p[1] * p[1];
+  }
+  CHECK(std::fabs(sxy / kDraws) < 5.0 / std::sqrt(kDraws));
+  CHECK(sx2y2 / kDraws == doctest::Approx(1.0).epsilon(0.03));  // independence, not only zero correlation
+  // The first of a pair is the single draw of the same index.
+  CHECK(s.normal_pair(7)[0] == s.normal(7));
 }
 
 TEST_CASE("derived sub-streams are uncorrelated with their parent") {

@@ -52,7 +52,8 @@ TEST_CASE("motion and reading noise have the scenario's variances") {
 TEST_CASE("collisions and the goal are detected from the truth") {
   beacon::BeaconMission m = beacon::default_mission();
   m.model.obstacles.clear();
-  (void)m.model.obstacles.push_back({{1.0, 0.0}, 0.5, 50.0});
+  // Penalty 200: the goal term is at most 50 / 0.5 = 100 inside this disc, so the sum is negative.
+  (void)m.model.obstacles.push_back({{1.0, 0.0}, 0.5, 200.0});
   m.true_start = {0.0, 0.0};
   m.model.goal = {2.0, 0.0};
   m.goal_radius = 0.5;
@@ -73,6 +74,7 @@ TEST_CASE("the particle filter tracks the truth in the default scenario") {
   sparse::ParticleBelief<Point2, 200> belief;
   REQUIRE(beacon::sample_initial_belief(m, 200, 5, belief) == Status::ok);
   const int actions[] = {0, 1, 0, 1, 0, 1, 0, 1};
+  double total_error = 0.0;
   for (int step = 0; step < 8; ++step) {
     const world::WorldStep s = w.apply(actions[step]);
     sparse::FilterReport report;
@@ -87,10 +89,21 @@ TEST_CASE("the particle filter tracks the truth in the default scenario") {
       mx += belief.weight(i) * belief.state(i).x;
       my += belief.weight(i) * belief.state(i).y;
     }
+    double spread_sq = 0.0;  // E ||x - mean||^2 under the belief
+    for (std::size_t i = 0; i < belief.size(); ++i) {
+      const double dx = belief.state(i).x - mx, dy = belief.state(i).y - my;
+      spread_sq += belief.weight(i) * (dx * dx + dy * dy);
+    }
     const double error = std::hypot(mx - s.position.x, my - s.position.y);
     CAPTURE(step);
     CAPTURE(error);
-    // The reading's standard deviation is 0.1 * sqrt(max(1, d)) <= 0.25 here.
-    CHECK(error < 0.3);
+    CAPTURE(std::sqrt(spread_sq));
+    // Consistent: the truth lies within 3 spreads of the mean (a 2-D Gaussian
+    // exceeds that with probability e^-4.5 ~ 1%), and the belief is tight: the
+    // reading's standard deviation is 0.1 * sqrt(max(1, d)) <= 0.25 here.
+    CHECK(error * error < 9.0 * spread_sq);
+    CHECK(spread_sq < 0.3 * 0.3);
+    total_error += error;
   }
+  CHECK(total_error / 8.0 < 0.25);  // tracks: the mean error over the run
 }

@@ -18,7 +18,7 @@ endif()
 if(SEXTANT_TARGET STREQUAL "host" AND TARGET sextant AND TARGET sextant_firmware_linux)
   # The link path without an emulator: the Linux firmware built for the host.
   add_test(NAME targets_pil_native COMMAND ${here}/pil_check.sh $<TARGET_FILE:sextant> native
-           $<TARGET_FILE:sextant_firmware_linux> --seed 3)
+           $<TARGET_FILE:sextant_firmware_linux> --seed 3 --steps 20)
   set_tests_properties(targets_pil_native PROPERTIES LABELS targets)
 endif()
 

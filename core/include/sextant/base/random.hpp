@@ -6,8 +6,9 @@
 // values of a node never depend on the order in which nodes were evaluated
 // (algorithm.md section 6, "common random numbers").
 #include <array>
-#include <cmath>
 #include <cstdint>
+
+#include "sextant/base/ziggurat.hpp"
 
 namespace sextant {
 
@@ -95,13 +96,16 @@ class RandomStream {
     return static_cast<std::uint32_t>((r * n) >> 32);
   }
 
-  // Standard normal by Box-Muller from the two halves of one block.
-  double normal(std::uint32_t index) const {
+  // Standard normal by the ziggurat method from bits64(index) (the first of
+  // normal_pair(index)); the rare draws that need more bits take them from a
+  // sub-stream of this index, so draws of different indices stay independent.
+  constexpr double normal(std::uint32_t index) const { return normal_from_bits(bits64(index), index, 0); }
+
+  // Two independent standard normals from one block (a 2-D Gaussian step).
+  constexpr std::array<double, 2> normal_pair(std::uint32_t index) const {
     const philox::Block b = block(index);
-    const double u1 = 1.0 - to_unit((static_cast<std::uint64_t>(b[1]) << 32) | b[0]);  // (0, 1]
-    const double u2 = to_unit((static_cast<std::uint64_t>(b[3]) << 32) | b[2]);
-    constexpr double kTwoPi = 6.283185307179586476925286766559;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+    return {normal_from_bits((static_cast<std::uint64_t>(b[1]) << 32) | b[0], index, 0),
+            normal_from_bits((static_cast<std::uint64_t>(b[3]) << 32) | b[2], index, 1)};
   }
 
   // A sub-stream, e.g. per particle, with its own independent draws.
@@ -113,6 +117,11 @@ class RandomStream {
   constexpr std::uint64_t key() const { return key_; }
 
  private:
+  constexpr double normal_from_bits(std::uint64_t bits, std::uint32_t index, std::uint32_t lane) const {
+    std::uint32_t next = 0;
+    return ziggurat::normal(bits, [&] { return derive(index, 0x5A160000u + lane).bits64(next++); });
+  }
+
   static constexpr double to_unit(std::uint64_t bits) {
     return static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0);  // 2^-53
   }

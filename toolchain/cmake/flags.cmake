@@ -7,13 +7,18 @@
 # thread-safe statics (they pull in a lock on bare metal). Every target: no
 # floating-point contraction, so that fused multiply-adds do not make aarch64
 # and x86 results disagree (architecture.md, "Deterministic").
+# Every target: no errno from math functions (nothing reads it; it keeps sqrt a
+# single instruction) and the "cheap" vectoriser cost model (GCC 12's -O2
+# default, "very-cheap", skips any loop whose trip count is not a multiple of
+# the vector width, such as the deepest level's C-reward loops). Neither flag
+# changes a result: GCC never reorders floating-point sums without -ffast-math.
 
 add_library(sextant_warnings INTERFACE)
 target_compile_options(sextant_warnings INTERFACE
   -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wfloat-equal
   -Wnon-virtual-dtor -Wcast-align -Wformat=2
   -Wimplicit-fallthrough -Wmisleading-indentation
-  -ffp-contract=off)
+  -ffp-contract=off -fno-math-errno -fvect-cost-model=cheap)
 
 add_library(sextant_embedded_flags INTERFACE)
 target_compile_options(sextant_embedded_flags INTERFACE

@@ -19,6 +19,9 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   app.add_option("--initial-original-fraction", o.initial_original_fraction,
                  "fraction of propagated nodes original at the start (1 = tau_Z, 0 = tau_O)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--initial-original-depth", o.initial_original_depth,
+                 "propagated nodes at depths below this start original too (1: the root's; 0: none)")
+      ->check(CLI::Range(0, Profile::kMaxDepth));
   app.add_option("--switch-per-iteration", o.switch_per_iteration, "simplified nodes switched back per iteration")
       ->check(CLI::Range(1, 1000000));
   app.add_option("--lb-rule", o.lb_rule, "certified (default) | paper (not certified)")
@@ -43,6 +46,7 @@ sparse::SparseParams to_params(const SparseCliOptions& o) {
   p.particles = o.particles;
   p.strategy = o.strategy == "gap" ? sparse::Strategy::gap : sparse::Strategy::random;
   p.initial_original_fraction = o.initial_original_fraction;
+  p.initial_original_depth = o.initial_original_depth;
   p.switch_per_iteration = o.switch_per_iteration;
   p.lb_rule = o.lb_rule == "paper" ? sparse::LbRule::paper : sparse::LbRule::certified;
   p.max_iterations = o.max_iterations;

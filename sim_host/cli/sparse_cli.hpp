@@ -24,6 +24,7 @@ struct SparseCliOptions {
   int particles = 50;
   std::string strategy = "random";
   double initial_original_fraction = 0.15;
+  int initial_original_depth = 0;
   int switch_per_iteration = 5;
   std::string lb_rule = "certified";
   int max_iterations = 1000;

@@ -5,6 +5,7 @@
 // position relative to the nearest beacon with noise whose variance follows a
 // chosen law. Satisfies sparse::GenerativeModel with State = Observation = Point2.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "sextant/base/fixed_vector.hpp"
@@ -81,15 +82,28 @@ class BeaconModel {
   Observation sample_observation(const State& x, int a, const RandomStream& stream, std::uint32_t index) const;
   double log_observation(const Observation& z, const State& x, int a) const;
   // scale / (||x - goal|| + epsilon) minus the penalty of every obstacle containing x.
-  // Inline: the deepest level of the tree evaluates it |A|^d C^d times.
   double reward(const State& x, int) const {
-    const double gx = x.x - params_->goal.x, gy = x.y - params_->goal.y;
-    double r = params_->reward_scale / (std::sqrt(gx * gx + gy * gy) + params_->goal_epsilon);
-    for (const Obstacle& o : params_->obstacles) {
-      const double dx = x.x - o.center.x, dy = x.y - o.center.y;
-      if (dx * dx + dy * dy <= o.radius * o.radius) r -= o.penalty;
-    }
+    double r = 0.0;
+    rewards(&x, 1, &r);
     return r;
+  }
+  // reward(xs[i], .) for n states in one pass per term (the deepest level of
+  // the tree evaluates |A|^d C^d rewards; loops over arrays keep it cheap).
+  // Same operations in the same order as one state at a time: equal values.
+  void rewards(const State* xs, std::size_t n, double* out) const {
+    const double gx = params_->goal.x, gy = params_->goal.y;
+    const double scale = params_->reward_scale, epsilon = params_->goal_epsilon;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = xs[i].x - gx, dy = xs[i].y - gy;
+      out[i] = scale / (std::sqrt(dx * dx + dy * dy) + epsilon);
+    }
+    for (const Obstacle& o : params_->obstacles) {
+      const double cx = o.center.x, cy = o.center.y, r2 = o.radius * o.radius, penalty = o.penalty;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double dx = xs[i].x - cx, dy = xs[i].y - cy;
+        out[i] -= dx * dx + dy * dy <= r2 ? penalty : 0.0;
+      }
+    }
   }
 
   // The nearest beacon's index (0 when there are none) and its distance.

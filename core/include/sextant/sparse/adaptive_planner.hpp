@@ -61,7 +61,8 @@ class AdaptiveSparsePlanner {
     Result result;
     records_.clear();
     if (!engine_.begin(model, params, deadline) || root.size() == 0 || params.switch_per_iteration < 1 ||
-        params.max_iterations < 0 || params.stored_depth < 0 || !(params.initial_original_fraction >= 0.0) ||
+        params.max_iterations < 0 || params.stored_depth < 0 || params.initial_original_depth < 0 ||
+        !(params.initial_original_fraction >= 0.0) ||
         !(params.initial_original_fraction <= 1.0)) {
       result.status = Status::invalid_argument;
       return result;
@@ -175,6 +176,7 @@ class AdaptiveSparsePlanner {
     const SparseParams& p = engine_.params();
     if (p.initial_original_fraction >= 1.0) return true;
     if (k == p.depth - 1 && engine_.state_only()) return false;
+    if (k < p.initial_original_depth) return true;
     if (p.initial_original_fraction <= 0.0) return false;
     const RandomStream s(p.seed, propagated_key(key_u, a), Purpose::topology);
     return s.uniform(0) < p.initial_original_fraction;
@@ -230,6 +232,8 @@ class AdaptiveSparsePlanner {
       }
     }
     stored_count_ = allocated;
+    // With a state-only reward the deepest level is never switched (section 5).
+    last_switchable_depth_ = engine_.state_only() ? p.depth - 1 : p.depth;
   }
 
   // --- evaluation -----------------------------------------------------------
@@ -303,10 +307,14 @@ class AdaptiveSparsePlanner {
           return q;
         }
       }
-      for (int j = 0; j < p.obs_samples; ++j) {
-        const LeafValue v = beta ? engine_.original_leaf(k, a, j, key_u) : engine_.simplified_leaf(k, a, j);
-        sum_ub += v.max;
-        sum_lb += informed_children ? v.min : v.max;
+      if (!beta && engine_.state_only()) {  // the bulk of the tree: C rewards in one batch, max = min
+        sum_ub = sum_lb = engine_.simplified_leaf_reward_sum(k, a);
+      } else {
+        for (int j = 0; j < p.obs_samples; ++j) {
+          const LeafValue v = beta ? engine_.original_leaf(k, a, j, key_u) : engine_.simplified_leaf(k, a, j);
+          sum_ub += v.max;
+          sum_lb += informed_children ? v.min : v.max;
+        }
       }
     } else {
       const Handle first = h_u.valid() ? pool_[h_u].children[a] : Handle{};
@@ -363,19 +371,35 @@ class AdaptiveSparsePlanner {
       const bool filter = gap && pass == 0;
       for (std::uint32_t idx = 0; idx < stored_count_; ++idx) {
         const TreeNode& n = pool_[Handle{idx}];
+        // Stored breadth first, so depths never decrease: past the last
+        // switchable level there is nothing left to look at.
+        if (n.depth >= last_switchable_depth_) break;
         double reach = 1.0;
         for (int k = 0; k < n.depth; ++k) reach *= weight_per_level;
         for (int a = 0; a < engine_.num_actions(); ++a) {
           if (!switchable(n, a)) continue;
           const int root_action = n.depth == 0 ? a : n.root_action;
           if (filter && !in_play[root_action]) continue;
-          const Candidate c{idx, static_cast<std::uint32_t>(a), reach * (n.ub[a] - n.lb[a]), n.depth};
+          const Candidate c{idx, static_cast<std::uint32_t>(a), reach * relevant_width(n, a), n.depth};
           SEXTANT_CHECK(candidates_.push_back(c));
         }
       }
       if (!gap) break;
     }
     return !candidates_.empty();
+  }
+
+  // The part of action a's interval [lb(a), ub(a)] inside its node's value
+  // interval [v_lb, v_ub]. Were the bounds monotone under refinement (they
+  // are in exact computation; the estimates are so only in expectation),
+  // switching (u, a) could lower v_ub only if a attains it and raise a max
+  // node's v_lb only above the current one, so this ranks the candidates (a
+  // zero score still stays a candidate: every iteration switches something).
+  // At an informed (min) node every action's lb counts and this is ub - lb.
+  static double relevant_width(const TreeNode& n, int a) {
+    const double top = n.ub[a] < n.v_ub ? n.ub[a] : n.v_ub;
+    const double bottom = n.lb[a] > n.v_lb ? n.lb[a] : n.v_lb;
+    return top > bottom ? top - bottom : 0.0;
   }
 
   // Moves the nodes to switch this iteration to the front; returns how many.
@@ -495,6 +519,7 @@ class AdaptiveSparsePlanner {
   FixedVector<Record, static_cast<std::size_t>(Profile::kMaxIterations) + 1> records_;
   std::uint32_t stored_count_ = 0;
   int stored_depth_ = 1;
+  int last_switchable_depth_ = 1;  // posteriors at this depth or deeper have no switchable node
   bool pool_exhausted_ = false;
   bool poll_deadline_ = false;
   std::uint64_t total_original_ = 0;

@@ -6,6 +6,7 @@
 // random numbers (algorithm.md section 6). Static polymorphism: a model is any
 // type meeting the concept; nothing virtual sits in the hot path.
 #include <concepts>
+#include <cstddef>
 #include <cstdint>
 
 #include "sextant/base/random.hpp"
@@ -39,5 +40,18 @@ concept GenerativeModel = requires(const M& m, const typename M::State& x, const
   // max |R(x, a)|: for the Theorem 3 guarantee.
   { m.max_abs_reward() } -> std::convertible_to<double>;
 };
+
+// R(x_i, .) for n states of a model whose reward is state-only. A model may
+// provide `rewards(xs, n, out)` to evaluate a batch in one loop (the deepest
+// level of the tree calls this millions of times per session); each value must
+// equal reward(x_i, 0) exactly, so results do not depend on the path taken.
+template <GenerativeModel M>
+void state_rewards(const M& m, const typename M::State* xs, std::size_t n, double* out) {
+  if constexpr (requires { m.rewards(xs, n, out); }) {
+    m.rewards(xs, n, out);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(m.reward(xs[i], 0));
+  }
+}
 
 }  // namespace sextant::sparse

@@ -62,6 +62,9 @@ class SparseEngine {
     bool delta = false;                  // the posterior is delta(delta_state)
     State delta_state{};
     std::array<double, kN> cumulative{};  // cumulative weights of post, for picks
+    // pick[j]: the particle child j of every action starts from (drawn once per
+    // node in prepare(), as the pick stream is shared by the actions).
+    std::array<std::uint16_t, Profile::kMaxObsSamples> pick{};
     std::array<Noise, kNoise> noise{};    // transition noise i of this node (all actions)
     std::uint64_t key = 0;
     std::array<State, kN> prop{};         // propagated states of the current action
@@ -131,10 +134,11 @@ class SparseEngine {
       c += l.post.weight(i);
       l.cumulative[i] = c;
     }
+    for (int j = 0; j < params_.obs_samples; ++j) l.pick[static_cast<std::size_t>(j)] = draw_pick(k, j);
   }
 
   // r(b_k, a) for every action.
-  void rewards(int k, double* out) const {
+  void rewards(int k, double* out) {
     const Level& l = levels_[k];
     const int computed = state_only_ ? 1 : num_actions_;
     if (l.delta) {
@@ -142,7 +146,14 @@ class SparseEngine {
       for (int a = computed; a < num_actions_; ++a) out[a] = out[0];
       return;
     }
-    for (int a = 0; a < computed; ++a) {
+    if (state_only_) {
+      double* values = scratch_rewards_.data();
+      state_rewards(*model_, &l.post.state(0), l.post.size(), values);
+      double s = 0.0;
+      for (std::size_t i = 0; i < l.post.size(); ++i) s += l.post.weight(i) * values[i];
+      out[0] = s;
+    }
+    for (int a = state_only_ ? 1 : 0; a < computed; ++a) {
       double s = 0.0;
       for (std::size_t i = 0; i < l.post.size(); ++i) s += l.post.weight(i) * model_->reward(l.post.state(i), a);
       out[a] = s;
@@ -166,7 +177,7 @@ class SparseEngine {
   // R(prop_i) for the propagated states (state-only rewards; for leaves).
   void cache_prop_rewards(int k) {
     Level& l = levels_[k];
-    for (std::size_t i = 0; i < l.prop_size; ++i) l.prop_reward[i] = model_->reward(l.prop[i], 0);
+    state_rewards(*model_, l.prop.data(), l.prop_size, l.prop_reward.data());
   }
 
   // The weighted mean reward of the propagated particles: r(b^-) (leaf_expectation).
@@ -264,6 +275,19 @@ class SparseEngine {
     return v;
   }
 
+  // Sum over the C simplified children j of (k, a) at the deepest level of
+  // R(x_j) (state-only rewards: there max_a = min_a). Same values, in the
+  // same order, as summing simplified_leaf(k, a, j), in one batch.
+  double simplified_leaf_reward_sum(int k, int a) {
+    const std::size_t c = static_cast<std::size_t>(params_.obs_samples);
+    for (std::size_t j = 0; j < c; ++j) scratch_states_[j] = simplified_child_state(k, a, static_cast<int>(j));
+    double* values = scratch_rewards_.data();
+    state_rewards(*model_, scratch_states_.data(), c, values);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < c; ++j) sum += values[j];
+    return sum;
+  }
+
   // Checked at shallow nodes only (a few hundred calls per session).
   bool check_deadline(int k) {
     if (!aborted_ && k <= 1 && deadline_->expired()) aborted_ = true;
@@ -289,8 +313,16 @@ class SparseEngine {
 
   std::size_t pick(int k, int j) const {
     const Level& l = levels_[k];
+    if (l.delta) return draw_pick(k, j);
+    return l.pick[static_cast<std::size_t>(j)];
+  }
+
+  std::uint16_t draw_pick(int k, int j) const {
+    const Level& l = levels_[k];
     const RandomStream picks(params_.seed, motion_key(l.key), Purpose::particle_pick);
-    if (l.delta) return picks.below(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(l.prop_size));
+    if (l.delta) {
+      return static_cast<std::uint16_t>(picks.below(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(l.prop_size)));
+    }
     const std::size_t n = l.post.size();
     const double target = picks.uniform(static_cast<std::uint32_t>(j)) * l.cumulative[n - 1];
     std::size_t lo = 0, hi = n - 1;  // first index with cumulative > target
@@ -302,7 +334,7 @@ class SparseEngine {
         lo = mid + 1;
       }
     }
-    return lo;
+    return static_cast<std::uint16_t>(lo);
   }
 
   State simplified_child_state(int k, int a, int j) const {
@@ -314,6 +346,8 @@ class SparseEngine {
 
   std::array<Level, Profile::kMaxDepth + 1> levels_{};
   std::array<double, kN> scratch_log_weights_{};
+  std::array<double, kNoise> scratch_rewards_{};
+  std::array<State, kNoise> scratch_states_{};
   const Model* model_ = nullptr;
   const Deadline* deadline_ = nullptr;
   SparseParams params_{};

@@ -47,6 +47,12 @@ struct SparseParams {
   int particles = 50;
   Strategy strategy = Strategy::random;
   double initial_original_fraction = 0.15;
+  // Propagated nodes at depths < this start original as well (0: none). With
+  // the certified rule a root action's lower bound stays at the worst case
+  // until its own propagated node is original, and switching a depth-0 node
+  // later recomputes a quarter of the tree; starting the root level original
+  // costs C * N observation weights per action instead.
+  int initial_original_depth = 0;
   int switch_per_iteration = 5;
   LbRule lb_rule = LbRule::certified;
   int max_iterations = 1000;

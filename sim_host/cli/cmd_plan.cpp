@@ -8,6 +8,7 @@
 #include "heap_counter.hpp"
 #include "io/pomdp_file.hpp"
 #include "io/scenario.hpp"
+#include "planning/tabular_setup.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sparse_cli.hpp"
 
@@ -81,31 +82,14 @@ int cmd_plan(int argc, char** argv) {
     if (!pomdp_path.empty()) {
       const io::PomdpTables tables = io::read_cassandra_pomdp(pomdp_path);
       const TabularPomdp view = tables.view();
-      const TabularGenerative::Sizes sizes = TabularGenerative::sizes(view);
-      std::vector<AliasEntry> alias(sizes.alias_entries);
-      std::vector<double> log_obs(sizes.log_observation), scratch_v(sizes.scratch_values);
-      std::vector<std::uint32_t> scratch_i(sizes.scratch_indices);
-      TabularGenerative model;
-      if (model.build(view, alias, log_obs, scratch_i, scratch_v) != Status::ok) {
+      planning::TabularModelStorage storage;
+      if (!storage.build(view)) {
         throw InputError(pomdp_path + ": (model): expected a valid POMDP, got one that fails validation");
       }
-      // The root: N states drawn from b0 by inverse CDF.
+      // The root: N states drawn from b0.
       sparse::ParticleBelief<int, Profile::kMaxParticles> root;
-      root.set_size(static_cast<std::size_t>(o.particles));
-      const RandomStream draw(o.seed, 0xB0ull, Purpose::filter);
-      for (int i = 0; i < o.particles; ++i) {
-        const double u = draw.uniform(static_cast<std::uint32_t>(i));
-        double c = 0.0;
-        int s = 0;
-        for (; s < view.num_states - 1; ++s) {
-          c += view.initial_belief[static_cast<std::size_t>(s)];
-          if (u < c) break;
-        }
-        root.state(static_cast<std::size_t>(i)) = s;
-        root.set_log_weight(static_cast<std::size_t>(i), 0.0);
-      }
-      (void)root.normalise();
-      return plan_with(model, root, o);
+      planning::sample_root_from_b0(view, o.particles, o.seed, root);
+      return plan_with(storage.model(), root, o);
     }
     const io::Scenario sc = scenario_path.empty() ? io::Scenario{} : io::read_scenario(scenario_path);
     const beacon::BeaconModel model(sc.mission.model);

@@ -14,10 +14,12 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <map>
 
 #include "cli_common.hpp"
 #include "io/random_pomdp.hpp"
 #include "io/scenario.hpp"
+#include "planning/tabular_setup.hpp"
 #include "sextant/beacon/mission.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sparse_cli.hpp"
@@ -41,67 +43,113 @@ double median(std::vector<double> v) {
 
 struct Series {
   std::vector<double> full, adaptive;
-  int agree = 0, sessions = 0;
+  int agree = 0, sessions = 0, certified = 0;
+  std::map<std::string, int> outcomes;  // how the adaptive sessions ended
   nlohmann::json json(const std::string& name) const {
     const double mf = median(full), ma = median(adaptive);
-    return {{"name", name},          {"sessions", sessions},
-            {"median_full_s", mf},   {"median_adaptive_s", ma},
-            {"ratio", ma > 0 ? mf / ma : 0.0}, {"same_action", agree},
-            {"same_action_fraction", sessions > 0 ? static_cast<double>(agree) / sessions : 0.0}};
+    int under_50ms = 0;
+    for (double t : adaptive) under_50ms += t < 0.05 ? 1 : 0;
+    std::vector<double> sorted = adaptive;
+    std::sort(sorted.begin(), sorted.end());
+    return {{"name", name},
+            {"sessions", sessions},
+            {"median_full_s", mf},
+            {"median_adaptive_s", ma},
+            {"p90_adaptive_s", sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)]},
+            {"adaptive_under_50ms", under_50ms},
+            {"ratio", ma > 0 ? mf / ma : 0.0},
+            {"same_action", agree},
+            {"same_action_fraction", sessions > 0 ? static_cast<double>(agree) / sessions : 0.0},
+            {"certified", certified},
+            {"outcomes", outcomes}};
   }
 };
 
 void print_row(const nlohmann::json& r) {
-  std::fprintf(stderr, "  %-44s sessions %3d  full %8.4f s  adaptive %8.4f s  ratio %6.2f  same action %d/%d\n",
+  std::fprintf(stderr,
+               "  %-62s sessions %3d  full %8.4f s  adaptive %8.4f s  ratio %6.2f  same action %d/%d  certified %d\n",
                r["name"].get<std::string>().c_str(), r["sessions"].get<int>(), r["median_full_s"].get<double>(),
                r["median_adaptive_s"].get<double>(), r["ratio"].get<double>(), r["same_action"].get<int>(),
-               r["sessions"].get<int>());
+               r["sessions"].get<int>(), r["certified"].get<int>());
+  std::string ends;
+  for (const auto& [outcome, count] : r["outcomes"].items()) ends += " " + outcome + ": " + std::to_string(count.get<int>());
+  std::fprintf(stderr, "    adaptive outcomes:%s\n", ends.c_str());
 }
 
+// The two adaptive configurations every table compares: the paper's
+// experiments, and this project's defaults (SparseParams).
+struct AdaptiveConfig {
+  const char* name;
+  sparse::Strategy strategy;
+  double initial_original_fraction;
+  int initial_original_depth;
+};
+constexpr AdaptiveConfig kPaperConfig{"paper: random, 15% original", sparse::Strategy::random, 0.15, 0};
+constexpr AdaptiveConfig kOurConfig{"ours: gap, root original", sparse::Strategy::gap, 0.0, 1};
+
+sparse::SparseParams with_config(sparse::SparseParams p, const AdaptiveConfig& c) {
+  p.strategy = c.strategy;
+  p.initial_original_fraction = c.initial_original_fraction;
+  p.initial_original_depth = c.initial_original_depth;
+  return p;
+}
+
+template <typename Planner, typename Model, typename Belief>
+SparseResult timed_plan(Planner& planner, const Model& model, const Belief& root, const sparse::SparseParams& p,
+                        double& seconds) {
+  const double t0 = cpu_now();
+  const SparseResult r = planner.plan(model, root, p);
+  seconds = cpu_now() - t0;
+  return r;
+}
+
+// One session of the full planner, then the adaptive one under each (params, series) pair.
 template <typename Model, typename Belief>
-void compare(const Model& model, const Belief& root, sparse::SparseParams full_params, sparse::SparseParams adaptive_params,
-             sparse::FullSparsePlanner<Model, Profile>& full, sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive,
-             Series& out) {
-  double t0 = cpu_now();
-  const SparseResult f = full.plan(model, root, full_params);
-  double t1 = cpu_now();
-  const SparseResult a = adaptive.plan(model, root, adaptive_params);
-  double t2 = cpu_now();
-  out.full.push_back(t1 - t0);
-  out.adaptive.push_back(t2 - t1);
-  ++out.sessions;
-  if (f.action == a.action) ++out.agree;
+void compare(const Model& model, const Belief& root, const sparse::SparseParams& full_params,
+             std::initializer_list<std::pair<sparse::SparseParams, Series*>> adaptive_runs,
+             sparse::FullSparsePlanner<Model, Profile>& full, sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive) {
+  double tf = 0.0;
+  const SparseResult f = timed_plan(full, model, root, full_params, tf);
+  for (const auto& [params, series] : adaptive_runs) {
+    double ta = 0.0;
+    const SparseResult a = timed_plan(adaptive, model, root, params, ta);
+    series->full.push_back(tf);
+    series->adaptive.push_back(ta);
+    ++series->sessions;
+    if (f.action == a.action) ++series->agree;
+    if (a.certified) ++series->certified;
+    ++series->outcomes[sparse::to_string(a.outcome)];
+  }
 }
 
 }  // namespace
 
 int bench_sparse(int argc, char** argv) {
   CLI::App app{"Full vs adaptive sparse sampling: the paper's Experiments 2 and 3", "sextant bench sparse"};
-  int seeds = 50, plain_seeds = 5, mission_seeds = 20, exp2_seeds = 3;
-  std::string strategy = "random";
+  int seeds = 50, plain_seeds = 5, mission_seeds = 20, exp2_seeds = 5;
   bool json = false, skip_exp2 = false, skip_mission = false;
   app.add_option("--seeds", seeds, "Experiment 3 first planning sessions")->check(CLI::Range(1, 10000));
   app.add_option("--plain-full-seeds", plain_seeds, "of those, how many also run the plain full planner (slow)")
       ->check(CLI::Range(0, 10000));
   app.add_option("--mission-seeds", mission_seeds, "Experiment 3 10-step missions")->check(CLI::Range(0, 10000));
   app.add_option("--exp2-seeds", exp2_seeds, "Experiment 2 random POMDPs per (K, N)")->check(CLI::Range(0, 1000));
-  app.add_option("--strategy", strategy, "adaptive refinement strategy")->check(CLI::IsMember({"random", "gap"}));
   app.add_flag("--skip-exp2", skip_exp2, "skip Experiment 2");
   app.add_flag("--skip-mission", skip_mission, "skip the missions");
   app.add_flag("--json", json, "print one JSON object on stdout");
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant bench sparse", [&]() -> int {
     nlohmann::json rows = nlohmann::json::array();
-    const sparse::Strategy strat = strategy == "gap" ? sparse::Strategy::gap : sparse::Strategy::random;
+    const auto label = [](const char* what, const AdaptiveConfig& c) { return std::string(what) + " (" + c.name + ")"; };
 
     // --- Experiment 3: first planning session -----------------------------
     {
       const io::Scenario sc;
       const beacon::BeaconModel model(sc.mission.model);
+      // Allocated (and zeroed) once, as on the robot: sessions reuse the workspace.
       auto full = std::make_unique<sparse::FullSparsePlanner<beacon::BeaconModel, Profile>>();
       auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>>();
       auto root = std::make_unique<sparse::ParticleBelief<beacon::Point2, Profile::kMaxParticles>>();
-      Series plain, improved, adaptive_vs_improved;
+      Series plain_paper, plain_ours, improved_paper, improved_ours, improved_ours_le;
       std::fprintf(stderr, "Experiment 3, first planning session (d=3, C=N=50), %d seeds...\n", seeds);
       for (int s = 1; s <= seeds; ++s) {
         (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
@@ -109,22 +157,25 @@ int bench_sparse(int argc, char** argv) {
         p.depth = 3;
         p.obs_samples = 50;
         p.particles = 50;
-        p.strategy = strat;
         p.seed = static_cast<std::uint64_t>(s);
         sparse::SparseParams le = p;
         le.leaf_expectation = true;
-        if (s <= plain_seeds) compare(model, *root, p, p, *full, *adaptive, plain);
-        compare(model, *root, le, le, *full, *adaptive, improved);
-        compare(model, *root, le, p, *full, *adaptive, adaptive_vs_improved);
+        const sparse::SparseParams paper = with_config(p, kPaperConfig), ours = with_config(p, kOurConfig);
+        if (s <= plain_seeds) compare(model, *root, p, {{paper, &plain_paper}, {ours, &plain_ours}}, *full, *adaptive);
+        compare(model, *root, le,
+                {{paper, &improved_paper}, {ours, &improved_ours}, {with_config(le, kOurConfig), &improved_ours_le}},
+                *full, *adaptive);
       }
-      rows.push_back(plain.json("exp3 first session: plain full vs adaptive"));
-      rows.push_back(improved.json("exp3 first session: improved full vs adaptive+le"));
-      rows.push_back(adaptive_vs_improved.json("exp3 first session: improved full vs adaptive"));
-      for (std::size_t i = rows.size() - 3; i < rows.size(); ++i) print_row(rows[i]);
+      rows.push_back(plain_paper.json(label("exp3 first session: plain full vs adaptive", kPaperConfig)));
+      rows.push_back(plain_ours.json(label("exp3 first session: plain full vs adaptive", kOurConfig)));
+      rows.push_back(improved_paper.json(label("exp3 first session: improved full vs adaptive", kPaperConfig)));
+      rows.push_back(improved_ours.json(label("exp3 first session: improved full vs adaptive", kOurConfig)));
+      rows.push_back(improved_ours_le.json(label("exp3 first session: improved full vs adaptive+le", kOurConfig)));
+      for (std::size_t i = rows.size() - 5; i < rows.size(); ++i) print_row(rows[i]);
 
       // --- Experiment 3: 10-step missions (adaptive drives; full replans the same belief)
       if (!skip_mission && mission_seeds > 0) {
-        std::fprintf(stderr, "Experiment 3, 10-step missions (leaf expectation), %d seeds...\n", mission_seeds);
+        std::fprintf(stderr, "Experiment 3, 10-step missions, %d seeds...\n", mission_seeds);
         Series steps;
         std::vector<double> mission_full, mission_adaptive;
         int reached = 0, collisions = 0;
@@ -133,8 +184,9 @@ int bench_sparse(int argc, char** argv) {
           p.depth = 3;
           p.obs_samples = 50;
           p.particles = 50;
-          p.strategy = strat;
-          p.leaf_expectation = true;
+          p = with_config(p, kOurConfig);
+          sparse::SparseParams improved = p;
+          improved.leaf_expectation = true;
           using Adaptive = sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>;
           beacon::Mission<Adaptive, Profile::kMaxParticles> mission(model, *adaptive, p, static_cast<std::uint64_t>(s));
           (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
@@ -147,9 +199,8 @@ int bench_sparse(int argc, char** argv) {
             const double t0 = cpu_now();
             const auto st = mission.step(have ? &reading : nullptr);
             const double t1 = cpu_now();
-            sparse::SparseParams fp = p;
-            fp.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
-            const SparseResult f = full->plan(model, mission.belief(), fp);
+            improved.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
+            const SparseResult f = full->plan(model, mission.belief(), improved);
             const double t2 = cpu_now();
             total_adaptive += t1 - t0;
             total_full += t2 - t1;
@@ -157,6 +208,8 @@ int bench_sparse(int argc, char** argv) {
             steps.full.push_back(t2 - t1);
             ++steps.sessions;
             if (f.action == st.action) ++steps.agree;
+            if (st.plan.certified) ++steps.certified;
+            ++steps.outcomes[sparse::to_string(st.plan.outcome)];
             const world::WorldStep w = world.apply(st.action);
             if (w.collided) ++collisions;
             reading = w.reading;
@@ -169,7 +222,7 @@ int bench_sparse(int argc, char** argv) {
           mission_full.push_back(total_full);
           mission_adaptive.push_back(total_adaptive);
         }
-        nlohmann::json r = steps.json("exp3 mission steps: improved full vs adaptive+le");
+        nlohmann::json r = steps.json(label("exp3 mission steps: improved full vs adaptive", kOurConfig));
         r["missions"] = mission_seeds;
         r["reached_goal"] = reached;
         r["collisions"] = collisions;
@@ -186,47 +239,34 @@ int bench_sparse(int argc, char** argv) {
     // --- Experiment 2: random tabular POMDPs ---------------------------------
     if (!skip_exp2 && exp2_seeds > 0) {
       for (int size : {50, 90}) {
-        Series series;
+        Series paper_series, our_series;
         std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size, exp2_seeds);
         for (int s = 1; s <= exp2_seeds; ++s) {
           const io::PomdpTables tables = io::make_random_pomdp(1000, 2, 2000, static_cast<std::uint64_t>(s), 0.95);
           const TabularPomdp view = tables.view();
-          const TabularGenerative::Sizes sizes = TabularGenerative::sizes(view);
-          std::vector<AliasEntry> alias(sizes.alias_entries);
-          std::vector<double> log_obs(sizes.log_observation), scratch_v(sizes.scratch_values);
-          std::vector<std::uint32_t> scratch_i(sizes.scratch_indices);
-          TabularGenerative model;
-          if (model.build(view, alias, log_obs, scratch_i, scratch_v) != Status::ok) throw std::runtime_error("model");
+          planning::TabularModelStorage storage;
+          if (!storage.build(view)) throw std::runtime_error("the random POMDP fails validation");
+          const TabularGenerative& model = storage.model();
           auto root = std::make_unique<sparse::ParticleBelief<int, Profile::kMaxParticles>>();
-          root->set_size(static_cast<std::size_t>(size));
-          const RandomStream draw(static_cast<std::uint64_t>(s), 0xB0ull, Purpose::filter);
-          for (int i = 0; i < size; ++i) {
-            const double u = draw.uniform(static_cast<std::uint32_t>(i));
-            double c = 0.0;
-            int st = 0;
-            for (; st < view.num_states - 1; ++st) {
-              c += view.initial_belief[static_cast<std::size_t>(st)];
-              if (u < c) break;
-            }
-            root->state(static_cast<std::size_t>(i)) = st;
-            root->set_log_weight(static_cast<std::size_t>(i), 0.0);
-          }
-          (void)root->normalise();
+          planning::sample_root_from_b0(view, size, static_cast<std::uint64_t>(s), *root);
           auto full = std::make_unique<sparse::FullSparsePlanner<TabularGenerative, Profile>>();
           auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<TabularGenerative, Profile>>();
           sparse::SparseParams p;
           p.depth = 3;
           p.obs_samples = size;
           p.particles = size;
-          p.strategy = strat;
           p.seed = static_cast<std::uint64_t>(s);
-          compare(model, *root, p, p, *full, *adaptive, series);
+          compare(model, *root, p, {{with_config(p, kPaperConfig), &paper_series}, {with_config(p, kOurConfig), &our_series}},
+                  *full, *adaptive);
         }
-        rows.push_back(series.json("exp2 K=N=" + std::to_string(size) + ": full vs adaptive"));
+        const std::string name = "exp2 K=N=" + std::to_string(size) + ": full vs adaptive";
+        rows.push_back(paper_series.json(label(name.c_str(), kPaperConfig)));
+        print_row(rows.back());
+        rows.push_back(our_series.json(label(name.c_str(), kOurConfig)));
         print_row(rows.back());
       }
     }
-    if (json) print_json({{"bench", "sparse"}, {"strategy", strategy}, {"rows", rows}});
+    if (json) print_json({{"bench", "sparse"}, {"rows", rows}});
     return kExitOk;
   });
 }

@@ -14,13 +14,16 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
       ->check(CLI::Range(1, Profile::kMaxObsSamples));
   app.add_option("--particles", o.particles, "particles per belief (N)")
       ->check(CLI::Range(1, static_cast<int>(Profile::kMaxParticles)));
-  app.add_option("--strategy", o.strategy, "topology refinement: random | gap")
+  app.add_option("--strategy", o.strategy,
+                 "topology refinement: gap (default: the bound overlap) | random (the paper's experiments)")
       ->check(CLI::IsMember({"random", "gap"}));
   app.add_option("--initial-original-fraction", o.initial_original_fraction,
-                 "fraction of propagated nodes original at the start (1 = tau_Z, 0 = tau_O)")
+                 "fraction of propagated nodes original at the start (1 = tau_Z, 0 = tau_O; "
+                 "default: 0.15 for random as in the paper, 0 for gap)")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--initial-original-depth", o.initial_original_depth,
-                 "propagated nodes at depths below this start original too (1: the root's; 0: none)")
+                 "propagated nodes at depths below this start original too (default: 1, the root's, for gap "
+                 "without --initial-original-fraction; otherwise 0)")
       ->check(CLI::Range(0, Profile::kMaxDepth));
   app.add_option("--switch-per-iteration", o.switch_per_iteration, "simplified nodes switched back per iteration")
       ->check(CLI::Range(1, 1000000));
@@ -45,8 +48,11 @@ sparse::SparseParams to_params(const SparseCliOptions& o) {
   p.obs_samples = o.obs_samples;
   p.particles = o.particles;
   p.strategy = o.strategy == "gap" ? sparse::Strategy::gap : sparse::Strategy::random;
-  p.initial_original_fraction = o.initial_original_fraction;
-  p.initial_original_depth = o.initial_original_depth;
+  const bool random = p.strategy == sparse::Strategy::random;
+  p.initial_original_fraction = o.initial_original_fraction >= 0.0 ? o.initial_original_fraction : (random ? 0.15 : 0.0);
+  // An explicit fraction names the start topology exactly (0 = tau_O, as for `exact`).
+  const bool root_by_default = !random && o.initial_original_fraction < 0.0;
+  p.initial_original_depth = o.initial_original_depth >= 0 ? o.initial_original_depth : (root_by_default ? 1 : 0);
   p.switch_per_iteration = o.switch_per_iteration;
   p.lb_rule = o.lb_rule == "paper" ? sparse::LbRule::paper : sparse::LbRule::certified;
   p.max_iterations = o.max_iterations;
@@ -108,6 +114,8 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
     j["regret_bound"] = std::isfinite(r.regret_bound) ? nlohmann::json(r.regret_bound) : nlohmann::json(nullptr);
     j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : "certified";
     j["strategy"] = params.strategy == sparse::Strategy::gap ? "gap" : "random";
+    j["initial_original_fraction"] = params.initial_original_fraction;
+    j["initial_original_depth"] = params.initial_original_depth;
     j["ub"] = numbers(r.ub, r.num_actions);
     j["lb"] = numbers(r.lb, r.num_actions);
     j["stored_nodes"] = r.stored_nodes;

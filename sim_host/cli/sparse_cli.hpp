@@ -22,9 +22,9 @@ struct SparseCliOptions {
   int depth = 3;
   int obs_samples = 50;
   int particles = 50;
-  std::string strategy = "random";
-  double initial_original_fraction = 0.15;
-  int initial_original_depth = 0;
+  std::string strategy = "gap";
+  double initial_original_fraction = -1.0;  // < 0: the strategy's default (random 0.15, gap 0)
+  int initial_original_depth = -1;          // < 0: 1 for gap without an explicit fraction, else 0
   int switch_per_iteration = 5;
   std::string lb_rule = "certified";
   int max_iterations = 1000;

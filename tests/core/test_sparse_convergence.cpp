@@ -140,6 +140,7 @@ TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z e
   }
   for (Strategy strategy : {Strategy::random, Strategy::gap}) {
     p.initial_original_fraction = 0.0;
+    p.initial_original_depth = 0;  // tau_O at iteration 0
     p.strategy = strategy;
     p.switch_per_iteration = 1;
     p.max_iterations = 1000;
@@ -163,4 +164,43 @@ TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z e
     REQUIRE(its.size() == static_cast<std::size_t>(r.iterations) + 1);
     CHECK(its[0].original_nodes == 0);
   }
+}
+
+TEST_CASE("initial original depth: the root level starts original; depth d is tau_Z") {
+  Storage s;
+  test::make_random(s, 4, 2, 3, 5, 0.9);
+  const TabularPomdp m = s.view();
+  static Tables t;
+  TabularGenerative model;
+  REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+  ParticleBelief<int, DefaultProfile::kMaxParticles> root;
+  root_from(m, 10, root);
+  auto full = std::make_unique<Full>();
+  auto adaptive = std::make_unique<Adaptive>();
+  SparseParams p;
+  p.depth = 2;
+  p.obs_samples = 6;
+  p.particles = 10;
+  p.seed = 5;
+  p.initial_original_fraction = 0.0;
+  const Full::Result f = full->plan(model, root, p);
+  // Depth 1: exactly the root's two propagated nodes are original at iteration 0.
+  p.initial_original_depth = 1;
+  p.max_iterations = 0;
+  (void)adaptive->plan(model, root, p);
+  REQUIRE(!adaptive->iterations().empty());
+  CHECK(adaptive->iterations()[0].original_nodes == 2);
+  // Depth d: every propagated node original, so the numbers are the full planner's.
+  p.initial_original_depth = p.depth;
+  const Adaptive::Result all = adaptive->plan(model, root, p);
+  CHECK(all.original_nodes == all.total_nodes);
+  for (int a = 0; a < 2; ++a) {
+    CHECK_FALSE(all.ub[a] < f.q[a]);
+    CHECK_FALSE(all.ub[a] > f.q[a]);
+    CHECK_FALSE(all.lb[a] < f.q[a]);
+    CHECK_FALSE(all.lb[a] > f.q[a]);
+  }
+  // A negative depth is a bad argument, reported.
+  p.initial_original_depth = -1;
+  CHECK(adaptive->plan(model, root, p).status == Status::invalid_argument);
 }

@@ -325,14 +325,14 @@ class SparseEngine {
     }
     const std::size_t n = l.post.size();
     const double target = picks.uniform(static_cast<std::uint32_t>(j)) * l.cumulative[n - 1];
-    std::size_t lo = 0, hi = n - 1;  // first index with cumulative > target
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi) / 2;
-      if (l.cumulative[mid] > target) {
-        hi = mid;
-      } else {
-        lo = mid + 1;
-      }
+    // The first index with cumulative > target (n - 1 if none), by a binary
+    // search without branches: the comparisons are coin flips, and a
+    // mispredicted branch per step cost more than the rest of the pick.
+    std::size_t lo = 0, width = n;  // the answer lies in [lo, lo + width)
+    while (width > 1) {
+      const std::size_t half = width / 2;
+      lo += l.cumulative[lo + half - 1] <= target ? half : 0;
+      width -= half;
     }
     return static_cast<std::uint16_t>(lo);
   }

@@ -45,14 +45,16 @@ struct SparseParams {
   // N: particles of every particle set in the tree (the root belief is
   // resampled to N when it holds a different number).
   int particles = 50;
-  Strategy strategy = Strategy::random;
-  double initial_original_fraction = 0.15;
+  // The defaults are this project's (docs/benchmarks.md measures both); the
+  // paper's experiments are strategy random, fraction 0.15, original depth 0.
+  Strategy strategy = Strategy::gap;
+  double initial_original_fraction = 0.0;
   // Propagated nodes at depths < this start original as well (0: none). With
   // the certified rule a root action's lower bound stays at the worst case
   // until its own propagated node is original, and switching a depth-0 node
   // later recomputes a quarter of the tree; starting the root level original
   // costs C * N observation weights per action instead.
-  int initial_original_depth = 0;
+  int initial_original_depth = 1;
   int switch_per_iteration = 5;
   LbRule lb_rule = LbRule::certified;
   int max_iterations = 1000;

@@ -11,6 +11,7 @@
 // weighted mean reward of the propagated particles at the deepest level),
 // and is compared with the adaptive planner using the same shortcut.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -45,6 +46,7 @@ struct Series {
   std::vector<double> full, adaptive;
   int agree = 0, sessions = 0, certified = 0;
   std::map<std::string, int> outcomes;  // how the adaptive sessions ended
+  std::vector<double> regret_bounds;    // max_{a != a*} ub(a) - lb(a*) of each adaptive session (< 0: certified)
   nlohmann::json json(const std::string& name) const {
     const double mf = median(full), ma = median(adaptive);
     int under_50ms = 0;
@@ -61,7 +63,8 @@ struct Series {
             {"same_action", agree},
             {"same_action_fraction", sessions > 0 ? static_cast<double>(agree) / sessions : 0.0},
             {"certified", certified},
-            {"outcomes", outcomes}};
+            {"outcomes", outcomes},
+            {"median_regret_bound", median(regret_bounds)}};
   }
 };
 
@@ -73,7 +76,8 @@ void print_row(const nlohmann::json& r) {
                r["sessions"].get<int>(), r["certified"].get<int>());
   std::string ends;
   for (const auto& [outcome, count] : r["outcomes"].items()) ends += " " + outcome + ": " + std::to_string(count.get<int>());
-  std::fprintf(stderr, "    adaptive outcomes:%s\n", ends.c_str());
+  std::fprintf(stderr, "    adaptive outcomes:%s; median regret bound %.4g\n", ends.c_str(),
+               r["median_regret_bound"].get<double>());
 }
 
 // The two adaptive configurations every table compares: the paper's
@@ -119,7 +123,48 @@ void compare(const Model& model, const Belief& root, const sparse::SparseParams&
     if (f.action == a.action) ++series->agree;
     if (a.certified) ++series->certified;
     ++series->outcomes[sparse::to_string(a.outcome)];
+    series->regret_bounds.push_back(a.regret_bound);
   }
+}
+
+// The cost of the deepest level's kernels in isolation (ns per call, best of
+// 7 repeats): what any session must pay 2 million (Gaussian steps) and 8
+// million (rewards) times at d = 3, C = N = 50, |A| = 4.
+nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
+  constexpr int kCalls = 200000, kRepeats = 7;
+  const RandomStream stream(1, 2, Purpose::transition);
+  double sink = 0.0;
+  const auto best_ns = [&](auto&& body, int calls) {
+    double best = 1e300;
+    for (int r = 0; r < kRepeats; ++r) {
+      const double t0 = cpu_now();
+      body();
+      best = std::min(best, (cpu_now() - t0) * 1e9 / calls);
+    }
+    return best;
+  };
+  const double philox = best_ns([&] {
+    for (int i = 0; i < kCalls; ++i) sink += stream.block(static_cast<std::uint32_t>(i))[0];
+  }, kCalls);
+  const double pair = best_ns([&] {
+    for (int i = 0; i < kCalls; ++i) sink += model.draw_noise(stream, static_cast<std::uint32_t>(i)).first;
+  }, kCalls);
+  std::array<beacon::Point2, 50> states{};
+  std::array<double, 50> rewards{};
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    states[i] = {0.1 * static_cast<double>(i), 0.1 * static_cast<double>(i % 7)};
+  }
+  const double reward = best_ns([&] {
+    for (int i = 0; i < kCalls / 50; ++i) {
+      states[static_cast<std::size_t>(i) % 50].x += 1e-9;  // new inputs each call
+      model.rewards(states.data(), states.size(), rewards.data());
+      sink += rewards[0];
+    }
+  }, kCalls);
+  std::fprintf(stderr, "Kernels (ns per call, best of %d): Philox4x32-10 block %.2f, Gaussian step (block + 2 ziggurat draws) %.2f, "
+                       "beacon reward (batches of 50) %.2f  [checksum %g]\n",
+               kRepeats, philox, pair, reward, sink);
+  return {{"philox_block_ns", philox}, {"gaussian_step_ns", pair}, {"beacon_reward_ns", reward}};
 }
 
 }  // namespace
@@ -139,6 +184,7 @@ int bench_sparse(int argc, char** argv) {
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant bench sparse", [&]() -> int {
     nlohmann::json rows = nlohmann::json::array();
+    nlohmann::json kernels;
     const auto label = [](const char* what, const AdaptiveConfig& c) { return std::string(what) + " (" + c.name + ")"; };
 
     // --- Experiment 3: first planning session -----------------------------
@@ -149,6 +195,7 @@ int bench_sparse(int argc, char** argv) {
       auto full = std::make_unique<sparse::FullSparsePlanner<beacon::BeaconModel, Profile>>();
       auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>>();
       auto root = std::make_unique<sparse::ParticleBelief<beacon::Point2, Profile::kMaxParticles>>();
+      kernels = kernel_costs(model);
       Series plain_paper, plain_ours, improved_paper, improved_ours, improved_ours_le;
       std::fprintf(stderr, "Experiment 3, first planning session (d=3, C=N=50), %d seeds...\n", seeds);
       for (int s = 1; s <= seeds; ++s) {
@@ -210,6 +257,7 @@ int bench_sparse(int argc, char** argv) {
             if (f.action == st.action) ++steps.agree;
             if (st.plan.certified) ++steps.certified;
             ++steps.outcomes[sparse::to_string(st.plan.outcome)];
+            steps.regret_bounds.push_back(st.plan.regret_bound);
             const world::WorldStep w = world.apply(st.action);
             if (w.collided) ++collisions;
             reading = w.reading;
@@ -266,7 +314,7 @@ int bench_sparse(int argc, char** argv) {
         print_row(rows.back());
       }
     }
-    if (json) print_json({{"bench", "sparse"}, {"rows", rows}});
+    if (json) print_json({{"bench", "sparse"}, {"kernels", kernels}, {"rows", rows}});
     return kExitOk;
   });
 }

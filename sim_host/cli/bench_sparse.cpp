@@ -80,21 +80,25 @@ void print_row(const nlohmann::json& r) {
                r["median_regret_bound"].get<double>());
 }
 
-// The two adaptive configurations every table compares: the paper's
-// experiments, and this project's defaults (SparseParams).
+// The adaptive configurations the tables compare: the paper's experiments,
+// this project's defaults (SparseParams), and those with the blind lb rule.
 struct AdaptiveConfig {
   const char* name;
   sparse::Strategy strategy;
   double initial_original_fraction;
   int initial_original_depth;
+  sparse::LbRule lb_rule;
 };
-constexpr AdaptiveConfig kPaperConfig{"paper: random, 15% original", sparse::Strategy::random, 0.15, 0};
-constexpr AdaptiveConfig kOurConfig{"ours: gap, root original", sparse::Strategy::gap, 0.0, 1};
+constexpr AdaptiveConfig kPaperConfig{"paper: random, 15% original", sparse::Strategy::random, 0.15, 0,
+                                      sparse::LbRule::certified};
+constexpr AdaptiveConfig kOurConfig{"ours: gap, root original", sparse::Strategy::gap, 0.0, 1, sparse::LbRule::certified};
+constexpr AdaptiveConfig kOurBlindConfig{"ours, lb rule blind", sparse::Strategy::gap, 0.0, 1, sparse::LbRule::blind};
 
 sparse::SparseParams with_config(sparse::SparseParams p, const AdaptiveConfig& c) {
   p.strategy = c.strategy;
   p.initial_original_fraction = c.initial_original_fraction;
   p.initial_original_depth = c.initial_original_depth;
+  p.lb_rule = c.lb_rule;
   return p;
 }
 
@@ -196,7 +200,7 @@ int bench_sparse(int argc, char** argv) {
       auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>>();
       auto root = std::make_unique<sparse::ParticleBelief<beacon::Point2, Profile::kMaxParticles>>();
       kernels = kernel_costs(model);
-      Series plain_paper, plain_ours, improved_paper, improved_ours, improved_ours_le;
+      Series plain_paper, plain_ours, improved_paper, improved_ours, improved_ours_le, improved_blind;
       std::fprintf(stderr, "Experiment 3, first planning session (d=3, C=N=50), %d seeds...\n", seeds);
       for (int s = 1; s <= seeds; ++s) {
         (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
@@ -210,7 +214,10 @@ int bench_sparse(int argc, char** argv) {
         const sparse::SparseParams paper = with_config(p, kPaperConfig), ours = with_config(p, kOurConfig);
         if (s <= plain_seeds) compare(model, *root, p, {{paper, &plain_paper}, {ours, &plain_ours}}, *full, *adaptive);
         compare(model, *root, le,
-                {{paper, &improved_paper}, {ours, &improved_ours}, {with_config(le, kOurConfig), &improved_ours_le}},
+                {{paper, &improved_paper},
+                 {ours, &improved_ours},
+                 {with_config(le, kOurConfig), &improved_ours_le},
+                 {with_config(p, kOurBlindConfig), &improved_blind}},
                 *full, *adaptive);
       }
       rows.push_back(plain_paper.json(label("exp3 first session: plain full vs adaptive", kPaperConfig)));
@@ -218,7 +225,8 @@ int bench_sparse(int argc, char** argv) {
       rows.push_back(improved_paper.json(label("exp3 first session: improved full vs adaptive", kPaperConfig)));
       rows.push_back(improved_ours.json(label("exp3 first session: improved full vs adaptive", kOurConfig)));
       rows.push_back(improved_ours_le.json(label("exp3 first session: improved full vs adaptive+le", kOurConfig)));
-      for (std::size_t i = rows.size() - 5; i < rows.size(); ++i) print_row(rows[i]);
+      rows.push_back(improved_blind.json(label("exp3 first session: improved full vs adaptive", kOurBlindConfig)));
+      for (std::size_t i = rows.size() - 6; i < rows.size(); ++i) print_row(rows[i]);
 
       // --- Experiment 3: 10-step missions (adaptive drives; full replans the same belief)
       if (!skip_mission && mission_seeds > 0) {
@@ -287,7 +295,7 @@ int bench_sparse(int argc, char** argv) {
     // --- Experiment 2: random tabular POMDPs ---------------------------------
     if (!skip_exp2 && exp2_seeds > 0) {
       for (int size : {50, 90}) {
-        Series paper_series, our_series;
+        Series paper_series, our_series, blind_series;
         std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size, exp2_seeds);
         for (int s = 1; s <= exp2_seeds; ++s) {
           const io::PomdpTables tables = io::make_random_pomdp(1000, 2, 2000, static_cast<std::uint64_t>(s), 0.95);
@@ -304,13 +312,18 @@ int bench_sparse(int argc, char** argv) {
           p.obs_samples = size;
           p.particles = size;
           p.seed = static_cast<std::uint64_t>(s);
-          compare(model, *root, p, {{with_config(p, kPaperConfig), &paper_series}, {with_config(p, kOurConfig), &our_series}},
+          compare(model, *root, p,
+                  {{with_config(p, kPaperConfig), &paper_series},
+                   {with_config(p, kOurConfig), &our_series},
+                   {with_config(p, kOurBlindConfig), &blind_series}},
                   *full, *adaptive);
         }
         const std::string name = "exp2 K=N=" + std::to_string(size) + ": full vs adaptive";
         rows.push_back(paper_series.json(label(name.c_str(), kPaperConfig)));
         print_row(rows.back());
         rows.push_back(our_series.json(label(name.c_str(), kOurConfig)));
+        print_row(rows.back());
+        rows.push_back(blind_series.json(label(name.c_str(), kOurBlindConfig)));
         print_row(rows.back());
       }
     }

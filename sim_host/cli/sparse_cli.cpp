@@ -27,8 +27,10 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
       ->check(CLI::Range(0, Profile::kMaxDepth));
   app.add_option("--switch-per-iteration", o.switch_per_iteration, "simplified nodes switched back per iteration")
       ->check(CLI::Range(1, 1000000));
-  app.add_option("--lb-rule", o.lb_rule, "certified (default) | paper (not certified)")
-      ->check(CLI::IsMember({"certified", "paper"}));
+  app.add_option("--lb-rule", o.lb_rule,
+                 "certified (default) | blind (certified, tighter: the best 'act, then repeat one action' "
+                 "policy at the first simplified node) | paper (not certified)")
+      ->check(CLI::IsMember({"certified", "blind", "paper"}));
   app.add_option("--max-iterations", o.max_iterations, "refinement iterations after iteration 0")
       ->check(CLI::Range(0, Profile::kMaxIterations));
   app.add_option("--deadline-ms", o.deadline_ms, "planning deadline in milliseconds (0: none)")
@@ -54,7 +56,9 @@ sparse::SparseParams to_params(const SparseCliOptions& o) {
   const bool root_by_default = !random && o.initial_original_fraction < 0.0;
   p.initial_original_depth = o.initial_original_depth >= 0 ? o.initial_original_depth : (root_by_default ? 1 : 0);
   p.switch_per_iteration = o.switch_per_iteration;
-  p.lb_rule = o.lb_rule == "paper" ? sparse::LbRule::paper : sparse::LbRule::certified;
+  p.lb_rule = o.lb_rule == "paper" ? sparse::LbRule::paper
+              : o.lb_rule == "blind" ? sparse::LbRule::blind
+                                     : sparse::LbRule::certified;
   p.max_iterations = o.max_iterations;
   p.stored_depth = o.stored_depth;
   p.leaf_expectation = o.leaf_expectation;
@@ -112,7 +116,7 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
   } else {
     j["certified"] = r.certified;
     j["regret_bound"] = std::isfinite(r.regret_bound) ? nlohmann::json(r.regret_bound) : nlohmann::json(nullptr);
-    j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : "certified";
+    j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : to_string(params.lb_rule);
     j["strategy"] = params.strategy == sparse::Strategy::gap ? "gap" : "random";
     j["initial_original_fraction"] = params.initial_original_fraction;
     j["initial_original_depth"] = params.initial_original_depth;

@@ -9,7 +9,9 @@
 #include <memory>
 
 #include "alloc_guard.hpp"
+#include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_full.hpp"
+#include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -203,4 +205,120 @@ TEST_CASE("initial original depth: the root level starts original; depth d is ta
   // A negative depth is a bad argument, reported.
   p.initial_original_depth = -1;
   CHECK(adaptive->plan(model, root, p).status == Status::invalid_argument);
+}
+
+TEST_CASE("blind lower bound: between the certified lb and ub at every iteration, tau_Z lands on the full numbers") {
+  // Same samples for both rules (common random numbers): on every topology the
+  // blind lb is the certified lb or the value of an "act, then repeat" policy
+  // inside the same tree, so certified lb <= blind lb <= ub, and the ub is the
+  // same. Refining to tau_Z (no simplified node left) ends on the full
+  // planner's numbers, which also checks the blind walk-up after each switch.
+  int raised = 0;
+  for (int seed = 1; seed <= 12; ++seed) {
+    Storage s;
+    test::make_random(s, 4, 2, 3, static_cast<std::uint64_t>(seed), 0.9);
+    const TabularPomdp m = s.view();
+    static Tables t;
+    TabularGenerative model;
+    REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+    ParticleBelief<int, DefaultProfile::kMaxParticles> root;
+    root_from(m, 10, root);
+    auto full = std::make_unique<Full>();
+    auto certified = std::make_unique<Adaptive>();
+    auto blind = std::make_unique<Adaptive>();
+    SparseParams p;
+    p.depth = 2;
+    p.obs_samples = 6;
+    p.particles = 10;
+    p.seed = static_cast<std::uint64_t>(seed) * 3;
+    p.initial_original_fraction = 0.0;
+    p.initial_original_depth = seed % 2;  // tau_O, or the root level original
+    p.strategy = Strategy::random;        // the same topology sequence under both rules
+    p.switch_per_iteration = 1;
+    p.stop_at_separation = false;
+    const Full::Result f = full->plan(model, root, p);
+    p.lb_rule = LbRule::certified;
+    (void)certified->plan(model, root, p);
+    p.lb_rule = LbRule::blind;
+    Adaptive::Result rb;
+    {
+      test::AllocationGuard guard;
+      rb = blind->plan(model, root, p);
+      CHECK(guard.allocations() == 0);
+    }
+    const auto ic = certified->iterations();
+    const auto ib = blind->iterations();
+    REQUIRE(ic.size() == ib.size());
+    for (std::size_t i = 0; i < ib.size(); ++i) {
+      CAPTURE(seed);
+      CAPTURE(i);
+      for (int a = 0; a < 2; ++a) {
+        CHECK(ib[i].ub[a] == doctest::Approx(ic[i].ub[a]).epsilon(1e-12));
+        CHECK(ib[i].lb[a] >= ic[i].lb[a] - 1e-12);
+        CHECK(ib[i].lb[a] <= ib[i].ub[a] + 1e-12);
+        if (ib[i].lb[a] > ic[i].lb[a] + 1e-9) ++raised;
+      }
+    }
+    CHECK(rb.original_nodes == rb.total_nodes);
+    for (int a = 0; a < 2; ++a) {
+      CHECK(rb.ub[a] == doctest::Approx(f.q[a]).epsilon(1e-12));
+      CHECK(rb.lb[a] == doctest::Approx(f.q[a]).epsilon(1e-12));
+    }
+  }
+  MESSAGE("iterations x actions where blind raised the certified lb: " << raised);
+  CHECK(raised > 0);  // the rule does something on these problems
+}
+
+TEST_CASE("blind lower bound: at tau_O it approaches the exact planner's blind bound as C = N grow") {
+  // The exact planner computes the blind bound from state tables (algorithm.md
+  // sections 3 and 5); the sparse estimate of the same topology must approach
+  // it (tolerance 0.1 at C = N = 100, as for the estimates above). The problems
+  // must tell the rules apart, or this would not test the blind rule at all.
+  static exact::AdaptiveExactPlanner<exact::TestProfile> exact_planner;
+  auto adaptive = std::make_unique<Adaptive>();
+  double error_blind = 0.0, error_certified = 0.0, largest_rule_gap = 0.0;
+  const int seeds = 6;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Storage s;
+    test::make_random(s, 4, 2, 3, static_cast<std::uint64_t>(seed), 0.9);
+    const TabularPomdp m = s.view();
+    static Tables t;
+    TabularGenerative model;
+    REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+    exact::AdaptiveOptions eo;
+    eo.depth = 2;
+    eo.strategy = Strategy::gap;
+    eo.initial_original_fraction = 0.0;  // tau_O
+    eo.max_iterations = 0;
+    double exact_lb[2][2] = {};  // [rule][action]
+    for (int rule = 0; rule < 2; ++rule) {
+      eo.lb_rule = rule == 0 ? LbRule::certified : LbRule::blind;
+      (void)exact_planner.plan(m, eo, NoDeadline{}, nullptr);
+      for (int a = 0; a < 2; ++a) exact_lb[rule][a] = exact_planner.root_lb()[static_cast<std::size_t>(a)];
+    }
+    ParticleBelief<int, DefaultProfile::kMaxParticles> root;
+    root_from(m, 100, root);
+    SparseParams p;
+    p.depth = 2;
+    p.obs_samples = 100;
+    p.particles = 100;
+    p.seed = static_cast<std::uint64_t>(seed) * 11;
+    p.initial_original_fraction = 0.0;
+    p.initial_original_depth = 0;  // tau_O
+    p.max_iterations = 0;
+    for (int rule = 0; rule < 2; ++rule) {
+      p.lb_rule = rule == 0 ? LbRule::certified : LbRule::blind;
+      const Adaptive::Result r = adaptive->plan(model, root, p);
+      for (int a = 0; a < 2; ++a) {
+        (rule == 0 ? error_certified : error_blind) += std::fabs(r.lb[a] - exact_lb[rule][a]) / (2.0 * seeds);
+      }
+    }
+    for (int a = 0; a < 2; ++a) largest_rule_gap = std::max(largest_rule_gap, exact_lb[1][a] - exact_lb[0][a]);
+  }
+  MESSAGE("mean |lb_hat - lb| at tau_O, C = N = 100: certified " << error_certified << ", blind " << error_blind
+                                                                 << "; largest exact blind - certified gap "
+                                                                 << largest_rule_gap);
+  CHECK(largest_rule_gap > 0.3);
+  CHECK(error_certified < 0.1);
+  CHECK(error_blind < 0.1);
 }

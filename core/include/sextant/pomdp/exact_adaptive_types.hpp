@@ -5,35 +5,15 @@
 #include <cstdint>
 #include <span>
 
+#include "sextant/base/bound_rules.hpp"
 #include "sextant/base/status.hpp"
 
 namespace sextant::exact {
 
-// How the topology is refined (algorithm.md section 5).
-enum class Strategy : std::uint8_t {
-  gap,     // switch the simplified nodes that contribute most to the bound overlap
-  random,  // the paper's experiments: random simplified nodes
-};
-
-// Which lower bound is computed (algorithm.md section 3).
-enum class LbRule : std::uint8_t {
-  certified,  // min below the first simplified node: a guaranteed lower bound
-  paper,      // the paper's Theorem 2 rule: NOT a lower bound in general
-  // Beyond the paper, also a guaranteed lower bound: as certified, but a
-  // simplified node reached by an all-original path takes the best value of
-  // the blind policies "repeat action a'" (a POMDP policy, so its value is at
-  // most Q*) instead of the worst policy's value.
-  blind,
-};
-
-constexpr const char* to_string(LbRule rule) {
-  switch (rule) {
-    case LbRule::certified: return "certified";
-    case LbRule::paper: return "paper";
-    case LbRule::blind: return "blind";
-  }
-  return "unknown";
-}
+// The shared choices (base/bound_rules.hpp), under their names in this namespace.
+using sextant::LbRule;
+using sextant::Strategy;
+using sextant::to_string;
 
 struct AdaptiveOptions {
   int depth = 2;  // L: observation levels below the root

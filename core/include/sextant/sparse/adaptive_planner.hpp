@@ -51,6 +51,7 @@ class AdaptiveSparsePlanner {
     double ub[kA] = {};
     double lb[kA] = {};
     std::uint64_t original[kA] = {};  // original propagated nodes in the subtree of (this, a)
+    double g[kA] = {};  // lb rule blind: the value of repeating action a from this node
     double v_ub = 0.0;
     double v_lb = 0.0;
   };
@@ -145,7 +146,8 @@ class AdaptiveSparsePlanner {
       if (a != result.action && r.ub[a] > rival) rival = r.ub[a];
     }
     result.regret_bound = num_actions > 1 ? rival - r.lb[result.action] : 0.0;
-    result.certified = result.outcome == Outcome::separated && params.lb_rule == LbRule::certified;
+    result.certified = result.outcome == Outcome::separated &&
+                       (params.lb_rule == LbRule::certified || params.lb_rule == LbRule::blind);
     return result;
   }
 
@@ -159,6 +161,10 @@ class AdaptiveSparsePlanner {
     double ub = 0.0;
     double lb = 0.0;
     std::uint64_t original = 0;
+    // Lb rule blind only. A propagated node (u, a): the value of acting a,
+    // then repeating a. A posterior: g[b], the value of repeating b from it.
+    double repeat = 0.0;
+    double g[kA] = {};
   };
   struct Candidate {
     std::uint32_t node = 0;
@@ -252,6 +258,22 @@ class AdaptiveSparsePlanner {
     }
   }
 
+  bool blind() const { return engine_.params().lb_rule == LbRule::blind; }
+
+  // The blind lower bound of a simplified propagated node (u, a) reached by an
+  // uninformed path: the best policy "act a, then repeat b whatever is
+  // observed" (a POMDP policy: it never looks at the revealed states), worth
+  // r + gamma * mean_j g_b(child j). Raises the certified lb (min below the
+  // first simplified node) when it is higher; `sum_g[b]` = sum_j g_b(child j).
+  double blind_frontier_lb(double lb, double r, const double* sum_g) const {
+    const double scale = engine_.discount() * engine_.inv_c();
+    for (int b = 0; b < engine_.num_actions(); ++b) {
+      const double v = r + scale * sum_g[b];
+      lb = v > lb ? v : lb;
+    }
+    return lb;
+  }
+
   bool child_informed(bool informed_u, bool beta) const {
     return engine_.params().lb_rule == LbRule::paper ? !beta : (informed_u || !beta);
   }
@@ -260,7 +282,7 @@ class AdaptiveSparsePlanner {
   Bounds posterior(int k, std::uint64_t key, bool informed, Handle h) {
     if (poll_deadline_ && engine_.check_deadline(k)) return {};
     engine_.prepare(k, key);
-    double r[kA] = {}, ub[kA] = {}, lb[kA] = {};
+    double r[kA] = {}, ub[kA] = {}, lb[kA] = {}, g[kA] = {};
     engine_.rewards(k, r);
     const int num_actions = engine_.num_actions();
     std::uint64_t original = 0;
@@ -269,16 +291,19 @@ class AdaptiveSparsePlanner {
       const Bounds q = propagated(k, a, key, informed, h, beta, r[a]);
       ub[a] = q.ub;
       lb[a] = q.lb;
+      g[a] = q.repeat;
       original += q.original;
       if (h.valid()) {
         TreeNode& n = pool_[h];
         n.r[a] = r[a];
         n.ub[a] = q.ub;
         n.lb[a] = q.lb;
+        n.g[a] = q.repeat;
         n.original[a] = q.original;
       }
     }
     Bounds v;
+    for (int a = 0; a < num_actions; ++a) v.g[a] = g[a];
     node_values(ub, lb, num_actions, informed, v.ub, v.lb);
     v.original = original;
     if (h.valid()) {
@@ -295,25 +320,32 @@ class AdaptiveSparsePlanner {
     const SparseParams& p = engine_.params();
     const double gamma = engine_.discount();
     const bool informed_children = child_informed(informed_u, beta);
+    const bool with_g = blind();
+    const int num_actions = engine_.num_actions();
     Bounds q;
     q.original = beta ? 1 : 0;
     if (beta) engine_.propagate_all(k, a);
     double sum_ub = 0.0, sum_lb = 0.0;
+    double sum_g[kA] = {};  // blind: sum over the children of g_b(child)
     if (k == p.depth - 1) {
       if (beta) {
         if (engine_.state_only()) engine_.cache_prop_rewards(k);
         if (engine_.use_leaf_expectation()) {
-          q.ub = q.lb = r + gamma * engine_.propagated_expected_reward(k);
+          q.ub = q.lb = q.repeat = r + gamma * engine_.propagated_expected_reward(k);
           return q;
         }
       }
       if (!beta && engine_.state_only()) {  // the bulk of the tree: C rewards in one batch, max = min
         sum_ub = sum_lb = engine_.simplified_leaf_reward_sum(k, a);
+        for (int b = 0; b < num_actions && with_g; ++b) sum_g[b] = sum_ub;
       } else {
+        double per_action[kA] = {};
         for (int j = 0; j < p.obs_samples; ++j) {
-          const LeafValue v = beta ? engine_.original_leaf(k, a, j, key_u) : engine_.simplified_leaf(k, a, j);
+          double* out = with_g ? per_action : nullptr;
+          const LeafValue v = beta ? engine_.original_leaf(k, a, j, key_u, out) : engine_.simplified_leaf(k, a, j, out);
           sum_ub += v.max;
           sum_lb += informed_children ? v.min : v.max;
+          for (int b = 0; b < num_actions && with_g; ++b) sum_g[b] += per_action[b];
         }
       }
     } else {
@@ -329,11 +361,16 @@ class AdaptiveSparsePlanner {
                                    informed_children, child);
         sum_ub += b.ub;
         sum_lb += b.lb;
+        for (int x = 0; x < num_actions && with_g; ++x) sum_g[x] += b.g[x];
         q.original += b.original;
       }
     }
     q.ub = r + gamma * (sum_ub * engine_.inv_c());
     q.lb = r + gamma * (sum_lb * engine_.inv_c());
+    if (with_g) {
+      q.repeat = r + gamma * (sum_g[a] * engine_.inv_c());
+      if (!informed_u && !beta) q.lb = blind_frontier_lb(q.lb, r, sum_g);
+    }
     return q;
   }
 
@@ -465,6 +502,7 @@ class AdaptiveSparsePlanner {
     const std::uint64_t old_original = n.original[a];
     n.ub[a] = q.ub;
     n.lb[a] = q.lb;
+    n.g[a] = q.repeat;
     n.original[a] = q.original;
     const std::uint64_t added = q.original - old_original;
     total_original_ += added;
@@ -477,22 +515,29 @@ class AdaptiveSparsePlanner {
     n.v_ub = v_ub;
     n.v_lb = v_lb;
     // Walk up; bounds stop changing at the first unchanged ancestor (the
-    // paper's early stop), the original-node counts go all the way.
+    // paper's early stop; under the blind rule the repeat values change all
+    // the way up), the original-node counts go all the way.
+    const bool with_g = blind();
     for (Handle c = h; pool_[c].parent.valid();) {
       const Handle ph = pool_[c].parent;
       TreeNode& p = pool_[ph];
       const int pa = pool_[c].parent_action;
       p.original[pa] += added;
-      if (changed) {
-        double sum_ub = 0.0, sum_lb = 0.0;
+      if (changed || with_g) {
+        double sum_ub = 0.0, sum_lb = 0.0, sum_g[kA] = {};
         const std::uint32_t first = p.children[pa].index;
         for (int j = 0; j < engine_.params().obs_samples; ++j) {
           const TreeNode& child = pool_[Handle{first + static_cast<std::uint32_t>(j)}];
           sum_ub += child.v_ub;
           sum_lb += child.v_lb;
+          for (int b = 0; b < num_actions && with_g; ++b) sum_g[b] += child.g[b];
         }
         p.ub[pa] = p.r[pa] + gamma * (sum_ub * engine_.inv_c());
         p.lb[pa] = p.r[pa] + gamma * (sum_lb * engine_.inv_c());
+        if (with_g) {
+          p.g[pa] = p.r[pa] + gamma * (sum_g[pa] * engine_.inv_c());
+          if (!p.informed && ((p.beta_mask >> pa) & 1u) == 0) p.lb[pa] = blind_frontier_lb(p.lb[pa], p.r[pa], sum_g);
+        }
         node_values(p.ub, p.lb, num_actions, p.informed, v_ub, v_lb);
         changed = !(v_ub <= p.v_ub && v_ub >= p.v_ub) || !(v_lb <= p.v_lb && v_lb >= p.v_lb);
         p.v_ub = v_ub;

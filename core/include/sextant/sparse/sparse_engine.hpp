@@ -223,7 +223,8 @@ class SparseEngine {
   // max_a / min_a r(b_child, a) of original child j at the deepest level
   // (needs propagate_all(k, a) and, for state-only rewards, cache_prop_rewards(k)).
   // The child is not resampled: only its rewards are needed.
-  LeafValue original_leaf(int k, int a, int j, std::uint64_t key_u) {
+  // `per_action` (optional): r(b_child, b) for every action b.
+  LeafValue original_leaf(int k, int a, int j, std::uint64_t key_u, double* per_action = nullptr) {
     Level& l = levels_[k];
     const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
     const std::size_t i = pick(k, j);
@@ -255,15 +256,23 @@ class SparseEngine {
       const double rb = r[b] / total;
       v.max = rb > v.max ? rb : v.max;
       v.min = rb < v.min ? rb : v.min;
+      if (per_action != nullptr) per_action[b] = rb;
+    }
+    if (per_action != nullptr) {
+      for (int b = computed; b < num_actions_; ++b) per_action[b] = per_action[0];
     }
     return v;
   }
 
   // max_a / min_a R(x_j, a) of simplified child j at the deepest level.
-  LeafValue simplified_leaf(int k, int a, int j) const {
+  // `per_action` (optional): R(x_j, b) for every action b.
+  LeafValue simplified_leaf(int k, int a, int j, double* per_action = nullptr) const {
     const State x = simplified_child_state(k, a, j);
     if (state_only_) {
       const double r = model_->reward(x, 0);
+      if (per_action != nullptr) {
+        for (int b = 0; b < num_actions_; ++b) per_action[b] = r;
+      }
       return {r, r};
     }
     LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -271,6 +280,7 @@ class SparseEngine {
       const double r = model_->reward(x, b);
       v.max = r > v.max ? r : v.max;
       v.min = r < v.min ? r : v.min;
+      if (per_action != nullptr) per_action[b] = r;
     }
     return v;
   }

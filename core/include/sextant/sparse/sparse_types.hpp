@@ -4,16 +4,16 @@
 // run-time choices within them.
 #include <cstdint>
 
+#include "sextant/base/bound_rules.hpp"
 #include "sextant/base/status.hpp"
 #include "sextant/sparse/theorem3.hpp"
 
 namespace sextant::sparse {
 
-enum class LbRule : std::uint8_t {
-  certified,  // section 3: min below the first simplified node (a valid lower bound)
-  paper,      // the paper's Theorem 2: min/max by each node's own beta (NOT certified)
-};
-enum class Strategy : std::uint8_t { random, gap };
+// The shared choices (base/bound_rules.hpp), under their names in this namespace.
+using sextant::LbRule;
+using sextant::Strategy;
+using sextant::to_string;
 
 // How a planning session ended.
 enum class Outcome : std::uint8_t {

@@ -10,6 +10,7 @@
 #include "alloc_guard.hpp"
 #include "sextant/beacon/beacon_mission.hpp"
 #include "sextant/firmware/mission.hpp"
+#include "sextant/firmware/profiles.hpp"
 #include "sextant/hal/empty_hal.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
@@ -191,4 +192,14 @@ TEST_CASE("closed loop on the empty board reaches the default mission's goal") {
   CHECK(reached);
   CHECK(collisions == 0);
   CHECK(app.gate_counts().rejected() == 0);
+}
+
+TEST_CASE("the footprint of each firmware profile (the table of docs/targets.md)") {
+  using McuApp = MissionApp<firmware::McuFirmware::Planner, firmware::McuFirmware::kFilterCapacity>;
+  using DefaultApp = MissionApp<firmware::DefaultFirmware::Planner, firmware::DefaultFirmware::kFilterCapacity>;
+  MESSAGE("mcu: planner " << sizeof(firmware::McuFirmware::Planner) << " bytes, app " << sizeof(McuApp)
+                          << " bytes; default: planner " << sizeof(firmware::DefaultFirmware::Planner) << " bytes, app "
+                          << sizeof(DefaultApp) << " bytes");
+  // The MCU image holds the planner and the app in 512 KiB with room for the stack and the rest.
+  CHECK(sizeof(firmware::McuFirmware::Planner) + sizeof(McuApp) < 384u * 1024);
 }

@@ -109,7 +109,8 @@ int bench_exact(int argc, char** argv) {
   return run_guarded("bench exact", [&]() -> int {
     const Config configs[] = {
         {"gap, certified lb", exact::Strategy::gap, exact::LbRule::certified, 0.0, 5},
-        {"random (the paper's), certified lb", exact::Strategy::random, exact::LbRule::certified, 0.15, 5},
+        {"random (the paper's), certified lb", exact::Strategy::random, exact::LbRule::certified,
+         kPaperInitialOriginalFraction, 5},
         {"gap, blind lb", exact::Strategy::gap, exact::LbRule::blind, 0.0, 5},
     };
     const auto planner = planning::make_host_planner();

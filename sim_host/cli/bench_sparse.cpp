@@ -89,7 +89,8 @@ struct AdaptiveConfig {
   int initial_original_depth;
   sparse::LbRule lb_rule;
 };
-constexpr AdaptiveConfig kPaperConfig{"paper: random, 15% original", sparse::Strategy::random, 0.15, 0,
+constexpr AdaptiveConfig kPaperConfig{"paper: random, 15% original", sparse::Strategy::random,
+                                      kPaperInitialOriginalFraction, 0,
                                       sparse::LbRule::certified};
 constexpr AdaptiveConfig kOurConfig{"ours: gap, root original", sparse::Strategy::gap, 0.0, 1, sparse::LbRule::certified};
 constexpr AdaptiveConfig kOurBlindConfig{"ours, lb rule blind", sparse::Strategy::gap, 0.0, 1, sparse::LbRule::blind};

@@ -30,6 +30,14 @@ int run_guarded(const char* command, const std::function<int()>& body) {
   }
 }
 
+Strategy parse_strategy(const std::string& name) { return name == "random" ? Strategy::random : Strategy::gap; }
+
+LbRule parse_lb_rule(const std::string& name) {
+  if (name == "paper") return LbRule::paper;
+  if (name == "blind") return LbRule::blind;
+  return LbRule::certified;
+}
+
 void print_json(const nlohmann::json& object) {
   std::cout << object.dump() << "\n";
   std::cout.flush();

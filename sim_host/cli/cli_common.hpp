@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "sextant/base/bound_rules.hpp"
 
 namespace sextant::cli {
 
@@ -25,6 +26,11 @@ class InputError : public std::runtime_error {
 // Runs `body` and turns errors into the contract's exit codes and a message
 // on stderr: InputError -> 3, anything else -> 1.
 int run_guarded(const char* command, const std::function<int()>& body);
+
+// The planners' --strategy and --lb-rule values (already checked by CLI11's
+// IsMember: gap|random, certified|blind|paper) as the core enums.
+Strategy parse_strategy(const std::string& name);
+LbRule parse_lb_rule(const std::string& name);
 
 // Prints exactly one JSON object on stdout.
 void print_json(const nlohmann::json& object);

@@ -177,13 +177,12 @@ int cmd_exact(int argc, char** argv) {
 
     exact::AdaptiveOptions options;
     options.depth = args.depth;
-    options.strategy = args.strategy == "random" ? exact::Strategy::random : exact::Strategy::gap;
-    options.initial_original_fraction =
-        args.initial_original_fraction >= 0.0 ? args.initial_original_fraction : (args.strategy == "random" ? 0.15 : 0.0);
+    options.strategy = parse_strategy(args.strategy);
+    options.initial_original_fraction = args.initial_original_fraction >= 0.0
+                                            ? args.initial_original_fraction
+                                            : default_initial_original_fraction(options.strategy);
     options.switch_per_iteration = args.switch_per_iteration;
-    options.lb_rule = args.lb_rule == "paper"   ? exact::LbRule::paper
-                      : args.lb_rule == "blind" ? exact::LbRule::blind
-                                                : exact::LbRule::certified;
+    options.lb_rule = parse_lb_rule(args.lb_rule);
     options.max_iterations = args.max_iterations;
     options.seed = args.seed;
     if (args.stored_depth > args.depth) {

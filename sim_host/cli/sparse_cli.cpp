@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "cli_common.hpp"
+
 namespace sextant::cli {
 
 void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_required) {
@@ -49,16 +51,15 @@ sparse::SparseParams to_params(const SparseCliOptions& o) {
   p.depth = o.depth;
   p.obs_samples = o.obs_samples;
   p.particles = o.particles;
-  p.strategy = o.strategy == "gap" ? sparse::Strategy::gap : sparse::Strategy::random;
+  p.strategy = parse_strategy(o.strategy);
   const bool random = p.strategy == sparse::Strategy::random;
-  p.initial_original_fraction = o.initial_original_fraction >= 0.0 ? o.initial_original_fraction : (random ? 0.15 : 0.0);
+  p.initial_original_fraction =
+      o.initial_original_fraction >= 0.0 ? o.initial_original_fraction : default_initial_original_fraction(p.strategy);
   // An explicit fraction names the start topology exactly (0 = tau_O, as for `exact`).
   const bool root_by_default = !random && o.initial_original_fraction < 0.0;
   p.initial_original_depth = o.initial_original_depth >= 0 ? o.initial_original_depth : (root_by_default ? 1 : 0);
   p.switch_per_iteration = o.switch_per_iteration;
-  p.lb_rule = o.lb_rule == "paper" ? sparse::LbRule::paper
-              : o.lb_rule == "blind" ? sparse::LbRule::blind
-                                     : sparse::LbRule::certified;
+  p.lb_rule = parse_lb_rule(o.lb_rule);
   p.max_iterations = o.max_iterations;
   p.stored_depth = o.stored_depth;
   p.leaf_expectation = o.leaf_expectation;
@@ -117,7 +118,7 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
     j["certified"] = r.certified;
     j["regret_bound"] = std::isfinite(r.regret_bound) ? nlohmann::json(r.regret_bound) : nlohmann::json(nullptr);
     j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : to_string(params.lb_rule);
-    j["strategy"] = params.strategy == sparse::Strategy::gap ? "gap" : "random";
+    j["strategy"] = to_string(params.strategy);
     j["initial_original_fraction"] = params.initial_original_fraction;
     j["initial_original_depth"] = params.initial_original_depth;
     j["ub"] = numbers(r.ub, r.num_actions);

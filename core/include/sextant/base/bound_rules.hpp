@@ -23,6 +23,13 @@ enum class LbRule : std::uint8_t {
   blind,
 };
 
+// The paper's experiments start the random strategy with this fraction of
+// the propagated nodes original; gap starts at tau_O.
+inline constexpr double kPaperInitialOriginalFraction = 0.15;
+constexpr double default_initial_original_fraction(Strategy strategy) {
+  return strategy == Strategy::random ? kPaperInitialOriginalFraction : 0.0;
+}
+
 constexpr const char* to_string(LbRule rule) {
   switch (rule) {
     case LbRule::certified: return "certified";

@@ -22,6 +22,7 @@
 #include "io/scenario.hpp"
 #include "planning/tabular_setup.hpp"
 #include "sextant/beacon/mission.hpp"
+#include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sparse_cli.hpp"
 #include "world/beacon_world.hpp"
@@ -305,7 +306,7 @@ int bench_sparse(int argc, char** argv) {
           if (!storage.build(view)) throw std::runtime_error("the random POMDP fails validation");
           const TabularGenerative& model = storage.model();
           auto root = std::make_unique<sparse::ParticleBelief<int, Profile::kMaxParticles>>();
-          planning::sample_root_from_b0(view, size, static_cast<std::uint64_t>(s), *root);
+          sample_root_from_b0(view, size, static_cast<std::uint64_t>(s), *root);
           auto full = std::make_unique<sparse::FullSparsePlanner<TabularGenerative, Profile>>();
           auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<TabularGenerative, Profile>>();
           sparse::SparseParams p;

@@ -9,6 +9,7 @@
 #include "io/pomdp_file.hpp"
 #include "io/scenario.hpp"
 #include "planning/tabular_setup.hpp"
+#include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sparse_cli.hpp"
 
@@ -88,7 +89,7 @@ int cmd_plan(int argc, char** argv) {
       }
       // The root: N states drawn from b0.
       sparse::ParticleBelief<int, Profile::kMaxParticles> root;
-      planning::sample_root_from_b0(view, o.particles, o.seed, root);
+      sample_root_from_b0(view, o.particles, o.seed, root);
       return plan_with(storage.model(), root, o);
     }
     const io::Scenario sc = scenario_path.empty() ? io::Scenario{} : io::read_scenario(scenario_path);

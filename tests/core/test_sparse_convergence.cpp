@@ -12,6 +12,7 @@
 #include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_full.hpp"
 #include "sextant/pomdp/exact_profiles.hpp"
+#include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -34,22 +35,24 @@ struct Tables {
   double scratch_v[4];
 };
 
-// N particles from b0 by inverse CDF.
-void root_from(const TabularPomdp& m, int n, ParticleBelief<int, DefaultProfile::kMaxParticles>& root) {
-  root.set_size(static_cast<std::size_t>(n));
-  const RandomStream draw(5, 0xB0, Purpose::filter);
-  for (int i = 0; i < n; ++i) {
-    const double u = draw.uniform(static_cast<std::uint32_t>(i));
-    double c = 0.0;
-    int s = 0;
-    for (; s < m.num_states - 1; ++s) {
-      c += m.initial_belief[static_cast<std::size_t>(s)];
-      if (u < c) break;
-    }
-    root.state(static_cast<std::size_t>(i)) = s;
-    root.set_log_weight(static_cast<std::size_t>(i), 0.0);
+// A random POMDP (4 states, 2 actions, 3 observations, discount 0.9, from
+// `seed`) behind the tabular generative model, whose alias tables live here.
+struct TabularProblem {
+  Storage storage;
+  Tables tables;
+  TabularGenerative model;
+  explicit TabularProblem(std::uint64_t seed) {
+    test::make_random(storage, 4, 2, 3, seed, 0.9);
+    REQUIRE(model.build(storage.view(), tables.alias, tables.log_obs, tables.scratch_i, tables.scratch_v) ==
+            Status::ok);
   }
-  (void)root.normalise();
+  TabularProblem(const TabularProblem&) = delete;  // the model points into `tables`
+  TabularProblem& operator=(const TabularProblem&) = delete;
+};
+
+// N particles from b0 (the root every case here plans from).
+void root_from(const TabularPomdp& m, int n, ParticleBelief<int, DefaultProfile::kMaxParticles>& root) {
+  sample_root_from_b0(m, n, 5, root);
 }
 
 }  // namespace
@@ -80,12 +83,9 @@ TEST_CASE("sparse-sampling estimates approach the exact Q as C = N grows (tolera
   double mean_error_small = 0.0, mean_error_large = 0.0;
   const int seeds = 6;
   for (int seed = 1; seed <= seeds; ++seed) {
-    Storage s;
-    test::make_random(s, 4, 2, 3, static_cast<std::uint64_t>(seed), 0.9);
-    const TabularPomdp m = s.view();
-    static Tables t;
-    TabularGenerative model;
-    REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+    const TabularProblem problem(static_cast<std::uint64_t>(seed));
+    const TabularPomdp m = problem.storage.view();
+    const TabularGenerative& model = problem.model;
     double q[2] = {};
     double ws[exact::full_workspace_doubles(4, 2)];
     REQUIRE(exact::solve_full(m, 2, q, ws) == Status::ok);
@@ -117,12 +117,9 @@ TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z e
   // the refinement run to tau_Z (every stored node switched, stored depth =
   // depth) must land exactly on the full planner's estimates, which exercises
   // the incremental re-evaluation and the walk up.
-  Storage s;
-  test::make_random(s, 4, 2, 3, 3, 0.9);
-  const TabularPomdp m = s.view();
-  static Tables t;
-  TabularGenerative model;
-  REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+  const TabularProblem problem(3);
+  const TabularPomdp m = problem.storage.view();
+  const TabularGenerative& model = problem.model;
   REQUIRE_FALSE(model.state_only_reward());
   ParticleBelief<int, DefaultProfile::kMaxParticles> root;
   root_from(m, 10, root);
@@ -169,12 +166,9 @@ TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z e
 }
 
 TEST_CASE("initial original depth: the root level starts original; depth d is tau_Z") {
-  Storage s;
-  test::make_random(s, 4, 2, 3, 5, 0.9);
-  const TabularPomdp m = s.view();
-  static Tables t;
-  TabularGenerative model;
-  REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+  const TabularProblem problem(5);
+  const TabularPomdp m = problem.storage.view();
+  const TabularGenerative& model = problem.model;
   ParticleBelief<int, DefaultProfile::kMaxParticles> root;
   root_from(m, 10, root);
   auto full = std::make_unique<Full>();
@@ -215,12 +209,9 @@ TEST_CASE("blind lower bound: between the certified lb and ub at every iteration
   // planner's numbers, which also checks the blind walk-up after each switch.
   int raised = 0;
   for (int seed = 1; seed <= 12; ++seed) {
-    Storage s;
-    test::make_random(s, 4, 2, 3, static_cast<std::uint64_t>(seed), 0.9);
-    const TabularPomdp m = s.view();
-    static Tables t;
-    TabularGenerative model;
-    REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+    const TabularProblem problem(static_cast<std::uint64_t>(seed));
+    const TabularPomdp m = problem.storage.view();
+    const TabularGenerative& model = problem.model;
     ParticleBelief<int, DefaultProfile::kMaxParticles> root;
     root_from(m, 10, root);
     auto full = std::make_unique<Full>();
@@ -279,12 +270,9 @@ TEST_CASE("blind lower bound: at tau_O it approaches the exact planner's blind b
   double error_blind = 0.0, error_certified = 0.0, largest_rule_gap = 0.0;
   const int seeds = 6;
   for (int seed = 1; seed <= seeds; ++seed) {
-    Storage s;
-    test::make_random(s, 4, 2, 3, static_cast<std::uint64_t>(seed), 0.9);
-    const TabularPomdp m = s.view();
-    static Tables t;
-    TabularGenerative model;
-    REQUIRE(model.build(m, t.alias, t.log_obs, t.scratch_i, t.scratch_v) == Status::ok);
+    const TabularProblem problem(static_cast<std::uint64_t>(seed));
+    const TabularPomdp m = problem.storage.view();
+    const TabularGenerative& model = problem.model;
     exact::AdaptiveOptions eo;
     eo.depth = 2;
     eo.strategy = Strategy::gap;

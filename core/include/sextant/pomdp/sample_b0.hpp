@@ -1,0 +1,34 @@
+#pragma once
+// A root particle set for the particle planners on a discrete POMDP: n
+// equally weighted states drawn from its b0 by inverse CDF, from the stream
+// (seed, 0xB0, filter), so the same seed gives the same root everywhere
+// (`sextant plan --pomdp`, `sextant bench sparse`, the tests).
+#include <cstddef>
+#include <cstdint>
+
+#include "sextant/base/random.hpp"
+#include "sextant/pomdp/tabular_pomdp.hpp"
+#include "sextant/sparse/particle_belief.hpp"
+
+namespace sextant {
+
+template <std::size_t Capacity>
+void sample_root_from_b0(const TabularPomdp& pomdp, int n, std::uint64_t seed,
+                         sparse::ParticleBelief<int, Capacity>& root) {
+  root.set_size(static_cast<std::size_t>(n));
+  const RandomStream draw(seed, 0xB0ull, Purpose::filter);
+  for (int i = 0; i < n; ++i) {
+    const double u = draw.uniform(static_cast<std::uint32_t>(i));
+    double c = 0.0;
+    int s = 0;
+    for (; s < pomdp.num_states - 1; ++s) {
+      c += pomdp.initial_belief[static_cast<std::size_t>(s)];
+      if (u < c) break;
+    }
+    root.state(static_cast<std::size_t>(i)) = s;
+    root.set_log_weight(static_cast<std::size_t>(i), 0.0);
+  }
+  (void)root.normalise();
+}
+
+}  // namespace sextant

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sextant/base/vector_clones.hpp"
 #include "sextant/sparse/draws.hpp"
 #include "sextant/sparse/generative_model.hpp"
 
@@ -53,6 +54,65 @@ BeaconModel::BeaconModel(const BeaconParams& params)
   double penalties = 0.0;
   for (const Obstacle& o : params.obstacles) penalties += std::fabs(o.penalty);
   max_abs_reward_ = params.reward_scale / params.goal_epsilon + penalties;
+}
+
+namespace {
+
+// The largest batch the kernels below take at once (longer ones are chunked).
+constexpr std::size_t kChunk = 64;  // 1 KiB of coordinates on the stack
+
+// out[i] = scale / (|p_i - goal| + epsilon) - the penalties of the obstacles
+// containing p_i, for points given as coordinate arrays. One loop per term,
+// each over contiguous arrays, so they vectorise.
+SEXTANT_VECTOR_CLONES
+void reward_kernel(const double* xs, const double* ys, std::size_t n, const BeaconParams& p, double* out) {
+  const double gx = p.goal.x, gy = p.goal.y;
+  const double scale = p.reward_scale, epsilon = p.goal_epsilon;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = xs[i] - gx, dy = ys[i] - gy;
+    out[i] = scale / (std::sqrt(dx * dx + dy * dy) + epsilon);
+  }
+  for (const Obstacle& o : p.obstacles) {
+    const double cx = o.center.x, cy = o.center.y, r2 = o.radius * o.radius, penalty = o.penalty;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = xs[i] - cx, dy = ys[i] - cy;
+      out[i] -= dx * dx + dy * dy <= r2 ? penalty : 0.0;
+    }
+  }
+}
+
+// The coordinates of apply(x, a, noise[i]): (x + move) + sigma * n, as apply computes them.
+SEXTANT_VECTOR_CLONES
+void successor_coordinates(double bx, double by, double sigma, const sparse::NormalPair* noise, std::size_t n,
+                           double* xs, double* ys) {
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = bx + sigma * noise[i].first;
+    ys[i] = by + sigma * noise[i].second;
+  }
+}
+
+}  // namespace
+
+void BeaconModel::rewards(const State* states, std::size_t n, double* out) const {
+  double xs[kChunk], ys[kChunk];
+  for (std::size_t start = 0; start < n; start += kChunk) {
+    const std::size_t m = n - start < kChunk ? n - start : kChunk;
+    for (std::size_t i = 0; i < m; ++i) {
+      xs[i] = states[start + i].x;
+      ys[i] = states[start + i].y;
+    }
+    reward_kernel(xs, ys, m, *params_, out + start);
+  }
+}
+
+void BeaconModel::successor_rewards(const State& x, int a, const Noise* noise, std::size_t n, double* out) const {
+  const Point2& move = params_->actions[static_cast<std::size_t>(a)];
+  double xs[kChunk], ys[kChunk];
+  for (std::size_t start = 0; start < n; start += kChunk) {
+    const std::size_t m = n - start < kChunk ? n - start : kChunk;
+    successor_coordinates(x.x + move.x, x.y + move.y, motion_sigma_, noise + start, m, xs, ys);
+    reward_kernel(xs, ys, m, *params_, out + start);
+  }
 }
 
 int BeaconModel::nearest_beacon(const State& x, double& distance) const {

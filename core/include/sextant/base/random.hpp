@@ -115,12 +115,17 @@ class RandomStream {
 
   constexpr std::uint64_t seed() const { return seed_; }
   constexpr std::uint64_t key() const { return key_; }
+  constexpr std::uint32_t purpose() const { return purpose_; }
 
- private:
+  // The normal of 64-bit word `lane` (0: bits 0-63, 1: bits 64-127) of block
+  // `index`: what normal_pair(index)[lane] returns. Public for the batch
+  // draws (sparse/draws.hpp), which compute the blocks themselves.
   constexpr double normal_from_bits(std::uint64_t bits, std::uint32_t index, std::uint32_t lane) const {
     std::uint32_t next = 0;
     return ziggurat::normal(bits, [&] { return derive(index, 0x5A160000u + lane).bits64(next++); });
   }
+
+ private:
 
   static constexpr double to_unit(std::uint64_t bits) {
     return static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0);  // 2^-53

@@ -110,6 +110,32 @@ static_assert(kTables.x[kLayers - 1] > 0.0 && kTables.x[kLayers - 1] < 0.3, "the
 // Uniform on [0, 1) from the top 53 bits.
 constexpr double unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0); }
 
+// The wedge test of layer i >= 1: is the point (x, height), x in
+// [x[i+1], x[i]], height in [f[i], f[i+1]], under the curve? The answer of
+// `height < density(x)`, usually without the exp: between the layer's corners
+// the curve lies above its chord and below its tangents where it is concave
+// (x < 1), and the reverse where it is convex (x > 1). A point clear of those
+// lines by a margin far above their rounding errors (1e-12 of the layer's
+// height; the lines and density() are good to a few ulps) is decided by
+// them, the rest by density(); either way the decision is the exact test's,
+// so draws are unchanged. Saves most of the exps, the slow path's main cost.
+constexpr bool wedge_accepts(std::size_t i, double x, double height) {
+  const double x0 = kTables.x[i + 1], x1 = kTables.x[i];  // x0 < x1
+  const double f0 = kTables.f[i + 1], f1 = kTables.f[i];  // f0 > f1
+  const double margin = 1e-12 * f0;
+  const double chord = f0 + (f1 - f0) * ((x - x0) / (x1 - x0));
+  const double tangent0 = f0 - x0 * f0 * (x - x0);  // f'(x) = -x f(x)
+  const double tangent1 = f1 - x1 * f1 * (x - x1);
+  if (x1 <= 1.0) {  // concave: chord <= f <= min(tangents)
+    if (height < chord - margin) return true;
+    if (height > (tangent0 < tangent1 ? tangent0 : tangent1) + margin) return false;
+  } else if (x0 >= 1.0) {  // convex: max(tangents) <= f <= chord
+    if (height > chord + margin) return false;
+    if (height < (tangent0 > tangent1 ? tangent0 : tangent1) - margin) return true;
+  }
+  return height < detail::density(x);
+}
+
 // The draws that fall outside their layer's inner rectangle: the tail beyond
 // r (layer 0) or the wedge under the curve, with fresh bits on rejection.
 // Out of line: the fast path below stays small enough to inline everywhere.
@@ -130,7 +156,7 @@ template <typename MoreBits>
     }
     // The wedge between the curve and the rectangle: accept under f.
     const double height = kTables.f[i] + unit(more()) * (kTables.f[i + 1] - kTables.f[i]);
-    if (height < detail::density(x)) return negative ? -x : x;
+    if (wedge_accepts(i, x, height)) return negative ? -x : x;
     bits = more();
   }
 }

@@ -71,6 +71,8 @@ class BeaconModel {
 
   // x' = x + a + sqrt(motion_noise_var) * (n1, n2), one Philox block.
   Noise draw_noise(const RandomStream& stream, std::uint32_t index) const { return sparse::normal_pair(stream, index); }
+  // draw_noise(stream, i) for i < n, in one batch (sparse/draws.hpp).
+  void draw_noises(const RandomStream& stream, std::size_t n, Noise* out) const { sparse::normal_pairs(stream, n, out); }
   State apply(const State& x, int a, const Noise& n) const {
     const Point2& move = params_->actions[static_cast<std::size_t>(a)];
     return {x.x + move.x + motion_sigma_ * n.first, x.y + move.y + motion_sigma_ * n.second};
@@ -90,21 +92,11 @@ class BeaconModel {
   // reward(xs[i], .) for n states in one pass per term (the deepest level of
   // the tree evaluates |A|^d C^d rewards; loops over arrays keep it cheap).
   // Same operations in the same order as one state at a time: equal values.
-  void rewards(const State* xs, std::size_t n, double* out) const {
-    const double gx = params_->goal.x, gy = params_->goal.y;
-    const double scale = params_->reward_scale, epsilon = params_->goal_epsilon;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = xs[i].x - gx, dy = xs[i].y - gy;
-      out[i] = scale / (std::sqrt(dx * dx + dy * dy) + epsilon);
-    }
-    for (const Obstacle& o : params_->obstacles) {
-      const double cx = o.center.x, cy = o.center.y, r2 = o.radius * o.radius, penalty = o.penalty;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double dx = xs[i].x - cx, dy = xs[i].y - cy;
-        out[i] -= dx * dx + dy * dy <= r2 ? penalty : 0.0;
-      }
-    }
-  }
+  void rewards(const State* xs, std::size_t n, double* out) const;
+  // out[i] = reward(apply(x, a, noise[i])) for i < n: the successors of one
+  // state, the deepest level's bulk under a simplified node. Same values as
+  // applying and rewarding one at a time; one vectorised pass instead.
+  void successor_rewards(const State& x, int a, const Noise* noise, std::size_t n, double* out) const;
 
   // The nearest beacon's index (0 when there are none) and its distance.
   int nearest_beacon(const State& x, double& distance) const;

@@ -54,4 +54,31 @@ void state_rewards(const M& m, const typename M::State* xs, std::size_t n, doubl
   }
 }
 
+// draw_noise(stream, i) for i < n. A model may provide `draw_noises(stream, n,
+// out)` to draw them in one batch (every node draws N); the values must be
+// the same as one at a time.
+template <GenerativeModel M>
+void transition_noises(const M& m, const RandomStream& stream, std::size_t n, typename M::Noise* out) {
+  if constexpr (requires { m.draw_noises(stream, n, out); }) {
+    m.draw_noises(stream, n, out);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = m.draw_noise(stream, static_cast<std::uint32_t>(i));
+  }
+}
+
+// out[i] = R(apply(x, a, noise[i]), .) for a state-only reward (the deepest
+// level under a simplified node: C successors of one state). A model may
+// provide `successor_rewards(x, a, noise, n, out)` to do it in one pass;
+// `scratch` (n states) serves the fallback. Values as one at a time.
+template <GenerativeModel M>
+void successor_rewards(const M& m, const typename M::State& x, int a, const typename M::Noise* noise, std::size_t n,
+                       typename M::State* scratch, double* out) {
+  if constexpr (requires { m.successor_rewards(x, a, noise, n, out); }) {
+    m.successor_rewards(x, a, noise, n, out);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) scratch[i] = m.apply(x, a, noise[i]);
+    state_rewards(m, scratch, n, out);
+  }
+}
+
 }  // namespace sextant::sparse

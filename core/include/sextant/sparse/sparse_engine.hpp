@@ -19,6 +19,7 @@
 // adaptive planner at tau_Z compute the same numbers in the same order.
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -39,6 +40,21 @@ inline std::uint64_t propagated_key(std::uint64_t key_u, int action) {
 }
 // The key of u's motion and pick streams (shared by its actions).
 inline std::uint64_t motion_key(std::uint64_t key_u) { return child_key(key_u, kPropagatedTag, kPropagatedTag); }
+
+// v[0] + ... + v[n-1] in a fixed order that vectorises: eight running sums
+// (lane l takes v[l], v[l + 8], ...), then added pairwise. The same on every
+// target (no reassociation is left to the compiler); a sequential sum of the
+// C leaf rewards would be a chain of C dependent additions per node.
+inline double lane_sum(const double* v, std::size_t n) {
+  constexpr std::size_t kLanes = 8;
+  double s[kLanes] = {};
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) s[l] += v[i + l];
+  }
+  for (std::size_t l = 0; i + l < n; ++l) s[l] += v[i + l];
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
 
 // Max and min of max_a r(b, a) / min_a r(b, a) at a leaf (depth d).
 struct LeafValue {
@@ -127,7 +143,7 @@ class SparseEngine {
     l.key = key;
     const RandomStream motion(params_.seed, motion_key(key), Purpose::transition);
     const std::size_t n = l.delta ? kNoiseCount(params_) : l.post.size();
-    for (std::size_t i = 0; i < n; ++i) l.noise[i] = model_->draw_noise(motion, static_cast<std::uint32_t>(i));
+    transition_noises(*model_, motion, n, l.noise.data());
     if (l.delta) return;
     double c = 0.0;
     for (std::size_t i = 0; i < l.post.size(); ++i) {
@@ -286,16 +302,20 @@ class SparseEngine {
   }
 
   // Sum over the C simplified children j of (k, a) at the deepest level of
-  // R(x_j) (state-only rewards: there max_a = min_a). Same values, in the
-  // same order, as summing simplified_leaf(k, a, j), in one batch.
+  // R(x_j) (state-only rewards: there max_a = min_a), in one batch: under a
+  // delta the C successors of one state in one pass of the model, otherwise
+  // the picked particles moved. Summed by lane_sum (a fixed order).
   double simplified_leaf_reward_sum(int k, int a) {
+    const Level& l = levels_[k];
     const std::size_t c = static_cast<std::size_t>(params_.obs_samples);
-    for (std::size_t j = 0; j < c; ++j) scratch_states_[j] = simplified_child_state(k, a, static_cast<int>(j));
     double* values = scratch_rewards_.data();
-    state_rewards(*model_, scratch_states_.data(), c, values);
-    double sum = 0.0;
-    for (std::size_t j = 0; j < c; ++j) sum += values[j];
-    return sum;
+    if (l.delta) {
+      successor_rewards(*model_, l.delta_state, a, l.noise.data(), c, scratch_states_.data(), values);
+    } else {
+      for (std::size_t j = 0; j < c; ++j) scratch_states_[j] = simplified_child_state(k, a, static_cast<int>(j));
+      state_rewards(*model_, scratch_states_.data(), c, values);
+    }
+    return lane_sum(values, c);
   }
 
   // Checked at shallow nodes only (a few hundred calls per session).

@@ -74,6 +74,12 @@ class AdaptiveSparsePlanner {
     stored_depth_ = params.stored_depth == 0 ? Profile::kMaxStoredDepth : params.stored_depth;
     if (stored_depth_ > Profile::kMaxStoredDepth) stored_depth_ = Profile::kMaxStoredDepth;
     if (stored_depth_ > params.depth) stored_depth_ = params.depth;
+    // With a state-only reward the deepest level is never switched (section
+    // 5), so posteriors at depth d - 1 hold nothing to switch: not storing
+    // them saves |A|^(d-1) C^(d-1) node writes per session (40,000 at d = 3,
+    // C = 50) and the pool they would fill.
+    last_switchable_depth_ = engine_.state_only() ? params.depth - 1 : params.depth;
+    if (stored_depth_ > last_switchable_depth_) stored_depth_ = last_switchable_depth_;
     build_tree();
     result.total_nodes = count_propagated_nodes(params.depth, params.obs_samples, num_actions);
     result.stored_nodes = stored_count_;
@@ -119,7 +125,7 @@ class AdaptiveSparsePlanner {
         } else if (pool_exhausted_) {
           result.outcome = Outcome::pool_exhausted;
           result.status = Status::capacity_exceeded;
-        } else if (stored_depth_ < params.depth) {
+        } else if (stored_depth_ < last_switchable_depth_) {
           result.outcome = Outcome::stored_depth_limit;
           result.status = Status::budget_exhausted;
         } else {
@@ -238,8 +244,6 @@ class AdaptiveSparsePlanner {
       }
     }
     stored_count_ = allocated;
-    // With a state-only reward the deepest level is never switched (section 5).
-    last_switchable_depth_ = engine_.state_only() ? p.depth - 1 : p.depth;
   }
 
   // --- evaluation -----------------------------------------------------------

@@ -63,7 +63,9 @@ struct SparseParams {
   bool stop_at_separation = true;
   // Posterior nodes at depths < stored_depth are kept in the pool (their
   // propagated nodes can be switched); deeper ones are recomputed. 0 = as deep
-  // as the profile allows (min(depth, Profile::kMaxStoredDepth)).
+  // as the profile allows (min(depth, Profile::kMaxStoredDepth)). With a
+  // state-only reward the posteriors at depth d - 1 are never stored: their
+  // propagated nodes are at the deepest level, which is never switched.
   int stored_depth = 0;
   // At the deepest level of a state-only reward, replace the C sampled children
   // of an original propagated node by the weighted mean reward of its N

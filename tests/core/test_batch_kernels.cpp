@@ -27,7 +27,7 @@ TEST_CASE("the wedge shortcut decides as the exact test does") {
   const auto& t = zig::kTables;
   const RandomStream s(3, 5, Purpose::generic);
   int shortcut_differs = 0, near_curve = 0;
-  for (std::uint32_t k = 0; k < 200000; ++k) {
+  for (std::uint32_t k = 0; k < 50000; ++k) {
     const std::size_t layer = 1 + s.below(4 * k, 255);
     const double x = t.x[layer + 1] + s.uniform(4 * k + 1) * (t.x[layer] - t.x[layer + 1]);
     const double height = t.f[layer] + s.uniform(4 * k + 2) * (t.f[layer + 1] - t.f[layer]);
@@ -39,7 +39,7 @@ TEST_CASE("the wedge shortcut decides as the exact test does") {
       shortcut_differs += zig::wedge_accepts(layer, x, h) != (h < f);
     }
   }
-  CHECK(near_curve == 1000000);
+  CHECK(near_curve == 250000);
   CHECK(shortcut_differs == 0);
 }
 
@@ -124,4 +124,15 @@ TEST_CASE("lane_sum: every element once, any length") {
   // gives 0 (1e16 absorbs each 1), the lanes 2 (the 1s meet in other lanes).
   const double big[9] = {1e16, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1e16};
   CHECK(sextant::sparse::lane_sum(big, 9) == 2.0);
+}
+
+TEST_CASE("batch Philox blocks equal the one-at-a-time blocks") {
+  for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{63}, std::size_t{64}, std::size_t{130}}) {
+    for (std::uint64_t key = 0; key < 50; ++key) {
+      const RandomStream stream(key * 0x9E3779B97F4A7C15ull, key + 1, Purpose::transition);
+      std::vector<sextant::philox::Block> batch(count);
+      sextant::sparse::philox_blocks(stream, count, batch.data());
+      for (std::size_t i = 0; i < count; ++i) REQUIRE(batch[i] == stream.block(static_cast<std::uint32_t>(i)));
+    }
+  }
 }

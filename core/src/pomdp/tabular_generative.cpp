@@ -74,7 +74,8 @@ Status TabularGenerative::build(const TabularPomdp& m, std::span<AliasEntry> ali
                       scratch_values);
       const std::span<const double> o = m.observation_row(a, s);
       for (std::size_t z = 0; z < Z; ++z) {
-        log_obs[row * Z + z] = o[z] > 0.0 ? std::log(o[z]) : -std::numeric_limits<double>::infinity();
+        log_obs[(static_cast<std::size_t>(a) * Z + z) * S + static_cast<std::size_t>(s)] =
+            o[z] > 0.0 ? std::log(o[z]) : -std::numeric_limits<double>::infinity();
       }
     }
   }

@@ -13,14 +13,18 @@ constexpr std::size_t kBatch = 64;
 
 // Philox4x32-10 (as philox::philox4x32_10) of the counters
 // (key lo, key hi, first + i, purpose) for i < n <= kBatch, one lane per i
-// (structure of arrays, so the rounds run on vectors), written out as the two
-// 64-bit words of each block: lo[i] = bits 0-63, hi[i] = bits 64-127.
+// (structure of arrays, so the rounds run on vectors): word w of block i in
+// words[w][i].
+using Lanes = std::array<std::array<std::uint32_t, kBatch>, 4>;
+
 SEXTANT_VECTOR_CLONES
-void philox_words(const RandomStream& stream, std::uint32_t first, std::size_t n, std::uint64_t* lo,
-                  std::uint64_t* hi) {
+void philox_lanes(const RandomStream& stream, std::uint32_t first, std::size_t n, Lanes& words) {
   constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;
   constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
-  alignas(64) std::array<std::uint32_t, kBatch> c0{}, c1{}, c2{}, c3{};
+  std::array<std::uint32_t, kBatch>& c0 = words[0];
+  std::array<std::uint32_t, kBatch>& c1 = words[1];
+  std::array<std::uint32_t, kBatch>& c2 = words[2];
+  std::array<std::uint32_t, kBatch>& c3 = words[3];
   const std::uint64_t key = stream.key();
   for (std::size_t i = 0; i < n; ++i) {
     c0[i] = static_cast<std::uint32_t>(key);
@@ -44,9 +48,17 @@ void philox_words(const RandomStream& stream, std::uint32_t first, std::size_t n
     k0 += kW0;
     k1 += kW1;
   }
+}
+
+// The two 64-bit words of each block: lo[i] = bits 0-63, hi[i] = bits 64-127.
+SEXTANT_VECTOR_CLONES
+void philox_words(const RandomStream& stream, std::uint32_t first, std::size_t n, std::uint64_t* lo,
+                  std::uint64_t* hi) {
+  alignas(64) Lanes words{};
+  philox_lanes(stream, first, n, words);
   for (std::size_t i = 0; i < n; ++i) {
-    lo[i] = (static_cast<std::uint64_t>(c1[i]) << 32) | c0[i];
-    hi[i] = (static_cast<std::uint64_t>(c3[i]) << 32) | c2[i];
+    lo[i] = (static_cast<std::uint64_t>(words[1][i]) << 32) | words[0][i];
+    hi[i] = (static_cast<std::uint64_t>(words[3][i]) << 32) | words[2][i];
   }
 }
 
@@ -87,6 +99,15 @@ void normal_pairs(const RandomStream& stream, std::size_t count, NormalPair* out
       if ((outside[i] & 1u) != 0) out[start + i].first = stream.normal_from_bits(lo[i], index, 0);
       if ((outside[i] & 2u) != 0) out[start + i].second = stream.normal_from_bits(hi[i], index, 1);
     }
+  }
+}
+
+void philox_blocks(const RandomStream& stream, std::size_t count, philox::Block* out) {
+  alignas(64) Lanes words{};
+  for (std::size_t start = 0; start < count; start += kBatch) {
+    const std::size_t n = count - start < kBatch ? count - start : kBatch;
+    philox_lanes(stream, static_cast<std::uint32_t>(start), n, words);
+    for (std::size_t i = 0; i < n; ++i) out[start + i] = {words[0][i], words[1][i], words[2][i], words[3][i]};
   }
 }
 

@@ -16,6 +16,7 @@
 #include "sextant/base/random.hpp"
 #include "sextant/base/status.hpp"
 #include "sextant/pomdp/tabular_pomdp.hpp"
+#include "sextant/sparse/draws.hpp"
 
 namespace sextant {
 
@@ -50,6 +51,7 @@ class TabularGenerative {
   const TabularPomdp& pomdp() const { return model_; }
 
   Noise draw_noise(const RandomStream& stream, std::uint32_t index) const { return stream.block(index); }
+  void draw_noises(const RandomStream& stream, std::size_t n, Noise* out) const { sparse::philox_blocks(stream, n, out); }
   State apply(State s, int a, const Noise& n) const { return sample_row(transition_alias(a, s), model_.num_states, n); }
   State step(State s, int a, const RandomStream& stream, std::uint32_t index) const {
     return apply(s, a, stream.block(index));
@@ -57,9 +59,13 @@ class TabularGenerative {
   Observation sample_observation(State s_next, int a, const RandomStream& stream, std::uint32_t index) const {
     return sample_row(observation_alias(a, s_next), model_.num_observations, stream.block(index));
   }
+  // Stored by (a, z) rows of S entries: a child reweights its N particles
+  // for one observation, so its lookups fall in one row (8 KB at |X| = 1000)
+  // instead of N rows of the (a, s') order (32 MB apart in all at |Z| = 2000).
   double log_observation(Observation z, State s_next, int a) const {
-    return log_observation_[(static_cast<std::size_t>(a) * model_.num_states + s_next) * model_.num_observations +
-                            z];
+    return log_observation_[(static_cast<std::size_t>(a) * model_.num_observations + static_cast<std::size_t>(z)) *
+                                model_.num_states +
+                            static_cast<std::size_t>(s_next)];
   }
   double reward(State s, int a) const { return model_.R(s, a); }
 

@@ -26,4 +26,7 @@ inline NormalPair normal_pair(const RandomStream& stream, std::uint32_t index) {
 // transition noises this way (the largest cost of a session after rewards).
 void normal_pairs(const RandomStream& stream, std::size_t count, NormalPair* out);
 
+// out[i] = stream.block(i) for i < count, computed side by side.
+void philox_blocks(const RandomStream& stream, std::size_t count, philox::Block* out);
+
 }  // namespace sextant::sparse

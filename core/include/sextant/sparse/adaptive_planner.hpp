@@ -16,6 +16,8 @@
 // unstored node is the initial rule (a hash of its key), so only stored nodes
 // can be switched. Because every draw is keyed by the node, the planner at
 // tau_Z (initial fraction 1) reproduces the full planner number for number.
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -178,6 +180,20 @@ class AdaptiveSparsePlanner {
     double score = 0.0;
     int depth = 0;
   };
+  // gap's order: highest score, then shallowest, then first stored (a total
+  // order, so the choice never depends on how the candidates were sorted).
+  static bool ranks_before(const Candidate& c, const Candidate& b) {
+    if (c.score > b.score) return true;
+    if (c.score < b.score) return false;
+    if (c.depth != b.depth) return c.depth < b.depth;
+    return c.node != b.node ? c.node < b.node : c.action < b.action;
+  }
+  // Up to this many switches per iteration, gap keeps only the best
+  // candidates during the scan (insertion into a short sorted list) instead
+  // of listing every switchable node and sorting: the scan is then the whole
+  // cost of choosing, which matters when the tree holds 10^4 stored nodes
+  // (Experiment 2) and the planner runs 1000 iterations.
+  static constexpr std::size_t kTopKLimit = 32;
 
   // --- topology -------------------------------------------------------------
 
@@ -403,6 +419,8 @@ class AdaptiveSparsePlanner {
   bool collect_candidates() {
     candidates_.clear();
     const bool gap = engine_.params().strategy == Strategy::gap;
+    const std::size_t wanted = static_cast<std::size_t>(engine_.params().switch_per_iteration);
+    const bool top_k = gap && wanted <= kTopKLimit;
     const TreeNode& root = pool_[Handle{0}];
     const int l = leader();
     bool in_play[kA] = {};
@@ -422,7 +440,11 @@ class AdaptiveSparsePlanner {
           const int root_action = n.depth == 0 ? a : n.root_action;
           if (filter && !in_play[root_action]) continue;
           const Candidate c{idx, static_cast<std::uint32_t>(a), reach * relevant_width(n, a), n.depth};
-          SEXTANT_CHECK(candidates_.push_back(c));
+          if (top_k) {
+            keep_if_among_best(c, wanted);
+          } else {
+            SEXTANT_CHECK(candidates_.push_back(c));
+          }
         }
       }
       if (!gap) break;
@@ -443,6 +465,22 @@ class AdaptiveSparsePlanner {
     return top > bottom ? top - bottom : 0.0;
   }
 
+  // Inserts c into candidates_ (sorted by ranks_before, at most `wanted` long) if it ranks among them.
+  void keep_if_among_best(const Candidate& c, std::size_t wanted) {
+    std::size_t size = candidates_.size();
+    if (size == wanted) {
+      if (!ranks_before(c, candidates_[size - 1])) return;
+      candidates_.pop_back();
+      --size;
+    }
+    SEXTANT_CHECK(candidates_.push_back(c));
+    for (std::size_t i = size; i > 0 && ranks_before(candidates_[i], candidates_[i - 1]); --i) {
+      const Candidate tmp = candidates_[i - 1];
+      candidates_[i - 1] = candidates_[i];
+      candidates_[i] = tmp;
+    }
+  }
+
   // Moves the nodes to switch this iteration to the front; returns how many.
   std::size_t choose(int iteration) {
     const std::size_t m = candidates_.size();
@@ -458,18 +496,11 @@ class AdaptiveSparsePlanner {
         candidates_[t] = candidates_[pick];
         candidates_[pick] = tmp;
       }
-    } else {
-      for (std::size_t t = 0; t < k; ++t) {  // partial selection sort: highest score, then shallowest
-        std::size_t best = t;
-        for (std::size_t i = t + 1; i < m; ++i) {
-          const Candidate& c = candidates_[i];
-          const Candidate& b = candidates_[best];
-          if (c.score > b.score || (!(c.score < b.score) && c.depth < b.depth)) best = i;
-        }
-        const Candidate tmp = candidates_[t];
-        candidates_[t] = candidates_[best];
-        candidates_[best] = tmp;
-      }
+    } else if (static_cast<std::size_t>(engine_.params().switch_per_iteration) > kTopKLimit) {
+      // The scan kept every candidate (a large switch count): sort the best k
+      // to the front. Otherwise it kept only the best k, already in order.
+      std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(k), candidates_.end(),
+                        ranks_before);
     }
     return k;
   }

@@ -39,23 +39,26 @@ class AdaptiveSparsePlanner {
   using Result = SparseResult<kA>;
   using Record = IterationRecord<kA>;
 
+  // The fields gap's candidate scan reads (every stored node, every
+  // iteration) come first, so that at |A| = 4 it touches two cache lines of a
+  // node instead of four.
   struct TreeNode {
     std::uint64_t key = 0;
-    Handle parent{};
-    std::uint32_t child_index = 0;
-    std::uint8_t parent_action = 0;
     std::uint8_t depth = 0;
     std::uint8_t root_action = 0;
     std::uint8_t beta_mask = 0;  // bit a: propagated node (this, a) is original
     bool informed = false;
-    Handle children[kA] = {};  // first of C consecutive children; invalid when not stored
-    double r[kA] = {};
     double ub[kA] = {};
     double lb[kA] = {};
-    std::uint64_t original[kA] = {};  // original propagated nodes in the subtree of (this, a)
-    double g[kA] = {};  // lb rule blind: the value of repeating action a from this node
     double v_ub = 0.0;
     double v_lb = 0.0;
+    Handle parent{};
+    std::uint32_t child_index = 0;
+    std::uint8_t parent_action = 0;
+    Handle children[kA] = {};  // first of C consecutive children; invalid when not stored
+    double r[kA] = {};
+    std::uint64_t original[kA] = {};  // original propagated nodes in the subtree of (this, a)
+    double g[kA] = {};  // lb rule blind: the value of repeating action a from this node
   };
 
   template <std::size_t M>

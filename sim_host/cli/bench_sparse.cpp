@@ -155,6 +155,15 @@ nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
   const double pair = best_ns([&] {
     for (int i = 0; i < kCalls; ++i) sink += model.draw_noise(stream, static_cast<std::uint32_t>(i)).first;
   }, kCalls);
+  // As a node draws them: 50 steps per batch (sparse::normal_pairs).
+  std::array<sparse::NormalPair, 50> noises{};
+  const double batched_pair = best_ns([&] {
+    for (int i = 0; i < kCalls / 50; ++i) {
+      model.draw_noises(RandomStream(1, 2 + static_cast<std::uint64_t>(i), Purpose::transition), noises.size(),
+                        noises.data());
+      sink += noises[0].first;
+    }
+  }, kCalls);
   std::array<beacon::Point2, 50> states{};
   std::array<double, 50> rewards{};
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -167,10 +176,14 @@ nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
       sink += rewards[0];
     }
   }, kCalls);
-  std::fprintf(stderr, "Kernels (ns per call, best of %d): Philox4x32-10 block %.2f, Gaussian step (block + 2 ziggurat draws) %.2f, "
-                       "beacon reward (batches of 50) %.2f  [checksum %g]\n",
-               kRepeats, philox, pair, reward, sink);
-  return {{"philox_block_ns", philox}, {"gaussian_step_ns", pair}, {"beacon_reward_ns", reward}};
+  std::fprintf(stderr,
+               "Kernels (ns per call, best of %d): Philox4x32-10 block %.2f, Gaussian step (block + 2 ziggurat draws) "
+               "%.2f one at a time, %.2f in batches of 50; beacon reward (batches of 50) %.2f  [checksum %g]\n",
+               kRepeats, philox, pair, batched_pair, reward, sink);
+  return {{"philox_block_ns", philox},
+          {"gaussian_step_ns", pair},
+          {"gaussian_step_batched_ns", batched_pair},
+          {"beacon_reward_ns", reward}};
 }
 
 }  // namespace

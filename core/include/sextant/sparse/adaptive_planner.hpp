@@ -48,13 +48,13 @@ class AdaptiveSparsePlanner {
     std::uint8_t root_action = 0;
     std::uint8_t beta_mask = 0;  // bit a: propagated node (this, a) is original
     bool informed = false;
+    std::uint8_t parent_action = 0;
     double ub[kA] = {};
     double lb[kA] = {};
     double v_ub = 0.0;
     double v_lb = 0.0;
     Handle parent{};
     std::uint32_t child_index = 0;
-    std::uint8_t parent_action = 0;
     Handle children[kA] = {};  // first of C consecutive children; invalid when not stored
     double r[kA] = {};
     std::uint64_t original[kA] = {};  // original propagated nodes in the subtree of (this, a)

@@ -79,8 +79,11 @@ class SparseEngine {
     State delta_state{};
     std::array<double, kN> cumulative{};  // cumulative weights of post, for picks
     // pick[j]: the particle child j of every action starts from (drawn once per
-    // node in prepare(), as the pick stream is shared by the actions).
+    // node, on first use, as the pick stream is shared by the actions; a node
+    // whose children are never built, such as a leaf-expectation node at
+    // depth d - 1, draws none).
     std::array<std::uint16_t, Profile::kMaxObsSamples> pick{};
+    bool picks_drawn = false;
     std::array<Noise, kNoise> noise{};    // transition noise i of this node (all actions)
     std::uint64_t key = 0;
     std::array<State, kN> prop{};         // propagated states of the current action
@@ -150,7 +153,7 @@ class SparseEngine {
       c += l.post.weight(i);
       l.cumulative[i] = c;
     }
-    for (int j = 0; j < params_.obs_samples; ++j) l.pick[static_cast<std::size_t>(j)] = draw_pick(k, j);
+    l.picks_drawn = false;
   }
 
   // r(b_k, a) for every action.
@@ -282,7 +285,7 @@ class SparseEngine {
 
   // max_a / min_a R(x_j, a) of simplified child j at the deepest level.
   // `per_action` (optional): R(x_j, b) for every action b.
-  LeafValue simplified_leaf(int k, int a, int j, double* per_action = nullptr) const {
+  LeafValue simplified_leaf(int k, int a, int j, double* per_action = nullptr) {
     const State x = simplified_child_state(k, a, j);
     if (state_only_) {
       const double r = model_->reward(x, 0);
@@ -341,10 +344,20 @@ class SparseEngine {
     return static_cast<std::size_t>(p.particles > p.obs_samples ? p.particles : p.obs_samples);
   }
 
-  std::size_t pick(int k, int j) const {
-    const Level& l = levels_[k];
+  std::size_t pick(int k, int j) {
+    Level& l = levels_[k];
     if (l.delta) return draw_pick(k, j);
+    if (!l.picks_drawn) draw_picks(k);
     return l.pick[static_cast<std::size_t>(j)];
+  }
+
+  // All C picks of a particle posterior, on its first pick. Drawing them late
+  // changes no value: they depend only on the node's key and weights. Out of
+  // line, so that pick() stays small enough to inline in the leaf loops.
+  [[gnu::noinline]] void draw_picks(int k) {
+    Level& l = levels_[k];
+    for (int c = 0; c < params_.obs_samples; ++c) l.pick[static_cast<std::size_t>(c)] = draw_pick(k, c);
+    l.picks_drawn = true;
   }
 
   std::uint16_t draw_pick(int k, int j) const {
@@ -367,7 +380,7 @@ class SparseEngine {
     return static_cast<std::uint16_t>(lo);
   }
 
-  State simplified_child_state(int k, int a, int j) const {
+  State simplified_child_state(int k, int a, int j) {
     const Level& l = levels_[k];
     if (l.delta) return model_->apply(l.delta_state, a, l.noise[static_cast<std::size_t>(j)]);
     const std::size_t i = pick(k, j);

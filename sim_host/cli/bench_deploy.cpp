@@ -11,6 +11,7 @@
 
 #include "cli_common.hpp"
 #include "io/deploy_prior.hpp"
+#include "io/cpu_clock.hpp"
 #include "io/deploy_session.hpp"
 
 namespace sextant::cli {

@@ -3,7 +3,6 @@
 // adaptive planners on the same problems in the same process.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "cli_common.hpp"
+#include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
 #include "planning/exact_session.hpp"
 
@@ -28,18 +29,8 @@ struct BenchArgs {
   bool json = false;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using io::thread_cpu_seconds;
 
 struct Timing {
   double wall_s = 0.0;

@@ -13,11 +13,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
-#include <ctime>
 #include <iostream>
 #include <map>
 
+#include "bench_stats.hpp"
 #include "cli_common.hpp"
+#include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
 #include "io/scenario.hpp"
 #include "planning/tabular_setup.hpp"
@@ -30,18 +31,7 @@
 namespace sextant::cli {
 namespace {
 
-double cpu_now() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using io::thread_cpu_seconds;
 
 struct Series {
   std::vector<double> full, adaptive;
@@ -107,9 +97,9 @@ sparse::SparseParams with_config(sparse::SparseParams p, const AdaptiveConfig& c
 template <typename Planner, typename Model, typename Belief>
 SparseResult timed_plan(Planner& planner, const Model& model, const Belief& root, const sparse::SparseParams& p,
                         double& seconds) {
-  const double t0 = cpu_now();
+  const double t0 = thread_cpu_seconds();
   const SparseResult r = planner.plan(model, root, p);
-  seconds = cpu_now() - t0;
+  seconds = thread_cpu_seconds() - t0;
   return r;
 }
 
@@ -143,9 +133,9 @@ nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
   const auto best_ns = [&](auto&& body, int calls) {
     double best = 1e300;
     for (int r = 0; r < kRepeats; ++r) {
-      const double t0 = cpu_now();
+      const double t0 = thread_cpu_seconds();
       body();
-      best = std::min(best, (cpu_now() - t0) * 1e9 / calls);
+      best = std::min(best, (thread_cpu_seconds() - t0) * 1e9 / calls);
     }
     return best;
   };
@@ -266,12 +256,12 @@ int bench_sparse(int argc, char** argv) {
           beacon::Point2 reading;
           bool have = false;
           for (int k = 0; k < sc.mission.steps; ++k) {
-            const double t0 = cpu_now();
+            const double t0 = thread_cpu_seconds();
             const auto st = mission.step(have ? &reading : nullptr);
-            const double t1 = cpu_now();
+            const double t1 = thread_cpu_seconds();
             improved.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
             const SparseResult f = full->plan(model, mission.belief(), improved);
-            const double t2 = cpu_now();
+            const double t2 = thread_cpu_seconds();
             total_adaptive += t1 - t0;
             total_full += t2 - t1;
             steps.adaptive.push_back(t1 - t0);

@@ -1,12 +1,12 @@
 #include "io/deploy_session.hpp"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "cli_common.hpp"
+#include "io/cpu_clock.hpp"
 #include "sextant/infospace/marginals.hpp"
 #include "sextant/infospace/sqrt_information.hpp"
 
@@ -24,12 +24,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // never wrong, only slower than the dense one on dense R.
 constexpr double kSparseFillThreshold = 0.25;
 }  // namespace
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 DeploySession::DeploySession(Index n)
     : doubles_(infospace::DeployWorkspace::doubles_needed(n)),

@@ -67,9 +67,6 @@ class DeploySession {
   double marginals_cpu_s_ = 0.0;
 };
 
-// CPU time of the calling thread, in seconds.
-double thread_cpu_seconds();
-
 // Cells of `chosen` as (row, col) on an N x N grid.
 inline std::pair<int, int> cell_row_col(infospace::Index cell, int grid) {
   return {static_cast<int>(cell / grid), static_cast<int>(cell % grid)};

@@ -58,8 +58,9 @@ TEST_CASE("batch normal pairs equal the one-at-a-time draws, slow paths included
         // Count the draws that left the rectangle (the test must reach them).
         const auto block = stream.block(static_cast<std::uint32_t>(i));
         const std::uint64_t lo = (static_cast<std::uint64_t>(block[1]) << 32) | block[0];
-        outside_rectangle += !(sextant::ziggurat::unit(lo) * sextant::ziggurat::kTables.x[lo & 0xFFu] <
-                               sextant::ziggurat::kTables.x[(lo & 0xFFu) + 1]);
+        bool inside = false;
+        (void)sextant::ziggurat::rectangle_draw(lo, inside);
+        outside_rectangle += inside ? 0 : 1;
       }
     }
   }

@@ -1,7 +1,6 @@
 #include "sextant/sparse/draws.hpp"
 
 #include <array>
-#include <bit>
 
 #include "sextant/base/vector_clones.hpp"
 
@@ -11,7 +10,7 @@ namespace {
 
 constexpr std::size_t kBatch = 64;
 
-// Philox4x32-10 (as philox::philox4x32_10) of the counters
+// Philox4x32-10 (philox::philox4x32_10) of RandomStream::block's counters
 // (key lo, key hi, first + i, purpose) for i < n <= kBatch, one lane per i
 // (structure of arrays, so the rounds run on vectors): word w of block i in
 // words[w][i].
@@ -19,8 +18,6 @@ using Lanes = std::array<std::array<std::uint32_t, kBatch>, 4>;
 
 SEXTANT_VECTOR_CLONES
 void philox_lanes(const RandomStream& stream, std::uint32_t first, std::size_t n, Lanes& words) {
-  constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;
-  constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
   std::array<std::uint32_t, kBatch>& c0 = words[0];
   std::array<std::uint32_t, kBatch>& c1 = words[1];
   std::array<std::uint32_t, kBatch>& c2 = words[2];
@@ -34,19 +31,18 @@ void philox_lanes(const RandomStream& stream, std::uint32_t first, std::size_t n
   }
   std::uint32_t k0 = static_cast<std::uint32_t>(stream.seed());
   std::uint32_t k1 = static_cast<std::uint32_t>(stream.seed() >> 32);
-  for (int round = 0; round < 10; ++round) {
+  for (int round = 0; round < philox::kRounds; ++round) {
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint64_t p0 = static_cast<std::uint64_t>(kM0) * c0[i];
-      const std::uint64_t p1 = static_cast<std::uint64_t>(kM1) * c2[i];
-      const std::uint32_t next0 = static_cast<std::uint32_t>(p1 >> 32) ^ c1[i] ^ k0;
-      const std::uint32_t next2 = static_cast<std::uint32_t>(p0 >> 32) ^ c3[i] ^ k1;
-      c1[i] = static_cast<std::uint32_t>(p1);
-      c3[i] = static_cast<std::uint32_t>(p0);
-      c0[i] = next0;
-      c2[i] = next2;
+      std::uint32_t hi0 = 0, lo0 = 0, hi1 = 0, lo1 = 0;
+      philox::mulhilo(philox::kM0, c0[i], hi0, lo0);
+      philox::mulhilo(philox::kM1, c2[i], hi1, lo1);
+      c0[i] = hi1 ^ c1[i] ^ k0;
+      c1[i] = lo1;
+      c2[i] = hi0 ^ c3[i] ^ k1;
+      c3[i] = lo0;
     }
-    k0 += kW0;
-    k1 += kW1;
+    k0 += philox::kW0;
+    k1 += philox::kW1;
   }
 }
 
@@ -62,24 +58,17 @@ void philox_words(const RandomStream& stream, std::uint32_t first, std::size_t n
   }
 }
 
-// The ziggurat's rectangle test (ziggurat::normal's fast path) of both words
-// of n blocks: out[i] holds the draws when inside, and outside[i] says which
+// The ziggurat's rectangle test (ziggurat::rectangle_draw) of both words of
+// n blocks: out[i] holds the draws when inside, and outside[i] says which
 // were not (bit 0: lo, bit 1: hi). No branches, so it vectorises.
-inline double rectangle_draw(std::uint64_t bits, std::uint8_t& outside) {
-  const std::size_t layer = static_cast<std::size_t>(bits & 0xFFu);
-  const double x = ziggurat::unit(bits) * ziggurat::kTables.x[layer];
-  outside = x < ziggurat::kTables.x[layer + 1] ? 0 : 1;
-  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) ^ ((bits & 0x100u) << 55));
-}
-
 SEXTANT_VECTOR_CLONES
 void rectangle_draws(const std::uint64_t* lo, const std::uint64_t* hi, std::size_t n, NormalPair* out,
                      std::uint8_t* outside) {
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint8_t miss_lo = 0, miss_hi = 0;
-    out[i].first = rectangle_draw(lo[i], miss_lo);
-    out[i].second = rectangle_draw(hi[i], miss_hi);
-    outside[i] = static_cast<std::uint8_t>(miss_lo | (miss_hi << 1));
+    bool inside_lo = false, inside_hi = false;
+    out[i].first = ziggurat::rectangle_draw(lo[i], inside_lo);
+    out[i].second = ziggurat::rectangle_draw(hi[i], inside_hi);
+    outside[i] = static_cast<std::uint8_t>((inside_lo ? 0u : 1u) | (inside_hi ? 0u : 2u));
   }
 }
 

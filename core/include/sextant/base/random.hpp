@@ -30,6 +30,11 @@ namespace philox {
 
 using Block = std::array<std::uint32_t, 4>;
 
+// The round multipliers and the Weyl key increments of Philox4x32.
+inline constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;
+inline constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
+inline constexpr int kRounds = 10;
+
 constexpr void mulhilo(std::uint32_t a, std::uint32_t b, std::uint32_t& hi, std::uint32_t& lo) {
   const std::uint64_t product = static_cast<std::uint64_t>(a) * b;
   hi = static_cast<std::uint32_t>(product >> 32);
@@ -38,9 +43,7 @@ constexpr void mulhilo(std::uint32_t a, std::uint32_t b, std::uint32_t& hi, std:
 
 // Philox4x32 with 10 rounds: the variant that passes BigCrush.
 constexpr Block philox4x32_10(Block counter, std::uint32_t k0, std::uint32_t k1) {
-  constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;
-  constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
-  for (int round = 0; round < 10; ++round) {
+  for (int round = 0; round < kRounds; ++round) {
     std::uint32_t hi0 = 0, lo0 = 0, hi1 = 0, lo1 = 0;
     mulhilo(kM0, counter[0], hi0, lo0);
     mulhilo(kM1, counter[2], hi1, lo1);
@@ -126,7 +129,6 @@ class RandomStream {
   }
 
  private:
-
   static constexpr double to_unit(std::uint64_t bits) {
     return static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0);  // 2^-53
   }

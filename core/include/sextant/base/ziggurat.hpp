@@ -161,17 +161,26 @@ template <typename MoreBits>
   }
 }
 
+// The fast path of normal(): the draw of `bits` if it falls inside its
+// layer's inner rectangle (`inside`), without branches, so that batches of
+// draws vectorise (sparse/draws.hpp). The sign by flipping the sign bit: a
+// branch on a random bit mispredicts half the time.
+constexpr double rectangle_draw(std::uint64_t bits, bool& inside) {
+  const std::size_t i = static_cast<std::size_t>(bits & 0xFFu);
+  const double x = unit(bits) * kTables.x[i];
+  inside = x < kTables.x[i + 1];
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) ^ ((bits & 0x100u) << 55));
+}
+
 // One standard normal from 64 random bits (bits 0-7: layer, bit 8: sign,
 // bits 11-63: position in the layer). `more()` returns further independent
 // 64-bit words; it is called only when the draw falls outside the layer's
 // inner rectangle (about 1.2% of draws).
 template <typename MoreBits>
 constexpr double normal(std::uint64_t bits, MoreBits&& more) {
-  const std::size_t i = static_cast<std::size_t>(bits & 0xFFu);
-  const double x = unit(bits) * kTables.x[i];
-  // The sign by flipping the sign bit: a branch on a random bit mispredicts half the time.
-  if (x < kTables.x[i + 1]) return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) ^ ((bits & 0x100u) << 55));
-  return normal_outside_rectangle(bits, more);
+  bool inside = false;
+  const double z = rectangle_draw(bits, inside);
+  return inside ? z : normal_outside_rectangle(bits, more);
 }
 
 }  // namespace sextant::ziggurat

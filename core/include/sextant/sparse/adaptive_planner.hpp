@@ -197,6 +197,10 @@ class AdaptiveSparsePlanner {
   // cost of choosing, which matters when the tree holds 10^4 stored nodes
   // (Experiment 2) and the planner runs 1000 iterations.
   static constexpr std::size_t kTopKLimit = 32;
+  bool scan_keeps_best() const {
+    return engine_.params().strategy == Strategy::gap &&
+           static_cast<std::size_t>(engine_.params().switch_per_iteration) <= kTopKLimit;
+  }
 
   // --- topology -------------------------------------------------------------
 
@@ -423,7 +427,7 @@ class AdaptiveSparsePlanner {
     candidates_.clear();
     const bool gap = engine_.params().strategy == Strategy::gap;
     const std::size_t wanted = static_cast<std::size_t>(engine_.params().switch_per_iteration);
-    const bool top_k = gap && wanted <= kTopKLimit;
+    const bool top_k = scan_keeps_best();
     const TreeNode& root = pool_[Handle{0}];
     const int l = leader();
     bool in_play[kA] = {};
@@ -499,7 +503,7 @@ class AdaptiveSparsePlanner {
         candidates_[t] = candidates_[pick];
         candidates_[pick] = tmp;
       }
-    } else if (static_cast<std::size_t>(engine_.params().switch_per_iteration) > kTopKLimit) {
+    } else if (!scan_keeps_best()) {
       // The scan kept every candidate (a large switch count): sort the best k
       // to the front. Otherwise it kept only the best k, already in order.
       std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(k), candidates_.end(),

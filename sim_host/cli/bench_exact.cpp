@@ -29,7 +29,6 @@ struct BenchArgs {
   bool json = false;
 };
 
-
 using io::thread_cpu_seconds;
 
 struct Timing {

@@ -139,10 +139,24 @@ class AdaptiveSparsePlanner {
         break;
       }
       const std::size_t chosen = choose(iteration);
-      for (std::size_t c = 0; c < chosen; ++c) switch_to_original(candidates_[c].node, candidates_[c].action);
-      ++iteration;
-      record();
-      observer.notify(iteration);
+      // A switch recomputes a whole subtree (at d = 4 a depth-1 one holds
+      // millions of nodes), so the deadline is also polled inside it.
+      poll_deadline_ = true;
+      std::size_t committed = 0;
+      while (committed < chosen && switch_to_original(candidates_[committed].node, candidates_[committed].action)) {
+        ++committed;
+      }
+      poll_deadline_ = false;
+      if (committed > 0) {
+        ++iteration;
+        record();
+        observer.notify(iteration);
+      }
+      if (engine_.aborted()) {
+        result.outcome = Outcome::deadline;
+        result.status = Status::deadline_reached;
+        break;
+      }
     }
 
     const TreeNode& r = pool_[Handle{0}];
@@ -533,14 +547,24 @@ class AdaptiveSparsePlanner {
     }
   }
 
-  void switch_to_original(std::uint32_t index, std::uint32_t action) {
+  // Switches (index, action) to original and walks the change up. False if
+  // the deadline expired during the recomputation: nothing above the node is
+  // updated then, so the root keeps the bounds of the last committed switch
+  // (stored nodes inside the subtree may hold partial values, but the session
+  // ends there and the next one rebuilds the tree).
+  bool switch_to_original(std::uint32_t index, std::uint32_t action) {
     const Handle h{index};
     const int a = static_cast<int>(action);
     TreeNode& n = pool_[h];
+    const std::uint8_t old_mask = n.beta_mask;
     n.beta_mask = static_cast<std::uint8_t>(n.beta_mask | (1u << a));
     regenerate_path(h);
     engine_.prepare(n.depth, n.key);
     const Bounds q = propagated(n.depth, a, n.key, n.informed, h, true, n.r[a]);
+    if (engine_.aborted()) {
+      n.beta_mask = old_mask;
+      return false;
+    }
     const std::uint64_t old_original = n.original[a];
     n.ub[a] = q.ub;
     n.lb[a] = q.lb;
@@ -587,6 +611,7 @@ class AdaptiveSparsePlanner {
       }
       c = ph;
     }
+    return true;
   }
 
   void record() {

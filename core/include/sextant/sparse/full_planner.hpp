@@ -31,7 +31,8 @@ class FullSparsePlanner {
   using Result = SparseResult<Profile::kMaxActions>;
 
   // One planning session from `root`. No heap; the deadline is polled at the
-  // two shallowest levels and ends the session with the actions finished so far.
+  // shallow levels (SparseEngine::check_deadline) and ends the session with
+  // the actions finished so far.
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
               const Deadline& deadline = NoDeadline{}) {

@@ -321,9 +321,14 @@ class SparseEngine {
     return lane_sum(values, c);
   }
 
-  // Checked at shallow nodes only (a few hundred calls per session).
+  // Polled at the posteriors of depth k <= max(1, d - 2): between two polls
+  // runs at most the subtree of one such posterior (at d >= 3, |A| C nodes at
+  // depth d - 1 and their leaves, whatever d is), so a session overruns its
+  // deadline by about that much; and the polls are a 1 / (|A| C)^2 share of
+  // the nodes (at d = 3, C = 50, |A| = 4: 201 polls per session).
   bool check_deadline(int k) {
-    if (!aborted_ && k <= 1 && deadline_->expired()) aborted_ = true;
+    const int poll_depth = params_.depth - 2 > 1 ? params_.depth - 2 : 1;
+    if (!aborted_ && k <= poll_depth && deadline_->expired()) aborted_ = true;
     return aborted_;
   }
 

@@ -17,6 +17,7 @@
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
+#include "tabular_problem.hpp"
 #include "test_models.hpp"
 
 using namespace sextant;
@@ -28,26 +29,10 @@ using Storage = test::ModelStorage<4, 2, 3>;
 using Full = FullSparsePlanner<TabularGenerative, DefaultProfile>;
 using Adaptive = AdaptiveSparsePlanner<TabularGenerative, DefaultProfile>;
 
-struct Tables {
-  AliasEntry alias[2 * 4 * 4 + 2 * 4 * 3];
-  double log_obs[2 * 4 * 3];
-  std::uint32_t scratch_i[4];
-  double scratch_v[4];
-};
-
 // A random POMDP (4 states, 2 actions, 3 observations, discount 0.9, from
-// `seed`) behind the tabular generative model, whose alias tables live here.
-struct TabularProblem {
-  Storage storage;
-  Tables tables;
-  TabularGenerative model;
-  explicit TabularProblem(std::uint64_t seed) {
-    test::make_random(storage, 4, 2, 3, seed, 0.9);
-    REQUIRE(model.build(storage.view(), tables.alias, tables.log_obs, tables.scratch_i, tables.scratch_v) ==
-            Status::ok);
-  }
-  TabularProblem(const TabularProblem&) = delete;  // the model points into `tables`
-  TabularProblem& operator=(const TabularProblem&) = delete;
+// `seed`) behind the tabular generative model.
+struct TabularProblem : test::TabularProblem<4, 2, 3> {
+  explicit TabularProblem(std::uint64_t seed) : test::TabularProblem<4, 2, 3>(seed, 0.9) {}
 };
 
 // N particles from b0 (the root every case here plans from).

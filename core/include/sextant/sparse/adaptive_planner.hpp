@@ -17,6 +17,8 @@
 // can be switched. Because every draw is keyed by the node, the planner at
 // tau_Z (initial fraction 1) reproduces the full planner number for number.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -39,9 +41,8 @@ class AdaptiveSparsePlanner {
   using Result = SparseResult<kA>;
   using Record = IterationRecord<kA>;
 
-  // The fields gap's candidate scan reads (every stored node, every
-  // iteration) come first, so that at |A| = 4 it touches two cache lines of a
-  // node instead of four.
+  // A stored posterior. The fields its candidate scores are computed from
+  // come first (refresh_scores).
   struct TreeNode {
     std::uint64_t key = 0;
     std::uint8_t depth = 0;
@@ -210,7 +211,15 @@ class AdaptiveSparsePlanner {
   // of listing every switchable node and sorting: the scan is then the whole
   // cost of choosing, which matters when the tree holds 10^4 stored nodes
   // (Experiment 2) and the planner runs 1000 iterations.
-  static constexpr std::size_t kTopKLimit = 32;
+  // (A profile may set kTopKLimit: 0 makes gap list and sort every candidate,
+  // the reference the tests compare the scan with.)
+  static constexpr std::size_t kTopKLimit = [] {
+    if constexpr (requires { Profile::kTopKLimit; }) {
+      return static_cast<std::size_t>(Profile::kTopKLimit);
+    } else {
+      return std::size_t{32};
+    }
+  }();
   bool scan_keeps_best() const {
     return engine_.params().strategy == Strategy::gap &&
            static_cast<std::size_t>(engine_.params().switch_per_iteration) <= kTopKLimit;
@@ -281,6 +290,23 @@ class AdaptiveSparsePlanner {
       }
     }
     stored_count_ = allocated;
+    // No scores yet (iteration 0 computes them) in the blocks the tree uses.
+    const std::size_t blocks = (allocated + kScoreBlockNodes - 1) / kScoreBlockNodes;
+    std::fill(score_.begin(), score_.begin() + static_cast<std::ptrdiff_t>(blocks * kScoreBlockNodes * kA), kNotCandidate);
+    std::fill(block_dirty_.begin(), block_dirty_.begin() + static_cast<std::ptrdiff_t>(blocks), true);
+    // Stored breadth first, so each depth is one run of indices.
+    level_start_.fill(allocated);
+    for (std::uint32_t idx = allocated; idx-- > 0;) {
+      const TreeNode& n = pool_[Handle{idx}];
+      level_start_[n.depth] = idx;
+      scan_root_action_[idx] = n.root_action;
+    }
+    const double weight_per_level = engine_.inv_c() * engine_.discount();
+    double reach = 1.0;
+    for (int k = 0; k <= Profile::kMaxDepth; ++k) {
+      reach_[static_cast<std::size_t>(k)] = reach;
+      reach *= weight_per_level;
+    }
   }
 
   // --- evaluation -----------------------------------------------------------
@@ -352,6 +378,7 @@ class AdaptiveSparsePlanner {
       n.informed = informed;
       n.v_ub = v.ub;
       n.v_lb = v.lb;
+      refresh_scores(h.index);
     }
     return v;
   }
@@ -446,25 +473,31 @@ class AdaptiveSparsePlanner {
     const int l = leader();
     bool in_play[kA] = {};
     for (int a = 0; a < engine_.num_actions(); ++a) in_play[a] = (a == l) || !(root.lb[l] > root.ub[a]);
-    const double weight_per_level = engine_.inv_c() * engine_.discount();
+    const int num_actions = engine_.num_actions();
     for (int pass = 0; pass < 2 && candidates_.empty(); ++pass) {
       const bool filter = gap && pass == 0;
-      for (std::uint32_t idx = 0; idx < stored_count_; ++idx) {
-        const TreeNode& n = pool_[Handle{idx}];
-        // Stored breadth first, so depths never decrease: past the last
-        // switchable level there is nothing left to look at.
-        if (n.depth >= last_switchable_depth_) break;
-        double reach = 1.0;
-        for (int k = 0; k < n.depth; ++k) reach *= weight_per_level;
-        for (int a = 0; a < engine_.num_actions(); ++a) {
-          if (!switchable(n, a)) continue;
-          const int root_action = n.depth == 0 ? a : n.root_action;
-          if (filter && !in_play[root_action]) continue;
-          const Candidate c{idx, static_cast<std::uint32_t>(a), reach * relevant_width(n, a), n.depth};
-          if (top_k) {
-            keep_if_among_best(c, wanted);
-          } else {
-            SEXTANT_CHECK(candidates_.push_back(c));
+      // Past the last switchable level there is nothing left to look at.
+      for (int k = 0; k < last_switchable_depth_; ++k) {
+        const std::uint32_t end = level_start_[static_cast<std::size_t>(k + 1)];
+        for (std::uint32_t idx = level_start_[static_cast<std::size_t>(k)]; idx < end; ++idx) {
+          // A block none of whose scores reaches the worst kept one holds
+          // no candidate that ranks among the best: skip it.
+          const std::uint32_t block = idx / kScoreBlockNodes;
+          if (top_k && candidates_.size() == wanted && block_max(block) < candidates_[wanted - 1].score) {
+            idx = (block + 1) * kScoreBlockNodes - 1;  // the loop's ++ moves to the next block
+            continue;
+          }
+          const double* score = &score_[static_cast<std::size_t>(idx) * kA];
+          for (int a = 0; a < num_actions; ++a) {
+            if (score[a] < 0.0) continue;  // kNotCandidate: not switchable
+            const int root_action = k == 0 ? a : scan_root_action_[idx];
+            if (filter && !in_play[root_action]) continue;
+            const Candidate c{idx, static_cast<std::uint32_t>(a), score[a], k};
+            if (top_k) {
+              keep_if_among_best(c, wanted);
+            } else {
+              SEXTANT_CHECK(candidates_.push_back(c));
+            }
           }
         }
       }
@@ -484,6 +517,39 @@ class AdaptiveSparsePlanner {
     const double top = n.ub[a] < n.v_ub ? n.ub[a] : n.v_ub;
     const double bottom = n.lb[a] > n.v_lb ? n.lb[a] : n.v_lb;
     return top > bottom ? top - bottom : 0.0;
+  }
+
+  // Recomputes the candidate scores of stored node idx after its bounds or
+  // topology changed: relevant_width times (gamma / C)^depth, the weight of
+  // the node's value in the root's.
+  void refresh_scores(std::uint32_t idx) {
+    const TreeNode& n = pool_[Handle{idx}];
+    double* score = &score_[static_cast<std::size_t>(idx) * kA];
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      score[a] = switchable(n, a) ? reach_[n.depth] * relevant_width(n, a) : kNotCandidate;
+    }
+    block_dirty_[idx / kScoreBlockNodes] = true;
+  }
+
+  // The highest score in a block of kScoreBlockNodes nodes, recomputed when
+  // one of them changed since. +infinity when one is NaN: a NaN score still
+  // ranks by depth and index (ranks_before), so its block is never skipped.
+  double block_max(std::uint32_t block) {
+    if (block_dirty_[block]) {
+      const std::size_t first = static_cast<std::size_t>(block) * kScoreBlockNodes * kA;
+      double m = kNotCandidate;
+      for (std::size_t i = first; i < first + kScoreBlockNodes * kA; ++i) {
+        const double v = score_[i];
+        if (std::isnan(v)) {
+          m = std::numeric_limits<double>::infinity();
+          break;
+        }
+        m = v > m ? v : m;
+      }
+      block_max_[block] = m;
+      block_dirty_[block] = false;
+    }
+    return block_max_[block];
   }
 
   // Inserts c into candidates_ (sorted by ranks_before, at most `wanted` long) if it ranks among them.
@@ -580,6 +646,7 @@ class AdaptiveSparsePlanner {
     bool changed = !(v_ub <= n.v_ub && v_ub >= n.v_ub) || !(v_lb <= n.v_lb && v_lb >= n.v_lb);
     n.v_ub = v_ub;
     n.v_lb = v_lb;
+    refresh_scores(index);
     // Walk up; bounds stop changing at the first unchanged ancestor (the
     // paper's early stop; under the blind rule the repeat values change all
     // the way up), the original-node counts go all the way.
@@ -608,6 +675,7 @@ class AdaptiveSparsePlanner {
         changed = !(v_ub <= p.v_ub && v_ub >= p.v_ub) || !(v_lb <= p.v_lb && v_lb >= p.v_lb);
         p.v_ub = v_ub;
         p.v_lb = v_lb;
+        refresh_scores(ph.index);
       }
       c = ph;
     }
@@ -628,6 +696,21 @@ class AdaptiveSparsePlanner {
   SparseEngine<Model, Profile> engine_;
   Pool<TreeNode, Profile::kPoolNodes> pool_;
   FixedVector<Candidate, Profile::kPoolNodes * static_cast<std::size_t>(kA)> candidates_;
+  // The candidate scores of every stored (node, action), kept up to date
+  // wherever a node's bounds change (refresh_scores), so that the scan reads
+  // 8 bytes per (node, action) in one array instead of two cache lines of
+  // every node: in Experiment 2 it visits 10^4 stored nodes per iteration.
+  // Blocks of nodes carry the maximum of their scores, so that once gap has
+  // its k best the scan skips the blocks that cannot beat them.
+  static constexpr double kNotCandidate = -1.0;  // scores are >= 0 otherwise
+  static constexpr std::uint32_t kScoreBlockNodes = 16;
+  static constexpr std::size_t kScoreBlocks = (Profile::kPoolNodes + kScoreBlockNodes - 1) / kScoreBlockNodes;
+  std::array<double, kScoreBlocks * kScoreBlockNodes * static_cast<std::size_t>(kA)> score_{};
+  std::array<double, kScoreBlocks> block_max_{};
+  std::array<bool, kScoreBlocks> block_dirty_{};
+  std::array<std::uint8_t, Profile::kPoolNodes> scan_root_action_{};
+  std::array<std::uint32_t, Profile::kMaxDepth + 2> level_start_{};  // first stored index of each depth
+  std::array<double, Profile::kMaxDepth + 1> reach_{};               // (gamma / C)^depth
   FixedVector<Record, static_cast<std::size_t>(Profile::kMaxIterations) + 1> records_;
   std::uint32_t stored_count_ = 0;
   int stored_depth_ = 1;

@@ -1,0 +1,33 @@
+#pragma once
+// A seeded random POMDP (test_models.hpp's make_random) behind the tabular
+// generative model of the particle-belief planners. Its alias tables live in
+// the object (no heap, so the cross targets run it too).
+#include <doctest/doctest.h>
+
+#include <cstdint>
+
+#include "sextant/pomdp/tabular_generative.hpp"
+#include "test_models.hpp"
+
+namespace sextant::test {
+
+template <int S, int A, int Z>
+struct TabularProblem {
+  static constexpr int kScratch = S > Z ? S : Z;
+
+  ModelStorage<S, A, Z> storage;
+  AliasEntry alias[A * S * S + A * S * Z];
+  double log_obs[A * S * Z];
+  std::uint32_t scratch_i[kScratch];
+  double scratch_v[kScratch];
+  TabularGenerative model;
+
+  TabularProblem(std::uint64_t seed, double discount) {
+    make_random(storage, S, A, Z, seed, discount);
+    REQUIRE(model.build(storage.view(), alias, log_obs, scratch_i, scratch_v) == Status::ok);
+  }
+  TabularProblem(const TabularProblem&) = delete;  // the model points into the tables
+  TabularProblem& operator=(const TabularProblem&) = delete;
+};
+
+}  // namespace sextant::test

@@ -120,6 +120,20 @@ struct WorkLog {
 
 bool same(double x, double y) { return !(x < y) && !(x > y); }
 
+// One session under a deadline at `limit` transitions: it must end by the
+// deadline, at most `allowed` transitions late.
+template <class Planner>
+typename Planner::Result plan_until(Planner& planner, Fixture& f, std::uint64_t limit, std::uint64_t allowed) {
+  f.work = 0;
+  const WorkDeadline deadline(f.work, limit);
+  const typename Planner::Result r = planner.plan(f.model, f.root, f.params, deadline);
+  CHECK(r.outcome == Outcome::deadline);
+  CHECK(r.status == Status::deadline_reached);
+  CHECK(f.work >= limit);
+  CHECK(f.work - limit <= allowed);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("the full planner stops within one depth-(d-2) subtree of its deadline") {
@@ -133,14 +147,8 @@ TEST_CASE("the full planner stops within one depth-(d-2) subtree of its deadline
   for (const double share : {0.05, 0.3, 0.55, 0.9}) {
     CAPTURE(share);
     const auto limit = static_cast<std::uint64_t>(share * static_cast<double>(total));
-    f.work = 0;
-    const WorkDeadline deadline(f.work, limit);
-    const Full::Result r = g_full.plan(f.model, f.root, f.params, deadline);
-    CHECK(r.outcome == Outcome::deadline);
-    CHECK(r.status == Status::deadline_reached);
+    const Full::Result r = plan_until(g_full, f, limit, allowed);
     CHECK_FALSE(r.bounds_valid);
-    CHECK(f.work >= limit);
-    CHECK(f.work - limit <= allowed);
   }
 }
 
@@ -156,13 +164,8 @@ TEST_CASE("the adaptive planner's deadline: in iteration 0 and inside a refineme
   const std::uint64_t allowed = iteration0 / 20;
 
   SUBCASE("in iteration 0 the session ends without bounds") {
-    f.work = 0;
-    const WorkDeadline deadline(f.work, iteration0 / 2);
-    const Adaptive::Result r = g_adaptive.plan(f.model, f.root, f.params, deadline);
-    CHECK(r.outcome == Outcome::deadline);
-    CHECK(r.status == Status::deadline_reached);
+    const Adaptive::Result r = plan_until(g_adaptive, f, iteration0 / 2, allowed);
     CHECK_FALSE(r.bounds_valid);
-    CHECK(f.work - iteration0 / 2 <= allowed);
   }
 
   SUBCASE("inside a switch the session ends with the bounds of the last committed switch") {
@@ -174,13 +177,8 @@ TEST_CASE("the adaptive planner's deadline: in iteration 0 and inside a refineme
     }
     REQUIRE(log.at[widest] - log.at[widest - 1] > 4 * allowed);
     const std::uint64_t limit = log.at[widest - 1] + (log.at[widest] - log.at[widest - 1]) / 2;
-    f.work = 0;
-    const WorkDeadline deadline(f.work, limit);
-    const Adaptive::Result r = g_adaptive.plan(f.model, f.root, f.params, deadline);
-    CHECK(r.outcome == Outcome::deadline);
-    CHECK(r.status == Status::deadline_reached);
+    const Adaptive::Result r = plan_until(g_adaptive, f, limit, allowed);
     CHECK(r.bounds_valid);
-    CHECK(f.work - limit <= allowed);
     // The deadline only truncated the session: every iteration it recorded
     // holds the undisturbed run's bounds, up to the one it cut short, and the
     // result is the last record.

@@ -62,7 +62,7 @@ int bench_deploy(int argc, char** argv) {
   app.add_option("--grids", grids_text, "comma-separated grid sides N, each in [1, 50] (default 10,40)");
   app.add_option("--sensors", sensors, "decisions per method, in [1, n] (default 10)")->check(CLI::PositiveNumber);
   app.add_option("--noise-var", noise_var, "measurement noise variance, > 0 (default 0.1)");
-  app.add_option("--seed", seed, "seed of the random priors (default 1)");
+  app.add_option("--seed", seed, "seed of the random priors, in [0, 2^64 - 1] (default 1)")->check(seed_value());
   app.add_flag("--json", json, "print one JSON object");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
   const std::vector<int> grids = parse_grids(grids_text);

@@ -91,7 +91,7 @@ int bench_exact(int argc, char** argv) {
   app.add_option("--actions", args.actions, "|A|, in [1, 16]")->check(CLI::Range(1, 16))->capture_default_str();
   app.add_option("--observations", args.observations, "|Z|, in [1, 256]")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--min-time-ms", args.min_time_ms, "repeat each timed run for at least this long, in [0, 10000]")
-      ->check(CLI::Range(0.0, 10000.0))
+      ->check(finite_range(0.0, 10000.0))
       ->capture_default_str();
   app.add_flag("--json", args.json, "print one JSON object on stdout");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;

@@ -1,5 +1,8 @@
 #include "cli_common.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 
@@ -16,6 +19,48 @@ std::optional<int> parse_arguments(CLI::App& app, int argc, char** argv) {
     return kExitUsage;
   }
   return std::nullopt;
+}
+
+std::string shortest_text(double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+CLI::Validator finite_range(double lo, double hi) {
+  const std::string range = shortest_text(lo) + ", " + shortest_text(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        double value = 0.0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        const bool number = error == std::errc() && end == text.data() + text.size();
+        if (number && std::isfinite(value) && value >= lo && value <= hi) return {};
+        return "expected a finite number in [" + range + "], got '" + text + "'";
+      },
+      "FLOAT in [" + range + "]");
+}
+
+namespace {
+
+bool parse_seed(const std::string& text, std::uint64_t& seed) {
+  if (text.empty() || text.size() > 20) return false;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+}  // namespace
+
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t seed = 0;
+        if (parse_seed(text, seed)) return {};
+        return "expected an integer in [0, 18446744073709551615], got '" + text + "'";
+      },
+      "UINT in [0, 2^64 - 1]");
 }
 
 int run_guarded(const char* command, const std::function<int()>& body) {

@@ -16,6 +16,17 @@ namespace sextant::cli {
 // now (help printed: 0; a usage error: 2, with the message on stderr).
 std::optional<int> parse_arguments(CLI::App& app, int argc, char** argv);
 
+// The shortest text that reads back to the same double (std::to_chars).
+std::string shortest_text(double x);
+
+// Validators for what CLI11 lets through on its own: CLI::Range passes NaN
+// (every comparison with NaN is false), and an unsigned option wraps "-1"
+// into 2^64 - 1.
+// A finite number in [lo, hi].
+CLI::Validator finite_range(double lo, double hi);
+// A seed: a decimal integer in [0, 2^64 - 1].
+CLI::Validator seed_value();
+
 // A problem with an input file. what() is the whole message:
 // "FILE:LINE: FIELD: expected ...".
 class InputError : public std::runtime_error {

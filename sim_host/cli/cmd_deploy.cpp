@@ -90,7 +90,7 @@ int cmd_deploy(int argc, char** argv) {
   app.add_option("--prior-cov", prior_cov, "CSV file of the n x n prior covariance (row-major cells)")
       ->excludes(prior_option);
   app.add_option("--noise-var", noise_var, "measurement noise variance, > 0 (default 0.1)");
-  app.add_option("--seed", seed, "seed of the generated prior, in [0, 2^64 - 1] (default 1)");
+  app.add_option("--seed", seed, "seed of the generated prior, in [0, 2^64 - 1] (default 1)")->check(seed_value());
   app.add_option("--length-scale", length_scale, "smooth prior: kernel length scale in cells, > 0 (default 3)");
   app.add_option("--nugget", nugget, "smooth prior: variance added on the diagonal, > 0 (default 0.01)");
   app.add_option("--weights", weights_kind,

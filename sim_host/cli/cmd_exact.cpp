@@ -132,7 +132,7 @@ int cmd_exact(int argc, char** argv) {
   app.add_option("--initial-original-fraction", args.initial_original_fraction,
                  "share of propagated nodes that start original, in [0, 1] (default: 0 for gap = start at\n"
                  "tau_O, the QMDP-like bound; 0.15 for random, as the paper); 1 starts at tau_Z")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   app.add_option("--switch-per-iteration", args.switch_per_iteration,
                  "simplified nodes switched back to original per iteration, in [1, 256]")
       ->check(CLI::Range(1, 256))
@@ -151,9 +151,11 @@ int cmd_exact(int argc, char** argv) {
                  "subtrees are recomputed on demand")
       ->check(CLI::Range(0, 12));
   app.add_option("--deadline-ms", args.deadline_ms, "wall-clock budget of the adaptive planner, 0 = none")
-      ->check(CLI::Range(0.0, 1e9))
+      ->check(finite_range(0.0, 1e9))
       ->capture_default_str();
-  app.add_option("--seed", args.seed, "seed of the random topology choices")->capture_default_str();
+  app.add_option("--seed", args.seed, "seed of the random topology choices, an integer in [0, 2^64 - 1]")
+      ->check(seed_value())
+      ->capture_default_str();
   app.add_flag("--json", args.json, "print one JSON object on stdout");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
 

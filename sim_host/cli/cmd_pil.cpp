@@ -247,9 +247,9 @@ int cmd_pil(int argc, char** argv) {
   app.add_option("--firmware", firmware_path, "the cross-built image or executable (default: the README build's)");
   app.add_option("--scenario", scenario_path, "scenario file (JSON; default: the built-in mission)");
   app.add_option("--steps", steps, "cycles at most (default: the scenario's steps)")->check(CLI::Range(1, 100000));
-  app.add_option("--seed", seed, "random seed");
+  app.add_option("--seed", seed, "random seed, an integer in [0, 2^64 - 1]")->check(seed_value());
   app.add_option("--timeout", timeout_s, "seconds to wait for each answer of the firmware")
-      ->check(CLI::Range(1.0, 3600.0));
+      ->check(finite_range(1.0, 3600.0));
   app.add_flag("--json", json, "print one JSON object");
   world::add_fault_flags(app, fault_flags);
   if (const std::optional<int> code = parse_arguments(app, argc, argv)) return *code;

@@ -24,24 +24,6 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
-// Shortest text that reads back to the same double.
-std::string format(double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
-
-// CLI11 would wrap "-1" into 2^64 - 1 for an unsigned option; seeds are read
-// as text and checked here instead.
-bool parse_seed(const std::string& text, std::uint64_t& seed) {
-  if (text.empty() || text.size() > 20) return false;
-  for (char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-  return error == std::errc() && end == text.data() + text.size();
-}
-
 }  // namespace
 
 int cmd_random_pomdp(int argc, char** argv) {
@@ -62,29 +44,25 @@ int cmd_random_pomdp(int argc, char** argv) {
                  "number of observations, in [1, " + std::to_string(kMaxCliObservations) + "]")
       ->required()
       ->check(CLI::Range(1, kMaxCliObservations));
-  std::string seed_text;
-  app.add_option("--seed", seed_text, "random seed, an integer in [0, 2^64 - 1]")->required();
+  app.add_option("--seed", spec.seed, "random seed, an integer in [0, 2^64 - 1]")->required()->check(seed_value());
   app.add_option("--discount", spec.discount, "discount factor, in (0, 1]")->capture_default_str();
   app.add_option("--reward-min", spec.reward_min, "smallest reward, in [-1e12, 1e12]")->capture_default_str();
   app.add_option("--reward-max", spec.reward_max, "largest reward, in [reward-min, 1e12]")->capture_default_str();
   app.footer("The tables may hold at most 2^24 entries: A*S*S + A*S*Z + S*A <= 16777216.");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
 
-  if (!parse_seed(seed_text, spec.seed)) {
-    return usage_error("--seed: expected an integer in [0, 18446744073709551615], got '" + seed_text + "'");
-  }
   if (!(spec.discount > 0.0 && spec.discount <= 1.0)) {
-    return usage_error("--discount: expected a number in (0, 1], got " + format(spec.discount));
+    return usage_error("--discount: expected a number in (0, 1], got " + shortest_text(spec.discount));
   }
   if (!(std::fabs(spec.reward_min) <= io::kMaxRandomReward)) {
-    return usage_error("--reward-min: expected a number in [-1e12, 1e12], got " + format(spec.reward_min));
+    return usage_error("--reward-min: expected a number in [-1e12, 1e12], got " + shortest_text(spec.reward_min));
   }
   if (!(std::fabs(spec.reward_max) <= io::kMaxRandomReward)) {
-    return usage_error("--reward-max: expected a number in [-1e12, 1e12], got " + format(spec.reward_max));
+    return usage_error("--reward-max: expected a number in [-1e12, 1e12], got " + shortest_text(spec.reward_max));
   }
   if (!(spec.reward_min <= spec.reward_max)) {
-    return usage_error("--reward-max: expected a number >= --reward-min (" + format(spec.reward_min) + "), got " +
-                       format(spec.reward_max));
+    return usage_error("--reward-max: expected a number >= --reward-min (" + shortest_text(spec.reward_min) + "), got " +
+                       shortest_text(spec.reward_max));
   }
   const auto S = static_cast<std::uint64_t>(spec.states), A = static_cast<std::uint64_t>(spec.actions),
              Z = static_cast<std::uint64_t>(spec.observations);
@@ -99,10 +77,10 @@ int cmd_random_pomdp(int argc, char** argv) {
     const io::PomdpTables tables = io::make_random_pomdp(spec);
     std::ostringstream header;
     header << "sextant random-pomdp --states " << spec.states << " --actions " << spec.actions << " --observations "
-           << spec.observations << " --seed " << spec.seed << " --discount " << format(spec.discount)
-           << " --reward-min " << format(spec.reward_min) << " --reward-max " << format(spec.reward_max) << "\n"
+           << spec.observations << " --seed " << spec.seed << " --discount " << shortest_text(spec.discount)
+           << " --reward-min " << shortest_text(spec.reward_min) << " --reward-max " << shortest_text(spec.reward_max) << "\n"
            << "T(.|s,a) and O(.|s',a): each row uniform on the probability simplex (normalised exponentials)\n"
-           << "R(s,a): uniform in [" << format(spec.reward_min) << ", " << format(spec.reward_max)
+           << "R(s,a): uniform in [" << shortest_text(spec.reward_min) << ", " << shortest_text(spec.reward_max)
            << "]; start: uniform; indices are 0-based";
     const std::string text = io::write_cassandra_pomdp(tables, header.str());
     std::fwrite(text.data(), 1, text.size(), stdout);

@@ -22,7 +22,7 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   app.add_option("--initial-original-fraction", o.initial_original_fraction,
                  "fraction of propagated nodes original at the start (1 = tau_Z, 0 = tau_O; "
                  "default: 0.15 for random as in the paper, 0 for gap)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   app.add_option("--initial-original-depth", o.initial_original_depth,
                  "propagated nodes at depths below this start original too (default: 1, the root's, for gap "
                  "without --initial-original-fraction; otherwise 0)")
@@ -36,8 +36,8 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   app.add_option("--max-iterations", o.max_iterations, "refinement iterations after iteration 0")
       ->check(CLI::Range(0, Profile::kMaxIterations));
   app.add_option("--deadline-ms", o.deadline_ms, "planning deadline in milliseconds (0: none)")
-      ->check(CLI::Range(0.0, 1e9));
-  app.add_option("--seed", o.seed, "random seed");
+      ->check(finite_range(0.0, 1e9));
+  app.add_option("--seed", o.seed, "random seed, an integer in [0, 2^64 - 1]")->check(seed_value());
   app.add_option("--stored-depth", o.stored_depth, "posterior levels kept in the pool (0: as deep as the profile allows)")
       ->check(CLI::Range(0, Profile::kMaxStoredDepth));
   app.add_flag("--leaf-expectation", o.leaf_expectation,

@@ -22,6 +22,7 @@ commands=("${subcommands[@]}")
 for b in "${benchmarks[@]}"; do commands+=("bench $b"); done
 
 failures=0
+checks=$(( 2 * ${#commands[@]} ))
 for c in "${commands[@]}"; do
   read -r -a words <<<"$c"
   run_sextant "${words[@]}" --help
@@ -36,11 +37,31 @@ for c in "${commands[@]}"; do
   fi
 done
 
+# Values CLI11 alone would let through: an unsigned --seed wraps "-1" into
+# 2^64 - 1, and a range check passes NaN. Every command that takes these
+# options must refuse such values (exit 2, naming the option).
+for c in "${commands[@]}"; do
+  read -r -a words <<<"$c"
+  run_sextant "${words[@]}" --help
+  cp "$SCRATCH/out" "$SCRATCH/help"
+  for bad in "--seed -1" "--seed 18446744073709551616" "--seed 1x" "--deadline-ms nan" "--deadline-ms inf" \
+             "--initial-original-fraction nan" "--timeout nan" "--min-time-ms -inf"; do
+    read -r option value <<<"$bad"
+    grep -qE -- "^ +$option( |,)" "$SCRATCH/help" || continue
+    checks=$((checks + 1))
+    run_sextant "${words[@]}" "$option" "$value"
+    if [[ "$status" != 2 ]] || ! grep -qF -- "$option" "$SCRATCH/err"; then
+      echo "FAIL: 'sextant $c $option $value' exited $status (expected 2 naming $option): $(head -c 300 "$SCRATCH/err")" >&2
+      failures=$((failures + 1))
+    fi
+  done
+done
+
 # Top level: no subcommand or an unknown one is a usage error.
 expect_exit 2
 expect_exit 2 no-such-subcommand
 expect_contains "$SCRATCH/err" "no-such-subcommand"
 expect_exit 2 bench no-such-benchmark
 
-(( failures == 0 )) || fail "$failures of $(( 2 * ${#commands[@]} )) checks failed"
-echo "ok: ${#commands[@]} commands"
+(( failures == 0 )) || fail "$failures of $checks checks failed"
+echo "ok: ${#commands[@]} commands, $checks checks"

@@ -2,12 +2,9 @@
 // stream; every error names FILE:LINE: FIELD and says what was expected and
 // what the file had instead.
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <functional>
 #include <optional>
 #include <unordered_map>
@@ -16,6 +13,7 @@
 #include "io/cassandra_lexer.hpp"
 #include "io/cassandra_rewards.hpp"
 #include "io/pomdp_file.hpp"
+#include "io/text_file.hpp"
 
 namespace sextant::io {
 namespace {
@@ -748,20 +746,7 @@ PomdpTables read_cassandra_pomdp(const std::string& path) {
     if (!read_all(stdin, text)) throw cli::InputError("<stdin>: file: expected a readable input, got a read error");
     return parse_cassandra_pomdp(text, "<stdin>");
   }
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw cli::InputError(path + ": file: expected a readable file, got a directory");
-  }
-  // Reserving the whole size up front matters: growing the string by
-  // doubling touched (and page-faulted) twice the memory and took 2/3 of the
-  // time of reading a 43 MB file on this machine.
-  if (const auto size = std::filesystem::file_size(path, ec); !ec) text.reserve(static_cast<std::size_t>(size));
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw cli::InputError(path + ": file: expected a readable file, got '" + std::strerror(errno) + "'");
-  const bool ok = read_all(file, text);
-  std::fclose(file);
-  if (!ok) throw cli::InputError(path + ": file: expected a readable file, got a read error");
-  return parse_cassandra_pomdp(text, path);
+  return parse_cassandra_pomdp(read_text_file(path), path);
 }
 
 }  // namespace sextant::io

@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "cli_common.hpp"
+#include "io/text_file.hpp"
 
 namespace sextant::io {
 
@@ -27,12 +27,7 @@ nlohmann::json scenario_with_beacons(const nlohmann::json& base, const nlohmann:
 }
 
 nlohmann::json read_json_object(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw cli::InputError(path + ": file: expected a readable JSON scenario file");
-  // Through rdbuf, not istreambuf_iterator: GCC 12's -Wnull-dereference flags the latter at -O3.
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_text_file(path);
   nlohmann::json value;
   try {
     value = nlohmann::json::parse(text);

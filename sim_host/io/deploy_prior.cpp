@@ -3,10 +3,10 @@
 #include <Eigen/Core>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "io/text_file.hpp"
 #include "sextant/base/random.hpp"
 
 namespace sextant::io {
@@ -83,9 +83,7 @@ std::string field_name(Index row, Index column) {
 
 DeployPrior read_prior_csv(const std::string& path, int grid) {
   const Index n = static_cast<Index>(grid) * grid;
-  std::ifstream in(path);
-  if (!in) fail(path, 0, "file: expected a readable CSV file of the " + std::to_string(n) + " x " +
-                             std::to_string(n) + " prior covariance");
+  std::istringstream in(read_text_file(path));
   DeployPrior prior;
   prior.path = path;
   prior.covariance.resize(n, n);

@@ -1,10 +1,10 @@
 #include "io/scenario.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "io/text_file.hpp"
 
 namespace sextant::io {
 namespace {
@@ -203,11 +203,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
 }
 
 Scenario read_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw cli::InputError(path + ": (file): expected a readable file, got an error opening it");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(read_text_file(path), path);
 }
 
 nlohmann::json scenario_to_json(const beacon::BeaconMission& m) {

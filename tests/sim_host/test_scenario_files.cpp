@@ -104,6 +104,9 @@ TEST_CASE("bad scenario files are rejected with the file and the field") {
   }
 }
 
-TEST_CASE("a missing file is an input error") {
-  CHECK_THROWS_AS((void)read_scenario(kData + "does-not-exist.json"), sextant::cli::InputError);
+TEST_CASE("a missing file or a directory is an input error that names the reason") {
+  // error_of() reads from bad/: a file that is not there, and bad/ itself.
+  CHECK(error_of("no-such-file.json") ==
+        kData + "bad/no-such-file.json: file: expected a readable file, got 'No such file or directory'");
+  CHECK(error_of("") == kData + "bad/: file: expected a readable file, got a directory");
 }

@@ -727,22 +727,9 @@ PomdpTables parse_cassandra_pomdp(std::string_view text, const std::string& name
   return Parser(text, name_for_messages).run();
 }
 
-namespace {
-
-// Reads all of `file` (C stdio: no iostream buffers to get wrong). Returns
-// false on a read error.
-bool read_all(std::FILE* file, std::string& text) {
-  char buffer[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
-  return std::ferror(file) == 0;
-}
-
-}  // namespace
-
 PomdpTables read_cassandra_pomdp(const std::string& path) {
-  std::string text;
   if (path == "-") {
+    std::string text;
     if (!read_all(stdin, text)) throw cli::InputError("<stdin>: file: expected a readable input, got a read error");
     return parse_cassandra_pomdp(text, "<stdin>");
   }

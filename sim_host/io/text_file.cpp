@@ -9,6 +9,13 @@
 
 namespace sextant::io {
 
+bool read_all(std::FILE* file, std::string& text) {
+  char buffer[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+  return std::ferror(file) == 0;
+}
+
 std::string read_text_file(const std::string& path) {
   const std::string prefix = path + ": file: expected a readable file, got ";
   std::error_code ec;
@@ -20,12 +27,9 @@ std::string read_text_file(const std::string& path) {
   if (const auto size = std::filesystem::file_size(path, ec); !ec) text.reserve(static_cast<std::size_t>(size));
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) throw cli::InputError(prefix + "'" + std::strerror(errno) + "'");
-  char buffer[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
-  const bool failed = std::ferror(file) != 0;
+  const bool ok = read_all(file, text);
   std::fclose(file);
-  if (failed) throw cli::InputError(prefix + "a read error");
+  if (!ok) throw cli::InputError(prefix + "a read error");
   return text;
 }
 

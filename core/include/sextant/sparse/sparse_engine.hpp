@@ -99,6 +99,7 @@ class SparseEngine {
     aborted_ = false;
     weight_failures_ = 0;
     num_actions_ = model.num_actions();
+    poll_depth_ = params.depth - 2 > 1 ? params.depth - 2 : 1;
     state_only_ = model.state_only_reward();
     discount_ = model.discount();
     inv_c_ = 1.0 / static_cast<double>(params.obs_samples);
@@ -327,8 +328,7 @@ class SparseEngine {
   // deadline by about that much; and the polls are a 1 / (|A| C)^2 share of
   // the nodes (at d = 3, C = 50, |A| = 4: 201 polls per session).
   bool check_deadline(int k) {
-    const int poll_depth = params_.depth - 2 > 1 ? params_.depth - 2 : 1;
-    if (!aborted_ && k <= poll_depth && deadline_->expired()) aborted_ = true;
+    if (!aborted_ && k <= poll_depth_ && deadline_->expired()) aborted_ = true;
     return aborted_;
   }
 
@@ -400,6 +400,7 @@ class SparseEngine {
   const Deadline* deadline_ = nullptr;
   SparseParams params_{};
   int num_actions_ = 0;
+  int poll_depth_ = 1;  // check_deadline reads the clock at posteriors this deep or shallower
   bool state_only_ = false;
   bool aborted_ = false;
   double discount_ = 1.0;

@@ -30,20 +30,15 @@ for c in "${commands[@]}"; do
     echo "FAIL: 'sextant $c --help' exited $status (expected 0 with help on stdout): $(head -c 300 "$SCRATCH/err")" >&2
     failures=$((failures + 1))
   fi
+  cp "$SCRATCH/out" "$SCRATCH/help"
   run_sextant "${words[@]}" --no-such-flag-xyz
   if [[ "$status" != 2 || ! -s "$SCRATCH/err" ]]; then
     echo "FAIL: 'sextant $c --no-such-flag-xyz' exited $status (expected 2 with a message on stderr)" >&2
     failures=$((failures + 1))
   fi
-done
-
-# Values CLI11 alone would let through: an unsigned --seed wraps "-1" into
-# 2^64 - 1, and a range check passes NaN. Every command that takes these
-# options must refuse such values (exit 2, naming the option).
-for c in "${commands[@]}"; do
-  read -r -a words <<<"$c"
-  run_sextant "${words[@]}" --help
-  cp "$SCRATCH/out" "$SCRATCH/help"
+  # Values CLI11 alone would let through: an unsigned --seed wraps "-1" into
+  # 2^64 - 1, and a range check passes NaN. A command whose help lists one of
+  # these options must refuse such values (exit 2, naming the option).
   for bad in "--seed -1" "--seed 18446744073709551616" "--seed 1x" "--deadline-ms nan" "--deadline-ms inf" \
              "--initial-original-fraction nan" "--timeout nan" "--min-time-ms -inf"; do
     read -r option value <<<"$bad"

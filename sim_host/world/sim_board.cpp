@@ -20,13 +20,19 @@ std::int64_t steady_ns() {
 }  // namespace
 
 std::uint64_t SimBoard::now_us() const {
-  if (!realtime_) return now_us_;
-  return now_us_ + static_cast<std::uint64_t>((steady_ns() - cycle_start_ns_) / 1000);
+  std::uint64_t t = now_us_;
+  if (realtime_ && in_cycle_) t += static_cast<std::uint64_t>((steady_ns() - cycle_start_ns_) / 1000);
+  // hal::Clock never decreases: a cycle that overran its period must not
+  // make the next tick's time read as a step back.
+  if (t < last_read_us_) t = last_read_us_;
+  last_read_us_ = t;
+  return t;
 }
 
 void SimBoard::begin_cycle(const link::TickMsg& tick) {
   now_us_ = tick.time_us;
   cycle_start_ns_ = steady_ns();
+  in_cycle_ = true;
   pending_.clear();
   if (tick.has_reading) pending_.push_back(tick.reading);
   command_ = link::CommandMsg{tick.step, false, 0};
@@ -75,6 +81,7 @@ class InProcessFirmware final : public FirmwareEndpoint {
   CycleOutput cycle(const link::TickMsg& tick) override {
     board_.begin_cycle(tick);
     (void)app_->cycle();
+    board_.end_cycle();
     CycleOutput out;
     out.command = board_.command();
     out.records = board_.take_records();

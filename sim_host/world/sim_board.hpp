@@ -30,10 +30,15 @@ class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::
   // realtime: the clock adds the wall time spent inside the cycle to the
   // tick's simulated time, so a planning deadline expires in real time
   // (`sextant run --deadline-ms`); otherwise the clock stands still during a
-  // cycle and planning ends by its iteration budget (deterministic).
+  // cycle and planning ends by its iteration budget (deterministic). Either
+  // way the clock reads simulated time: 0 before the first tick, the tick's
+  // time between cycles, and never less than it read before.
   explicit SimBoard(bool realtime = false) : realtime_(realtime) {}
 
   void begin_cycle(const link::TickMsg& tick);
+  // The firmware's cycle is over: the clock stands at the tick's time until
+  // the next one (the host's own work between cycles is not the robot's).
+  void end_cycle() { in_cycle_ = false; }
   [[nodiscard]] link::CommandMsg command() const { return command_; }
 
   bool poll(hal::BeaconReading& out) override;
@@ -50,8 +55,10 @@ class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::
  private:
   bool realtime_;
   std::deque<hal::BeaconReading> pending_;
-  std::uint64_t now_us_ = 0;
-  std::int64_t cycle_start_ns_ = 0;
+  std::uint64_t now_us_ = 0;          // the current tick's simulated time
+  std::int64_t cycle_start_ns_ = 0;   // wall clock at begin_cycle (realtime only)
+  bool in_cycle_ = false;             // wall time counts only inside a cycle
+  mutable std::uint64_t last_read_us_ = 0;
   link::CommandMsg command_{};
   std::vector<hal::TelemetryRecord> records_;
   std::vector<std::string> logs_;

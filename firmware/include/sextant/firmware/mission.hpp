@@ -116,7 +116,7 @@ class MissionApp {
     if (mode_ == hal::MissionMode::holding && have) {
       hal_.telemetry.log(hal::LogLevel::info, "readings back: resuming");
       mode_ = hal::MissionMode::tracking;
-    } else if (mode_ != hal::MissionMode::holding && now - last_valid_us_ > config_.sensor_timeout_us) {
+    } else if (mode_ != hal::MissionMode::holding && elapsed_us(now, last_valid_us_) > config_.sensor_timeout_us) {
       hal_.telemetry.log(hal::LogLevel::warning, "sensor lost: no valid reading within the timeout, holding still");
       mode_ = hal::MissionMode::holding;
     }
@@ -161,6 +161,14 @@ class MissionApp {
 
  private:
   static constexpr std::uint64_t kFilterKey = 0xF17E5A7Bull;
+
+  // Time from `since` to `now`. A board clock that reads earlier than a time
+  // it gave before breaks hal::Clock's contract; the unsigned difference
+  // would then wrap to ~2^64 and declare the sensor lost, so such a step back
+  // counts as no time at all.
+  static constexpr std::uint64_t elapsed_us(std::uint64_t now, std::uint64_t since) {
+    return now >= since ? now - since : 0;
+  }
 
   void plan(CycleReport& report) {
     sparse::SparseParams p = config_.planner;

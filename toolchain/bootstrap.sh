@@ -6,6 +6,7 @@
 #   toolchain/bootstrap.sh            host build: compiler, CMake, Eigen, doctest, CLI11, JSON
 #   toolchain/bootstrap.sh --cross    also the aarch64 and Cortex-M7 cross toolchains and qemu
 #   toolchain/bootstrap.sh --fuzz     also clang with libFuzzer
+#   toolchain/bootstrap.sh --test     also what the test scripts use (python3 reads their JSON)
 set -euo pipefail
 
 packages=(g++ make cmake libeigen3-dev doctest-dev libcli11-dev nlohmann-json3-dev)
@@ -14,7 +15,8 @@ for arg in "$@"; do
     --cross) packages+=(g++-aarch64-linux-gnu gcc-arm-none-eabi binutils-arm-none-eabi
                         libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-user qemu-system-arm) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
-    *) echo "bootstrap.sh: unknown option '$arg' (accepted: --cross, --fuzz)" >&2; exit 2 ;;
+    --test) packages+=(python3) ;;
+    *) echo "bootstrap.sh: unknown option '$arg' (accepted: --cross, --fuzz, --test)" >&2; exit 2 ;;
   esac
 done
 

@@ -5,7 +5,7 @@
 # Installs whatever Debian packages are missing first. Safe to run twice.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash toolchain/bootstrap.sh --cross --fuzz
+bash toolchain/bootstrap.sh --cross --fuzz --test
 
 jobs=2
 run_preset() {

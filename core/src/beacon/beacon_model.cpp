@@ -5,11 +5,11 @@
 
 #include "sextant/base/vector_clones.hpp"
 #include "sextant/sparse/draws.hpp"
-#include "sextant/sparse/generative_model.hpp"
+#include "sextant/model/batch.hpp"
 
 namespace sextant::beacon {
 
-static_assert(sparse::GenerativeModel<BeaconModel>);
+static_assert(model::GenerativeModel<BeaconModel>);
 
 const char* to_string(NoiseLaw law) {
   switch (law) {

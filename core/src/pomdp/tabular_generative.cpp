@@ -3,11 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "sextant/sparse/generative_model.hpp"
+#include "sextant/model/batch.hpp"
 
 namespace sextant {
 
-static_assert(sparse::GenerativeModel<TabularGenerative>);
+static_assert(model::GenerativeModel<TabularGenerative>);
 
 TabularGenerative::Sizes TabularGenerative::sizes(const TabularPomdp& m) {
   const auto S = static_cast<std::size_t>(m.num_states);

@@ -3,7 +3,7 @@
 // robot in the plane moves by unit actions with Gaussian noise, is rewarded
 // for being near the goal and penalised inside obstacles, and observes its
 // position relative to the nearest beacon with noise whose variance follows a
-// chosen law. Satisfies sparse::GenerativeModel with State = Observation = Point2.
+// chosen law. Satisfies model::GenerativeModel with State = Observation = Point2.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// A discrete POMDP behind the generative interface (sparse::GenerativeModel,
+// A discrete POMDP behind the generative interface (model::GenerativeModel,
 // State = Observation = int). Rows are sampled in O(1) with Walker/Vose alias
 // tables: one Philox block gives the column (Lemire's multiply-shift on 32
 // bits) and the coin (32 bits against a fixed-point threshold), so a draw is

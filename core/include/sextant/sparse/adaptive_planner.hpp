@@ -31,7 +31,7 @@
 
 namespace sextant::sparse {
 
-template <GenerativeModel Model, typename Profile>
+template <model::GenerativeModel Model, typename Profile>
 class AdaptiveSparsePlanner {
   static constexpr int kA = Profile::kMaxActions;
   static_assert(kA <= 8, "beta_mask holds 8 actions");

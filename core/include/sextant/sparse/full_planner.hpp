@@ -24,7 +24,7 @@ inline std::uint64_t count_propagated_nodes(int depth, int obs_samples, int num_
   return total;
 }
 
-template <GenerativeModel Model, typename Profile>
+template <model::GenerativeModel Model, typename Profile>
 class FullSparsePlanner {
  public:
   using State = typename Model::State;

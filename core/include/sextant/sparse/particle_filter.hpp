@@ -8,7 +8,7 @@
 
 #include "sextant/base/random.hpp"
 #include "sextant/base/status.hpp"
-#include "sextant/sparse/generative_model.hpp"
+#include "sextant/model/batch.hpp"
 #include "sextant/sparse/particle_belief.hpp"
 
 namespace sextant::sparse {
@@ -20,7 +20,7 @@ struct FilterReport {
 };
 
 // `step` numbers the update so that successive updates use fresh draws.
-template <GenerativeModel Model, std::size_t N>
+template <model::GenerativeModel Model, std::size_t N>
 FilterReport filter_update(const Model& model, ParticleBelief<typename Model::State, N>& belief, int action,
                            const typename Model::Observation& reading, std::uint64_t seed, std::uint32_t step) {
   const RandomStream motion(seed, child_key(0xF117E5ull, step, 0), Purpose::filter);

@@ -25,7 +25,8 @@
 
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/random.hpp"
-#include "sextant/sparse/generative_model.hpp"
+#include "sextant/model/batch.hpp"
+#include "sextant/model/knowledge.hpp"
 #include "sextant/sparse/particle_belief.hpp"
 #include "sextant/sparse/sparse_types.hpp"
 
@@ -62,7 +63,7 @@ struct LeafValue {
   double min = 0.0;
 };
 
-template <GenerativeModel Model, typename Profile>
+template <model::GenerativeModel Model, typename Profile>
 class SparseEngine {
  public:
   using State = typename Model::State;
@@ -147,7 +148,7 @@ class SparseEngine {
     l.key = key;
     const RandomStream motion(params_.seed, motion_key(key), Purpose::transition);
     const std::size_t n = l.delta ? kNoiseCount(params_) : l.post.size();
-    transition_noises(*model_, motion, n, l.noise.data());
+    model::transition_noises(*model_, motion, n, l.noise.data());
     if (l.delta) return;
     double c = 0.0;
     for (std::size_t i = 0; i < l.post.size(); ++i) {
@@ -168,7 +169,7 @@ class SparseEngine {
     }
     if (state_only_) {
       double* values = scratch_rewards_.data();
-      state_rewards(*model_, &l.post.state(0), l.post.size(), values);
+      model::state_rewards(*model_, &l.post.state(0), l.post.size(), values);
       double s = 0.0;
       for (std::size_t i = 0; i < l.post.size(); ++i) s += l.post.weight(i) * values[i];
       out[0] = s;
@@ -195,9 +196,12 @@ class SparseEngine {
   }
 
   // R(prop_i) for the propagated states (state-only rewards; for leaves).
+  // With a terminal value h (model/knowledge.hpp) each holds R(x) + gamma h(x):
+  // its only readers are the leaves.
   void cache_prop_rewards(int k) {
     Level& l = levels_[k];
-    state_rewards(*model_, l.prop.data(), l.prop_size, l.prop_reward.data());
+    model::state_rewards(*model_, l.prop.data(), l.prop_size, l.prop_reward.data());
+    add_terminal_values(l.prop.data(), l.prop_size, l.prop_reward.data());
   }
 
   // The weighted mean reward of the propagated particles: r(b^-) (leaf_expectation).
@@ -261,6 +265,7 @@ class SparseEngine {
     if (failed) ++weight_failures_;
     double r[kA] = {};
     double total = 0.0;
+    double terminal = 0.0;  // sum of w h(x) (non-state-only rewards; else inside prop_reward)
     const int computed = state_only_ ? 1 : num_actions_;
     for (std::size_t m = 0; m < l.prop_size; ++m) {
       const double w = failed ? 1.0 : (std::isnan(lw[m]) ? 0.0 : std::exp(lw[m] - top));
@@ -269,11 +274,15 @@ class SparseEngine {
         r[0] += w * l.prop_reward[m];
       } else {
         for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
+        if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
       }
     }
     LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for (int b = 0; b < computed; ++b) {
-      const double rb = r[b] / total;
+      double rb = r[b] / total;
+      if constexpr (model::HasTerminalValue<Model>) {
+        if (!state_only_) rb += discount_ * (terminal / total);
+      }
       v.max = rb > v.max ? rb : v.max;
       v.min = rb < v.min ? rb : v.min;
       if (per_action != nullptr) per_action[b] = rb;
@@ -288,8 +297,11 @@ class SparseEngine {
   // `per_action` (optional): R(x_j, b) for every action b.
   LeafValue simplified_leaf(int k, int a, int j, double* per_action = nullptr) {
     const State x = simplified_child_state(k, a, j);
+    double h = 0.0;
+    if constexpr (model::HasTerminalValue<Model>) h = discount_ * model_->terminal_value(x);
     if (state_only_) {
-      const double r = model_->reward(x, 0);
+      double r = model_->reward(x, 0);
+      if constexpr (model::HasTerminalValue<Model>) r += h;
       if (per_action != nullptr) {
         for (int b = 0; b < num_actions_; ++b) per_action[b] = r;
       }
@@ -297,7 +309,8 @@ class SparseEngine {
     }
     LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for (int b = 0; b < num_actions_; ++b) {
-      const double r = model_->reward(x, b);
+      double r = model_->reward(x, b);
+      if constexpr (model::HasTerminalValue<Model>) r += h;
       v.max = r > v.max ? r : v.max;
       v.min = r < v.min ? r : v.min;
       if (per_action != nullptr) per_action[b] = r;
@@ -313,11 +326,12 @@ class SparseEngine {
     const Level& l = levels_[k];
     const std::size_t c = static_cast<std::size_t>(params_.obs_samples);
     double* values = scratch_rewards_.data();
-    if (l.delta) {
-      successor_rewards(*model_, l.delta_state, a, l.noise.data(), c, scratch_states_.data(), values);
+    if (l.delta && !model::HasTerminalValue<Model>) {
+      model::successor_rewards(*model_, l.delta_state, a, l.noise.data(), c, scratch_states_.data(), values);
     } else {
       for (std::size_t j = 0; j < c; ++j) scratch_states_[j] = simplified_child_state(k, a, static_cast<int>(j));
-      state_rewards(*model_, scratch_states_.data(), c, values);
+      model::state_rewards(*model_, scratch_states_.data(), c, values);
+      add_terminal_values(scratch_states_.data(), c, values);
     }
     return lane_sum(values, c);
   }
@@ -347,6 +361,15 @@ class SparseEngine {
   // The particle child j of (k, a) starts from: by weight, or uniformly under a delta.
   static std::size_t kNoiseCount(const SparseParams& p) {
     return static_cast<std::size_t>(p.particles > p.obs_samples ? p.particles : p.obs_samples);
+  }
+
+  // values[i] += gamma h(xs[i]) when the model has a terminal value; nothing otherwise.
+  void add_terminal_values(const State* xs, std::size_t n, double* values) const {
+    if constexpr (model::HasTerminalValue<Model>) {
+      for (std::size_t i = 0; i < n; ++i) values[i] += discount_ * model_->terminal_value(xs[i]);
+    } else {
+      (void)xs, (void)n, (void)values;
+    }
   }
 
   std::size_t pick(int k, int j) {

@@ -1,5 +1,5 @@
 // `sextant deploy`: greedy sensor (beacon) deployment on an N x N grid in the
-// conservative information space (cli.md; algorithm.md section 9).
+// conservative information space (docs/cli.md; docs/algorithm.md section 9).
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // `sextant exact`: the optimal root action of a discrete POMDP's depth-L
 // belief tree, by the full planner or the adaptive topology planner with
-// certified bounds (cli.md).
+// certified bounds (docs/cli.md).
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -49,7 +49,7 @@ void print_adaptive_text(const io::PomdpTables& tables, const ExactArgs& args, c
   std::cout << "adaptive exact planner, depth " << args.depth << ", strategy " << args.strategy << ", "
             << args.lb_rule << " lower bound\n";
   if (args.lb_rule == "paper") {
-    std::cout << "WARNING: the paper's lower-bound rule is not a guaranteed bound (algorithm.md section 3);\n"
+    std::cout << "WARNING: the paper's lower-bound rule is not a guaranteed bound (docs/algorithm.md section 3);\n"
                  "         'certified' below means separated under that rule only.\n";
   }
   std::cout << "\n  iter  original nodes   time ms";

@@ -7,7 +7,7 @@
 //   --target aarch64:    the Linux executable under qemu-aarch64, stdin/stdout;
 //   --target native:     the host build of the Linux executable, no emulator
 //                        (a quick check of the link path).
-// Same JSON as `sextant run` (cli.md).
+// Same JSON as `sextant run` (docs/cli.md).
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>

@@ -1,6 +1,6 @@
 // `sextant plan`: one planning session with particle beliefs from the
 // scenario's initial belief (or a Cassandra file's b0), by the full or the
-// adaptive sparse-sampling planner (cli.md).
+// adaptive sparse-sampling planner (docs/cli.md).
 #include <cstdio>
 #include <iostream>
 

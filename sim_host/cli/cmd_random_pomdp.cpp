@@ -1,5 +1,5 @@
 // `sextant random-pomdp`: a seeded random discrete POMDP on stdout, in
-// Cassandra .POMDP format with explicit numbers (cli.md).
+// Cassandra .POMDP format with explicit numbers (docs/cli.md).
 #include <charconv>
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
 // `sextant run`: the closed-loop beacon mission in the host simulator
-// (cli.md). The firmware's mission application (firmware/mission.hpp: gate
+// (docs/cli.md). The firmware's mission application (firmware/mission.hpp: gate
 // the reading, filter, plan, act, report) runs on the simulator's board
 // (world/sim_board.hpp); the simulated world applies each command to the
 // truth and produces the next reading, after fault injection (the scenario's

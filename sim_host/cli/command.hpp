@@ -1,5 +1,5 @@
 #pragma once
-// The `sextant` command line (shared/design/cli.md is the contract).
+// The `sextant` command line (docs/cli.md is the contract).
 // Each subcommand lives in its own cmd_*.cpp and is listed in commands.cpp.
 #include <span>
 #include <string_view>

@@ -1,6 +1,6 @@
 #pragma once
 // What `sextant plan`, `sextant run` and `sextant bench sparse` share: the
-// planner options of cli.md, the host deadline and clock, the planners
+// planner options of docs/cli.md, the host deadline and clock, the planners
 // (allocated once, before planning) and the JSON of a result.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -62,7 +62,7 @@ struct IterationClock {
   double elapsed() const;
 };
 
-// cli.md's JSON for a full or adaptive result (plus outcome and guarantee keys).
+// docs/cli.md's JSON for a full or adaptive result (plus outcome and guarantee keys).
 nlohmann::json result_json(const std::string& planner, const SparseResult& r,
                            std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
                            const std::vector<double>& iteration_times, double time_s,

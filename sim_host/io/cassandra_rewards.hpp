@@ -2,7 +2,7 @@
 // Rewards of a Cassandra file while it is being read. The file gives
 // R(a, s, s', o) with wildcards, later entries overriding earlier ones; the
 // planner needs R(s, a) = sum_{s',o} T(s'|s,a) O(o|s',a) R(a,s,s',o)
-// (algorithm.md section 1).
+// (docs/algorithm.md section 1).
 //
 // Storing R(a,s,s',o) densely would cost A*S*S*Z entries (10^10 for the
 // paper's Experiment 2), yet almost every file gives rewards that depend on

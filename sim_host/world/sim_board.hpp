@@ -131,7 +131,7 @@ struct LoopResult {
 LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptions& options,
                            FirmwareEndpoint& firmware);
 
-// The run/pil JSON of cli.md (plus extra keys: holds, readings, faults, profile).
+// The run/pil JSON of docs/cli.md (plus extra keys: holds, readings, faults, profile).
 nlohmann::json loop_result_json(const LoopResult& result, const nlohmann::json& profile);
 
 }  // namespace sextant::world

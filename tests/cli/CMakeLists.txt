@@ -1,4 +1,4 @@
-# End-to-end tests of the `sextant` command line (shared/design/cli.md is the
+# End-to-end tests of the `sextant` command line (docs/cli.md is the
 # contract: exit codes 0/1/2/3, one JSON object on stdout with --json).
 #
 # Conventions (add a test = add a file here, then re-run cmake configure):

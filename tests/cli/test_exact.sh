@@ -1,4 +1,4 @@
-# `sextant exact`: the JSON contract of cli.md, agreement of the two planners
+# `sextant exact`: the JSON contract of docs/cli.md, agreement of the two planners
 # on Tiger, the labelled paper rule, and the exit codes for bad input.
 source "$(dirname "$0")/lib.sh"
 

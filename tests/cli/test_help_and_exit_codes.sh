@@ -1,4 +1,4 @@
-# The contract's exit codes at the top level (cli.md): every subcommand (and
+# The contract's exit codes at the top level (docs/cli.md): every subcommand (and
 # every `bench` benchmark) answers --help with exit 0 and help text on stdout,
 # and an unknown flag with exit 2 and a message on stderr. The lists are read
 # from `sextant --help` and `sextant bench --help`, so a new subcommand is

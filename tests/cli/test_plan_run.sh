@@ -1,4 +1,4 @@
-# `sextant plan` and `sextant run`: the JSON contract of cli.md, the adaptive
+# `sextant plan` and `sextant run`: the JSON contract of docs/cli.md, the adaptive
 # planner at tau_Z reproducing the full one, the --out files, and the exit
 # codes for bad input (3) and usage errors (2). Small trees keep it quick.
 source "$(dirname "$0")/lib.sh"

@@ -1,5 +1,5 @@
 // The full exact planner: the published Tiger values pin the conventions of
-// algorithm.md section 1 (depth, discount, last decision).
+// docs/algorithm.md section 1 (depth, discount, last decision).
 #include <doctest/doctest.h>
 
 #include "alloc_guard.hpp"
@@ -13,7 +13,7 @@ test::ModelStorage<8, 4, 4> g_model;
 double g_workspace[exact::full_workspace_doubles(8, 6)];
 }  // namespace
 
-TEST_CASE("Tiger: Q*(b0, listen) matches algorithm.md for L = 1..5") {
+TEST_CASE("Tiger: Q*(b0, listen) matches docs/algorithm.md for L = 1..5") {
   test::make_tiger(g_model);
   const TabularPomdp m = g_model.view();
   REQUIRE(validate(m) == Status::ok);
@@ -24,7 +24,7 @@ TEST_CASE("Tiger: Q*(b0, listen) matches algorithm.md for L = 1..5") {
     REQUIRE(exact::solve_full(m, depth, q, g_workspace) == Status::ok);
     CHECK(guard.allocations() == 0);
     CAPTURE(depth);
-    // algorithm.md gives L = 5 to ten significant digits (4.428531315017...).
+    // docs/algorithm.md gives L = 5 to ten significant digits (4.428531315017...).
     CHECK(q[0] == doctest::Approx(expected[depth - 1]).epsilon(1e-10));
     // Opening a door blind is worse than listening at every horizon here.
     CHECK(q[1] < q[0]);

@@ -246,8 +246,8 @@ TEST_CASE("blind lower bound: between the certified lb and ub at every iteration
 }
 
 TEST_CASE("blind lower bound: at tau_O it approaches the exact planner's blind bound as C = N grow") {
-  // The exact planner computes the blind bound from state tables (algorithm.md
-  // sections 3 and 5); the sparse estimate of the same topology must approach
+  // The exact planner computes the blind bound from state tables (docs/algorithm.md
+  // section 3); the sparse estimate of the same topology must approach
   // it (tolerance 0.1 at C = N = 100, as for the estimates above). The problems
   // must tell the rules apart, or this would not test the blind rule at all.
   static exact::AdaptiveExactPlanner<exact::TestProfile> exact_planner;

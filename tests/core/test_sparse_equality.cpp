@@ -1,7 +1,7 @@
 // The adaptive planner at tau_Z (initial original fraction 1: every node
 // original, the deepest level included) reproduces the full sparse-sampling
 // planner number for number, because both draw every random number from the
-// node's key (algorithm.md section 6). Also: the same seed gives the same
+// node's key (docs/algorithm.md section 6). Also: the same seed gives the same
 // result, and planning allocates nothing.
 #include <doctest/doctest.h>
 

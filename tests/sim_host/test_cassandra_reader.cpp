@@ -97,7 +97,7 @@ TEST_CASE("every example in examples/ loads and validates") {
   }
 }
 
-TEST_CASE("the counterexample of algorithm.md section 3 has the specified structure") {
+TEST_CASE("the counterexample of docs/algorithm.md section 3 has the specified structure") {
   const PomdpTables m =
       sextant::io::read_cassandra_pomdp(std::string(SEXTANT_SOURCE_DIR) + "/examples/paper-rule-counterexample.pomdp");
   REQUIRE(m.num_states == 8);
@@ -141,7 +141,7 @@ TEST_CASE("declarations by count use indices; labels fall back to indices") {
   CHECK(m.state_label(2) == "2");
   CHECK(same(m.view().R(2, 1), 4.5));
   CHECK(same(m.view().R(1, 1), 0.0));  // rewards default to 0
-  CHECK(same(m.discount, 1.0));        // discount defaults to 1 (algorithm.md section 1)
+  CHECK(same(m.discount, 1.0));        // discount defaults to 1 (docs/algorithm.md section 1)
   for (double p : m.initial_belief) CHECK(p == doctest::Approx(1.0 / 3.0));  // start defaults to uniform
 }
 

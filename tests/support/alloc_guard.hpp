@@ -1,8 +1,9 @@
 #pragma once
-// A scoped allocation guard (architecture.md): while a guard is alive, every
-// call of the replaced global operator new/delete and malloc/free/calloc/
-// realloc is counted. Tests wrap each planning call in one and check the count
-// is zero. Linked into every test binary from tests/support/alloc_guard.cpp.
+// A scoped allocation guard (docs/architecture.md, "Rules of the house"):
+// while a guard is alive, every call of the replaced global operator
+// new/delete and malloc/free/calloc/realloc is counted. Tests wrap each
+// planning call in one and check the count is zero. Linked into every test
+// binary from tests/support/alloc_guard.cpp.
 #include <cstddef>
 
 namespace sextant::test {

@@ -1,7 +1,7 @@
 #pragma once
 // Small POMDPs for the core tests, in static storage (no heap, so the same
 // tests run on the cross targets): Tiger, the counterexample of
-// algorithm.md section 3, and seeded random problems.
+// docs/algorithm.md section 3, and seeded random problems.
 #include <cmath>
 #include <cstdint>
 
@@ -67,7 +67,7 @@ void make_tiger(Storage& m, double discount = 0.95) {
   m.initial_belief[0] = m.initial_belief[1] = 0.5;
 }
 
-// algorithm.md section 3: states L0 R0 L1 R1 L2 R2 goal pit; every action
+// docs/algorithm.md section 3: states L0 R0 L1 R1 L2 R2 goal pit; every action
 // moves L0->L1->L2 and R0->R1->R2; from L2 action 0 reaches the goal and
 // action 1 the pit (R2 the reverse); goal and pit absorb with reward +10 / -10;
 // one uninformative observation.

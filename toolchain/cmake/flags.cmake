@@ -6,7 +6,7 @@
 # core/ and firmware/ (sextant_embedded_flags): no exceptions, no RTTI, no
 # thread-safe statics (they pull in a lock on bare metal). Every target: no
 # floating-point contraction, so that fused multiply-adds do not make aarch64
-# and x86 results disagree (architecture.md, "Deterministic").
+# and x86 results disagree (docs/architecture.md, "Determinism").
 # Every target: no errno from math functions (nothing reads it; it keeps sqrt a
 # single instruction) and the "cheap" vectoriser cost model (GCC 12's -O2
 # default, "very-cheap", skips any loop whose trip count is not a multiple of

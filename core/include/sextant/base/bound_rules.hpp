@@ -6,13 +6,13 @@
 
 namespace sextant {
 
-// How the topology is refined (algorithm.md section 5).
+// How the topology is refined (docs/algorithm.md section 5).
 enum class Strategy : std::uint8_t {
   gap,     // switch the simplified nodes that contribute most to the bound overlap
   random,  // the paper's experiments: random simplified nodes
 };
 
-// Which lower bound is computed (algorithm.md section 3).
+// Which lower bound is computed (docs/algorithm.md section 3).
 enum class LbRule : std::uint8_t {
   certified,  // min below the first simplified node: a guaranteed lower bound
   paper,      // the paper's Theorem 2 rule: NOT a lower bound in general

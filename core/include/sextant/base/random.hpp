@@ -4,7 +4,7 @@
 // "Parallel random numbers: as easy as 1, 2, 3", SC 2011). There is no hidden
 // state, so a planner can regenerate any subtree instead of storing it, and the
 // values of a node never depend on the order in which nodes were evaluated
-// (algorithm.md section 6, "common random numbers").
+// (docs/algorithm.md section 6, "common random numbers").
 #include <array>
 #include <cstdint>
 

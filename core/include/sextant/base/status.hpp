@@ -1,5 +1,6 @@
 #pragma once
-// Errors in core/ are values, never exceptions (architecture.md).
+// Errors in core/ are values, never exceptions (docs/architecture.md,
+// "Rules of the house").
 #include <cstdint>
 
 namespace sextant {

@@ -1,5 +1,5 @@
 #pragma once
-// Beacon navigation (algorithm.md section 8; the paper's Experiment 3): a
+// Beacon navigation (docs/algorithm.md section 8; the paper's Experiment 3): a
 // robot in the plane moves by unit actions with Gaussian noise, is rewarded
 // for being near the goal and penalised inside obstacles, and observes its
 // position relative to the nearest beacon with noise whose variance follows a

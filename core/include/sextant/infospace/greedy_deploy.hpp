@@ -1,5 +1,5 @@
 #pragma once
-// Greedy deployment of k unary sensors (algorithm.md section 9; the supplement's
+// Greedy deployment of k unary sensors (docs/algorithm.md section 9; the supplement's
 // sensor-deployment example). Each decision scores every free cell by the chosen
 // method, takes the best, then updates the original information by a Givens
 // rotation (O(n^2)) and, for the methods that read diag(Sigma), keeps it current

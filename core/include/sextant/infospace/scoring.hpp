@@ -1,6 +1,6 @@
 #pragma once
 // Scoring every candidate unary measurement z = x_i + v (whitened entry a) by
-// the information it adds (algorithm.md section 9). Each scorer writes, for
+// the information it adds (docs/algorithm.md section 9). Each scorer writes, for
 // every candidate i, the gain log|L^+| - log|L| of its own objective, where L is
 // Lambda for `naive` and `exact` and Lambda_c for `conservative`; the gains (not
 // the absolute log-determinants, which are large and would swamp the

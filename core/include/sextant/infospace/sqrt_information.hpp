@@ -1,6 +1,6 @@
 #pragma once
 // The square-root information form of a Gaussian belief N(x, Lambda^-1):
-// an upper-triangular R with Lambda = R^T R (algorithm.md section 9; the
+// an upper-triangular R with Lambda = R^T R (docs/algorithm.md section 9; the
 // supplement's Appendix A). Nothing here allocates: every buffer is a view the
 // caller owns.
 #include "sextant/base/status.hpp"

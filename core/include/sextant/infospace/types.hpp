@@ -1,5 +1,5 @@
 #pragma once
-// Views of the information-space data (algorithm.md section 9). Every routine in
+// Views of the information-space data (docs/algorithm.md section 9). Every routine in
 // sextant/infospace works on Eigen::Map views over storage the caller owns, so
 // that the same code serves a fixed-size workspace for small grids and one block
 // allocated once by the host for large ones (n = 1600: R alone is 20 MB). Row-major

@@ -1,7 +1,7 @@
 #pragma once
 // The adaptive exact planner: an adaptive observation topology belief tree on
 // a discrete POMDP with certified upper and lower bounds on Q*(b0, a), refined
-// until one root action provably wins (algorithm.md sections 2-5, 7).
+// until one root action provably wins (docs/algorithm.md sections 2-5, 7).
 //
 // The tree is pool-allocated. A propagated node p = (posterior u, action a)
 // is original (beta = 1: observation children) or simplified (beta = 0: the
@@ -69,7 +69,7 @@ class AdaptiveExactPlanner {
   }
 
   // Plans from a caller-chosen initial topology (tests, and reproducing
-  // particular trees such as the counterexample of algorithm.md section 3).
+  // particular trees such as the counterexample of docs/algorithm.md section 3).
   AdaptiveResult plan_from(const TabularPomdp& model, const AdaptiveOptions& options, const TopologyInit& init,
                            const Deadline& deadline, IterationObserver* observer);
 

@@ -1,6 +1,6 @@
 #pragma once
 // Options, results and observer of the adaptive exact planner
-// (algorithm.md sections 2-5 and 7).
+// (docs/algorithm.md sections 2-5 and 7).
 #include <cstddef>
 #include <cstdint>
 #include <span>

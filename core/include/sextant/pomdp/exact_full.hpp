@@ -1,6 +1,6 @@
 #pragma once
 // The full exact planner: Q*(b0, a) of the depth-L belief tree with every
-// propagated node original (tau_Z), by depth-first recursion (algorithm.md
+// propagated node original (tau_Z), by depth-first recursion (docs/algorithm.md
 // section 1). Storage is two beliefs per level, nothing per node.
 //
 // The same recursion with a min in place of the max gives the certified lower

@@ -1,5 +1,5 @@
 #pragma once
-// A discrete POMDP as flat tables (algorithm.md section 1).
+// A discrete POMDP as flat tables (docs/algorithm.md section 1).
 //
 // Storage is the caller's: TabularPomdp is a view of spans. Why not a
 // compile-time-sized model? The problems differ by orders of magnitude

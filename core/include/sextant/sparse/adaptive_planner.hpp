@@ -1,5 +1,5 @@
 #pragma once
-// The adaptive sparse-sampling planner (algorithm.md sections 2-7): the
+// The adaptive sparse-sampling planner (docs/algorithm.md sections 2-7): the
 // sparse-sampling tree of the full planner with a topology beta on its
 // propagated nodes. A simplified node (beta = 0) has the children delta(x_j)
 // (the full-observability model o = x'), built by moving one particle each;

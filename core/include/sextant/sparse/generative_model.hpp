@@ -3,7 +3,7 @@
 // spirit of DESPOT's deterministic simulative model: the randomness comes in
 // as an argument (a counter-based stream and a draw index), so a draw is a
 // pure function of (seed, node key, purpose, index) and the planners can share
-// random numbers (algorithm.md section 6). Static polymorphism: a model is any
+// random numbers (docs/algorithm.md section 6). Static polymorphism: a model is any
 // type meeting the concept; nothing virtual sits in the hot path.
 #include <concepts>
 #include <cstddef>
@@ -35,7 +35,7 @@ concept GenerativeModel = requires(const M& m, const typename M::State& x, const
   // R(x, a): the expected immediate reward of taking a in x.
   { m.reward(x, a) } -> std::convertible_to<double>;
   // True when R(x, a) does not depend on a (then the deepest level of the tree
-  // needs no refinement: algorithm.md section 5).
+  // needs no refinement: docs/algorithm.md section 5).
   { m.state_only_reward() } -> std::convertible_to<bool>;
   // max |R(x, a)|: for the Theorem 3 guarantee.
   { m.max_abs_reward() } -> std::convertible_to<double>;

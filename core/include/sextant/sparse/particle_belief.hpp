@@ -1,5 +1,5 @@
 #pragma once
-// A weighted particle set with a compile-time capacity (algorithm.md section 6).
+// A weighted particle set with a compile-time capacity (docs/algorithm.md section 6).
 //
 // Weights are kept as logarithms so that a long run of small likelihoods does
 // not underflow; normalise() uses log-sum-exp and also fills the linear

@@ -1,5 +1,5 @@
 #pragma once
-// The building blocks both sparse-sampling planners share (algorithm.md
+// The building blocks both sparse-sampling planners share (docs/algorithm.md
 // section 6): one posterior and one propagated buffer per depth (particle sets
 // are regenerated along a path, never stored per node), and the functions
 // that build a node's children from the common random numbers.

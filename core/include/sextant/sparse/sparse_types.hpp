@@ -1,5 +1,5 @@
 #pragma once
-// Parameters and results of the sparse-sampling planners (algorithm.md
+// Parameters and results of the sparse-sampling planners (docs/algorithm.md
 // sections 4-6). Capacities come from a profile (profile_*.hpp); these are the
 // run-time choices within them.
 #include <cstdint>

@@ -1,8 +1,8 @@
 #pragma once
-// The estimation-error guarantee of the paper's Theorem 3 (algorithm.md
-// section 6, last bullet): at the root (d = 0) of a depth-L sparse-sampling
-// tree with C samples per node, |ub_hat - ub| and |lb_hat - lb| are at most
-// L(L-1)/2 * lambda with probability at least
+// The estimation-error guarantee of the paper's Theorem 3 (docs/algorithm.md
+// section 6, "The estimation error"): at the root (d = 0) of a depth-L
+// sparse-sampling tree with C samples per node, |ub_hat - ub| and
+// |lb_hat - lb| are at most L(L-1)/2 * lambda with probability at least
 // 1 - 2|A|(|A|C)^L exp(-C lambda^2 / (2 V_max^2)).
 // We report it for a chosen confidence: lambda is solved from the probability.
 namespace sextant::sparse {

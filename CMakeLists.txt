@@ -1,5 +1,6 @@
 # Sextant: an online POMDP planner for robots with fixed memory and no heap.
-# Rooms (see README.md): core -> hal -> firmware -> sim_host; tests cover each.
+# Rooms (docs/architecture.md): sim_host -> firmware -> hal -> core, where A -> B
+# means A depends on B; tests cover each.
 cmake_minimum_required(VERSION 3.22)
 project(sextant VERSION 0.1.0 LANGUAGES C CXX)
 

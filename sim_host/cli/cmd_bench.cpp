@@ -1,4 +1,4 @@
-// `sextant bench WHAT`: the benchmarks of docs/benchmarks.md, one per issue.
+// `sextant bench WHAT`: the benchmarks of docs/benchmarks.md.
 // Each is defined in its own bench_*.cpp.
 #include <cstdio>
 #include <string_view>

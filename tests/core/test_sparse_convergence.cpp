@@ -1,5 +1,5 @@
 // On small discrete problems the sparse-sampling estimates approach the
-// exact values (the lead's exact planner, sextant/pomdp/exact_full.hpp) as C
+// exact values (the full exact planner, sextant/pomdp/exact_full.hpp) as C
 // and N grow; and the adaptive planner's bounds bracket the exact Q* in the
 // limit. Fixed seeds; tolerances stated below. Also exercises the tabular
 // model behind the generative interface (alias tables).

@@ -1,6 +1,6 @@
 # Sextant: an online POMDP planner for robots with fixed memory and no heap.
 # Rooms (docs/architecture.md): sim_host -> firmware -> hal -> core, where A -> B
-# means A depends on B; tests cover each.
+# means A depends on B, and apps -> core (the application models); tests cover each.
 cmake_minimum_required(VERSION 3.22)
 project(sextant VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -21,6 +21,7 @@ enable_testing()
 add_subdirectory(core)
 add_subdirectory(hal)
 add_subdirectory(firmware)
+add_subdirectory(apps)
 if(SEXTANT_TARGET STREQUAL "host")
   add_subdirectory(sim_host)
 endif()

@@ -160,9 +160,9 @@ TEST_CASE("adaptive on TigerModel: lb_hat <= ub_hat at every topology, and tau_Z
   // estimate on the same samples. What does not hold: lb_hat <= Q_hat_full <=
   // ub_hat at a topology in between. A simplified child delta(x_j) and the
   // original child b_{z_j} grow different subtrees from different samples,
-  // so the inequality Q* obeys can fail on one sample. On Tiger it held at
-  // every topology of these seeds when this test was written (the intervals
-  // are wide); on the random 4-state problems of
+  // so the inequality Q* obeys can fail on one sample. On Tiger with these
+  // seeds it holds at every topology (the intervals are wide; the count is
+  // printed); on the random 4-state problems of
   // tests/core/test_sparse_convergence.cpp (C = 6, N = 8, depth 2) it fails at
   // about a third of the topologies. So it is counted here, not asserted.
   auto full = std::make_unique<SmallFull>();

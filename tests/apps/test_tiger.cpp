@@ -5,10 +5,13 @@
 //
 // The root is b0 itself: N particles, half in each state, so the only errors
 // are those of the sampled tree. The tolerance on the mean |Q_hat - Q*| over
-// the seeds is 6 / sqrt(C), about three standard errors above the mean error
-// measured over 30 seeds at each C (the open actions at C = N = 10 carry an
-// upward bias near 1: with 10 particles the belief after opening is often far
-// from uniform, and the max over actions turns that noise into value).
+// the seeds is 6 / sqrt(C): the 1/sqrt(C) rate of sparse sampling, with the
+// constant set by the worst case measured over 30 seeds, the open actions at
+// L = 2 and C = N = 10 (mean error 1.03, standard deviation 1.58 per seed: with
+// 10 particles the belief after opening is often far from uniform, and the max
+// over actions turns that noise into value), which 32 seeds keep within three
+// standard errors of 1.90. At larger C the measured errors fall faster than
+// 1/sqrt(C), so each level must also beat the one before it.
 #include <doctest/doctest.h>
 
 #include <cmath>

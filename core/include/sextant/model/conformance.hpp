@@ -12,24 +12,27 @@
 // compared byte for byte (that is what "the same numbers on every target"
 // means), so those types should have no padding bytes.
 //
-// For every sampled state x, action a, seed s and draw index i < draws, on the
-// streams (s, key, transition) and (s, key, observation), in this order:
+// In this order, first on the model alone:
 //   num_actions   num_actions() >= 1;
 //   discount      discount() in (0, 1];
+//   max_abs_reward      finite and >= 0;
+// then for every sampled state x, action a, seed s and draw index i < draws,
+// on the streams (s, key, transition) and (s, key, observation):
 //   repeatable    draw_noise, step, apply, sample_observation, log_observation
 //                 and reward give the same bits when called again with the
 //                 same arguments (a model must not keep hidden state);
 //   step_matches_apply  step(x, a, s, i) == apply(x, a, draw_noise(s, i));
-//   max_abs_reward      finite, >= 0, and >= |reward| at x and at x';
+//   max_abs_reward      >= |reward| at x and at x' = step(x, a, s, i);
 //   state_only_reward   if it says true, reward(x, a) == reward(x, 0) at x, x';
 //   observation_likelihood  z sampled in x (and in x') has a finite
 //                 log_observation(z, x, a) there;
 // then the optional batch hooks, where the model has them, against the
 // scalar calls, bit for bit, on n = min(draws, Batch) draws;
-//   seeded        the noise, and the observations of each sampled state: if
-//                 at least kVaryThreshold draws differ from draw 0 of their
-//                 stream, some draw must differ under another seed, and the
-//                 reverse (a model that ignores the seed, or the index).
+//   seeded        the noise, and the observations of each sampled state and
+//                 action: if at least kVaryThreshold draws differ from the
+//                 draw before them in their stream, some draw must differ
+//                 from the same draw under another seed, and the reverse (a
+//                 model that ignores the seed, or the index).
 // The first failure ends the run.
 #include <bit>
 #include <cmath>
@@ -51,9 +54,10 @@ struct ConformanceOptions {
   std::uint64_t key = 0x5EC7A47C0DEull;    // the node key of the streams
 };
 
-// Differences below which "varies" is not concluded (seeded): a correct
-// model that varies this often with the index varies with the seed too,
-// except with probability about exp(-kVaryThreshold).
+// Differences below which "varies" is not concluded (seeded). Both counts
+// compare two independent draws (draw i with draw i - 1; draw i under two
+// seeds), so for a correct model they are alike: one at kVaryThreshold or
+// more with the other at 0 has a probability of about exp(-kVaryThreshold).
 inline constexpr std::uint64_t kVaryThreshold = 16;
 
 namespace detail {
@@ -101,7 +105,9 @@ class ConformanceRun {
   }
 
  private:
-  int num_actions_to_check() const { return o_.actions.empty() ? m_.num_actions() : static_cast<int>(o_.actions.size()); }
+  int num_actions_to_check() const {
+    return o_.actions.empty() ? m_.num_actions() : static_cast<int>(o_.actions.size());
+  }
   int action(int k) const { return o_.actions.empty() ? k : o_.actions[static_cast<std::size_t>(k)]; }
   RandomStream transition(std::uint64_t seed) const { return RandomStream(seed, o_.key, Purpose::transition); }
   RandomStream observation(std::uint64_t seed) const { return RandomStream(seed, o_.key, Purpose::observation); }
@@ -212,15 +218,19 @@ class ConformanceRun {
                      seed, i);
     }
     if (!reward_ok(x, a, si, seed, i, "|reward(x, a)| above max_abs_reward() or not finite")) return false;
-    if (!reward_ok(next, a, si, seed, i, "|reward(x', a)| above max_abs_reward() or not finite, x' = step(x, a, s, i)")) {
+    if (!reward_ok(next, a, si, seed, i,
+                   "|reward(x', a)| above max_abs_reward() or not finite, x' = step(x, a, s, i)")) {
       return false;
     }
-    if (!state_only_ok(x, si, seed, i, "state_only_reward() is true but reward(x, action) != reward(x, 0)")) return false;
+    if (!state_only_ok(x, si, seed, i, "state_only_reward() is true but reward(x, action) != reward(x, 0)")) {
+      return false;
+    }
     if (!state_only_ok(next, si, seed, i,
                        "state_only_reward() is true but reward(x', action) != reward(x', 0), x' = step(x, a, s, i)")) {
       return false;
     }
-    if (!likelihood_ok(x, a, z, si, seed, i, "z = sample_observation(x, a, s, i) has log_observation(z, x, a) not finite")) {
+    if (!likelihood_ok(x, a, z, si, seed, i,
+                       "z = sample_observation(x, a, s, i) has log_observation(z, x, a) not finite")) {
       return false;
     }
     return likelihood_ok(next, a, z, si, seed, i,
@@ -275,8 +285,8 @@ class ConformanceRun {
       m_.rewards(next, n, out);
       for (std::uint32_t i = 0; i < n; ++i) {
         if (!check(same_bits(out[i], scalar[i]))) {
-          return fail_at(Conformance::batch_rewards, "rewards(xs, n, out)[i] != reward(xs[i], 0), xs[i] = step(x, a, s, i)",
-                         si, a, seed, i);
+          return fail_at(Conformance::batch_rewards,
+                         "rewards(xs, n, out)[i] != reward(xs[i], 0), xs[i] = step(x, a, s, i)", si, a, seed, i);
         }
       }
     }
@@ -293,8 +303,8 @@ class ConformanceRun {
     return true;
   }
 
-  // Counts of draws that differ from draw 0 of their stream (index) and from
-  // the same draw under another seed (seed).
+  // Counts of draws that differ from the draw before them in their stream
+  // (index) and from the same draw under another seed (seed).
   struct Variation {
     std::uint64_t index = 0;
     std::uint64_t seed = 0;
@@ -304,11 +314,12 @@ class ConformanceRun {
     Variation noise;
     for (const std::uint64_t seed : seeds_) {
       const RandomStream t = transition(seed), u = transition(other_seed(seed));
-      const Noise first = m_.draw_noise(t, 0);
+      Noise before = m_.draw_noise(t, 0);
       for (std::uint32_t i = 0; i < o_.draws; ++i) {
         const Noise n = m_.draw_noise(t, i);
-        noise.index += same_bytes(n, first) ? 0 : 1;
+        noise.index += i == 0 || same_bytes(n, before) ? 0 : 1;
         noise.seed += same_bytes(n, m_.draw_noise(u, i)) ? 0 : 1;
+        before = n;
       }
     }
     if (!varies_alike(noise, "draw_noise", -1, -1)) return false;
@@ -319,11 +330,12 @@ class ConformanceRun {
         Variation obs;
         for (const std::uint64_t seed : seeds_) {
           const RandomStream z = observation(seed), w = observation(other_seed(seed));
-          const Observation first = m_.sample_observation(x, a, z, 0);
+          Observation before = m_.sample_observation(x, a, z, 0);
           for (std::uint32_t i = 0; i < o_.draws; ++i) {
             const Observation o = m_.sample_observation(x, a, z, i);
-            obs.index += same_bytes(o, first) ? 0 : 1;
+            obs.index += i == 0 || same_bytes(o, before) ? 0 : 1;
             obs.seed += same_bytes(o, m_.sample_observation(x, a, w, i)) ? 0 : 1;
+            before = o;
           }
         }
         if (!varies_alike(obs, "sample_observation", si, a)) return false;

@@ -69,6 +69,9 @@ int run_guarded(const char* command, const std::function<int()>& body) {
   } catch (const InputError& e) {
     std::cerr << command << ": " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << command << ": " << e.what() << "\n";
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << command << ": error: " << e.what() << "\n";
     return kExitFailure;

@@ -34,8 +34,15 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Options that parse one by one but do not go together (e.g. a problem and
+// an input it does not read). what() is the whole message.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Runs `body` and turns errors into the contract's exit codes and a message
-// on stderr: InputError -> 3, anything else -> 1.
+// on stderr: InputError -> 3, UsageError -> 2, anything else -> 1.
 int run_guarded(const char* command, const std::function<int()>& body);
 
 // The planners' --strategy and --lb-rule values (already checked by CLI11's

@@ -26,6 +26,7 @@
 
 #include "cli_common.hpp"
 #include "io/scenario.hpp"
+#include "problems.hpp"
 #include "sextant/link/frame.hpp"
 #include "sextant/link/messages.hpp"
 #include "world/faults.hpp"
@@ -245,6 +246,8 @@ int cmd_pil(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"mps2-an500", "aarch64", "native"}));
   app.add_option("--firmware", firmware_path, "the cross-built image or executable (default: the README build's)");
+  std::string problem;
+  add_problem_option(app, problem);
   app.add_option("--scenario", scenario_path, "scenario file (JSON; default: the built-in mission)");
   app.add_option("--steps", steps, "cycles at most (default: the scenario's steps)")->check(CLI::Range(1, 100000));
   app.add_option("--seed", seed, "random seed, an integer in [0, 2^64 - 1]")->check(seed_value());
@@ -255,6 +258,7 @@ int cmd_pil(int argc, char** argv) {
   if (const std::optional<int> code = parse_arguments(app, argc, argv)) return *code;
 
   return run_guarded("pil", [&]() -> int {
+    (void)closed_loop_problem(problem, "pil");
     io::Scenario scenario;
     if (!scenario_path.empty()) scenario = io::read_scenario(scenario_path);
     // The images carry the built-in mission (firmware/boards/*/main.cpp):

@@ -13,6 +13,7 @@
 
 #include "cli_common.hpp"
 #include "io/scenario.hpp"
+#include "problems.hpp"
 #include "report/svg_bounds.hpp"
 #include "report/svg_trajectory.hpp"
 #include "sextant/firmware/profiles.hpp"
@@ -169,6 +170,8 @@ int cmd_run(int argc, char** argv) {
   SparseCliOptions o;
   std::string scenario_path, out_dir;
   int steps = 0;
+  std::string problem;
+  add_problem_option(app, problem);
   app.add_option("--scenario", scenario_path, "beacon scenario file (JSON); default: the built-in one");
   app.add_option("--steps", steps, "steps at most (default: the scenario's)")->check(CLI::Range(1, 1000));
   app.add_option("--out", out_dir, "write trajectory.csv, trajectory.svg and bounds.svg into this directory");
@@ -180,6 +183,7 @@ int cmd_run(int argc, char** argv) {
   world::add_fault_flags(app, fault_flags);
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant run", [&]() -> int {
+    (void)closed_loop_problem(problem, "run");
     const io::Scenario sc = scenario_path.empty() ? io::Scenario{} : io::read_scenario(scenario_path);
     const int n = steps > 0 ? steps : sc.mission.steps;
     RunChoice choice;

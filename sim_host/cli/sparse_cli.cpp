@@ -4,11 +4,16 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "planning/sparse_planners.hpp"
 
 namespace sextant::cli {
 
 void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_required) {
-  auto* planner = app.add_option("--planner", o.planner, "full | adaptive")->check(CLI::IsMember({"full", "adaptive"}));
+  std::string names;
+  for (const planning::SparsePlannerInfo& p : planning::sparse_planners()) {
+    names += (names.empty() ? "" : " | ") + std::string(p.name);
+  }
+  auto* planner = app.add_option("--planner", o.planner, names)->check(CLI::IsMember(planning::sparse_planner_names()));
   if (planner_required) planner->required();
   app.add_option("--depth", o.depth, "observation levels below the root (d)")
       ->check(CLI::Range(1, Profile::kMaxDepth));

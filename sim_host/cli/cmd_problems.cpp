@@ -1,0 +1,35 @@
+// `sextant problems`: the problems `plan`, `run` and `pil` know, one line
+// each (docs/cli.md); --json prints them as an array of {name, summary, ...}.
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "problems.hpp"
+
+namespace sextant::cli {
+
+int cmd_problems(int argc, char** argv) {
+  CLI::App app{"The problems that plan, run and pil take with --problem NAME", "sextant problems"};
+  bool json = false;
+  app.add_flag("--json", json, "print one JSON object on stdout: {\"problems\": [{name, summary, ...}]}");
+  if (auto code = parse_arguments(app, argc, argv)) return *code;
+  if (json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const Problem& p : problems()) {
+      nlohmann::json commands = {"plan"};
+      if (p.closed_loop) {
+        commands.push_back("run");
+        commands.push_back("pil");
+      }
+      list.push_back({{"name", p.name}, {"summary", p.summary}, {"inputs", p.inputs}, {"commands", commands}});
+    }
+    print_json({{"problems", list}});
+    return kExitOk;
+  }
+  for (const Problem& p : problems()) {
+    std::printf("%-10s %s\n%-10s   input: %s; commands: plan%s\n", std::string(p.name).c_str(),
+                std::string(p.summary).c_str(), "", std::string(p.inputs).c_str(), p.closed_loop ? ", run, pil" : "");
+  }
+  return kExitOk;
+}
+
+}  // namespace sextant::cli

@@ -1,0 +1,67 @@
+#pragma once
+// One planning session of `sextant plan` for any model: the planner the
+// options name, allocated before planning, run under the host deadline with
+// the heap counted, and its result printed (JSON or text).
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "heap_counter.hpp"
+#include "planning/sparse_planners.hpp"
+#include "sparse_cli.hpp"
+
+namespace sextant::cli {
+
+template <typename Model>
+int plan_session(const Model& model,
+                 const sparse::ParticleBelief<typename Model::State, Profile::kMaxParticles>& root,
+                 const SparseCliOptions& o) {
+  const sparse::SparseParams params = to_params(o);
+  const auto kind = planning::find_sparse_planner(o.planner);
+  if (!kind) throw UsageError("--planner: expected one of full, adaptive, got '" + o.planner + "'");
+  SparseResult result;
+  std::size_t memory = 0, heap = 0;
+  std::vector<sparse::IterationRecord<Profile::kMaxActions>> iterations;
+  IterationClock clock;
+  double time_s = 0.0;
+  planning::with_sparse_planner<Model, Profile>(*kind, [&]<typename Planner>() {
+    auto planner = std::make_unique<Planner>();
+    memory = sizeof(*planner);
+    clock.times.reserve(Profile::kMaxIterations + 1);
+    const SteadyDeadline deadline(o.deadline_ms);
+    clock.start = std::chrono::steady_clock::now();
+    {
+      HeapCount count;
+      if constexpr (requires { planner->iterations(); }) {
+        result = planner->plan(model, root, params, deadline, clock.observer());
+      } else {
+        result = planner->plan(model, root, params, deadline);
+      }
+      heap = count.allocations();
+    }
+    time_s = clock.elapsed();
+    if constexpr (requires { planner->iterations(); }) {
+      iterations.assign(planner->iterations().begin(), planner->iterations().end());
+    }
+  });
+  if (result.status == Status::invalid_argument) {
+    std::fprintf(stderr, "sextant plan: the parameters do not fit the planner (e.g. more actions than %d)\n",
+                 Profile::kMaxActions);
+    return kExitUsage;
+  }
+  if (o.json) {
+    nlohmann::json j = result_json(o.planner, result, iterations, clock.times, time_s, params);
+    j["memory_bytes"] = memory;
+    j["heap_allocations"] = heap;
+    print_json(j);
+  } else {
+    std::cout << result_text(o.planner, result, iterations, clock.times, time_s, params) << "planner workspace "
+              << memory << " bytes; heap allocations during planning: " << heap << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace sextant::cli

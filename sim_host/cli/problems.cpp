@@ -1,0 +1,59 @@
+#include "problems.hpp"
+
+#include <array>
+
+#include "cli_common.hpp"
+
+namespace sextant::cli {
+
+std::span<const Problem> problems() {
+  static constexpr std::array<Problem, 3> table = {{
+      {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
+       "--scenario FILE (default: the built-in mission)", true, plan_beacon},
+      {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
+       "--pomdp FILE (required)", false, plan_tabular},
+      {"tiger", "the Tiger problem as a hand-written generative model (apps/tiger): listen or open a door",
+       "none (the model is fixed)", false, plan_tiger},
+  }};
+  return table;
+}
+
+const Problem* find_problem(std::string_view name) {
+  for (const Problem& p : problems()) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> problem_names() {
+  std::vector<std::string> names;
+  for (const Problem& p : problems()) names.emplace_back(p.name);
+  return names;
+}
+
+const Problem& chosen_problem(const std::string& name, const ProblemInput& input) {
+  const std::string& chosen = name.empty() ? (input.pomdp.empty() ? std::string("beacon") : std::string("tabular")) : name;
+  const Problem* p = find_problem(chosen);
+  if (p == nullptr) throw UsageError("--problem: expected one of `sextant problems`, got '" + chosen + "'");
+  return *p;
+}
+
+void add_problem_option(CLI::App& app, std::string& problem) {
+  app.add_option("--problem", problem, "the problem (`sextant problems` lists them; default: beacon)")
+      ->check(CLI::IsMember(problem_names()));
+}
+
+const Problem& closed_loop_problem(const std::string& name, const char* command) {
+  const Problem& p = chosen_problem(name.empty() ? std::string("beacon") : name, ProblemInput{});
+  if (!p.closed_loop) {
+    std::string with;
+    for (const Problem& q : problems()) {
+      if (q.closed_loop) with += (with.empty() ? "" : ", ") + std::string(q.name);
+    }
+    throw UsageError(std::string("--problem: ") + command + " flies a mission; the " + std::string(p.name) +
+                     " problem has none (problems with one: " + with + ")");
+  }
+  return p;
+}
+
+}  // namespace sextant::cli

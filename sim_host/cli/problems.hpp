@@ -1,0 +1,47 @@
+#pragma once
+// The problems the command line plans with, by name (`--problem NAME`,
+// `sextant problems`). An entry knows how to build its model and initial
+// belief from the command line's inputs and hands them to the planners; the
+// planners themselves are the same for every problem.
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sparse_cli.hpp"
+
+namespace sextant::cli {
+
+// The inputs a problem may take from the command line.
+struct ProblemInput {
+  std::string scenario;  // --scenario FILE
+  std::string pomdp;     // --pomdp FILE
+};
+
+struct Problem {
+  std::string_view name;
+  std::string_view summary;
+  std::string_view inputs;  // which of --scenario / --pomdp it reads, for the listing
+  bool closed_loop;         // `sextant run` / `sextant pil` fly it
+  // One planning session (`sextant plan`); returns the exit code. Throws
+  // InputError for a bad input file.
+  int (*plan)(const ProblemInput& input, const SparseCliOptions& options);
+};
+
+std::span<const Problem> problems();
+// nullptr for a name not in the table.
+const Problem* find_problem(std::string_view name);
+std::vector<std::string> problem_names();
+// The problem a command line names: --problem, or tabular when only --pomdp is given.
+const Problem& chosen_problem(const std::string& name, const ProblemInput& input);
+// Registers --problem on a command that flies missions (`run`, `pil`).
+void add_problem_option(CLI::App& app, std::string& problem);
+// The problem a mission command names; UsageError when it has no closed loop.
+const Problem& closed_loop_problem(const std::string& name, const char* command);
+
+// The entries (one file each).
+int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
+int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
+int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
+
+}  // namespace sextant::cli

@@ -1,0 +1,36 @@
+#include "planning/sparse_planners.hpp"
+
+#include <array>
+
+namespace sextant::planning {
+
+std::span<const SparsePlannerInfo> sparse_planners() {
+  static constexpr std::array<SparsePlannerInfo, 2> table = {{
+      {"full", SparsePlanner::full, "sparse sampling on the whole tree: estimates, no certificate"},
+      {"adaptive", SparsePlanner::adaptive,
+       "the adaptive observation topology: certified bounds, refined until one action wins"},
+  }};
+  return table;
+}
+
+std::optional<SparsePlanner> find_sparse_planner(std::string_view name) {
+  for (const SparsePlannerInfo& p : sparse_planners()) {
+    if (p.name == name) return p.kind;
+  }
+  return std::nullopt;
+}
+
+std::string_view name_of(SparsePlanner kind) {
+  for (const SparsePlannerInfo& p : sparse_planners()) {
+    if (p.kind == kind) return p.name;
+  }
+  return "unknown";
+}
+
+std::vector<std::string> sparse_planner_names() {
+  std::vector<std::string> names;
+  for (const SparsePlannerInfo& p : sparse_planners()) names.emplace_back(p.name);
+  return names;
+}
+
+}  // namespace sextant::planning

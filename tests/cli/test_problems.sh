@@ -1,0 +1,63 @@
+# Problems chosen by name (docs/cli.md): `sextant problems` lists them, and
+# `plan --problem NAME` plans on each; beacon stays the default, so a command
+# line without --problem gives the same numbers as one with --problem beacon;
+# `--pomdp FILE` alone still means the tabular problem. Combinations that do
+# not go together, and missions of problems without a closed loop, are usage
+# errors (exit 2) that say why.
+source "$(dirname "$0")/lib.sh"
+
+json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
+small=(--depth 2 --obs-samples 8 --particles 8 --seed 3)
+tiger="$SEXTANT_SOURCE_DIR/examples/tiger.pomdp"
+
+expect_exit 0 problems
+for name in beacon tabular tiger; do expect_contains "$SCRATCH/out" "$name"; done
+expect_exit 0 problems --json
+json_get '{p["name"] for p in d["problems"]} >= {"beacon", "tabular", "tiger"}' | grep -q True || fail "problem names"
+json_get 'all(set(p) >= {"name", "summary", "inputs", "commands"} for p in d["problems"])' | grep -q True \
+  || fail "problem keys"
+json_get '[p["commands"] for p in d["problems"] if p["name"] == "beacon"][0] == ["plan", "run", "pil"]' \
+  | grep -q True || fail "beacon flies missions"
+
+# Beacon is the default: the same session with or without --problem beacon.
+for planner in full adaptive; do
+  expect_exit 0 plan --planner "$planner" "${small[@]}" --json
+  cp "$SCRATCH/out" "$SCRATCH/default.json"
+  expect_exit 0 plan --problem beacon --planner "$planner" "${small[@]}" --json
+  python3 - "$SCRATCH/default.json" "$SCRATCH/out" <<'PY' || fail "--problem beacon differs from the default ($planner)"
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+for k in ("action", "q", "ub", "lb", "total_nodes", "original_nodes"):
+    assert a.get(k) == b.get(k), (k, a.get(k), b.get(k))
+PY
+done
+
+# --pomdp alone is the tabular problem.
+expect_exit 0 plan --planner full --pomdp "$tiger" "${small[@]}" --json
+cp "$SCRATCH/out" "$SCRATCH/pomdp.json"
+expect_exit 0 plan --problem tabular --planner full --pomdp "$tiger" "${small[@]}" --json
+python3 - "$SCRATCH/pomdp.json" "$SCRATCH/out" <<'PY' || fail "--problem tabular differs from --pomdp alone"
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+assert a["q"] == b["q"] and a["action"] == b["action"]
+PY
+
+# Tiger through its hand-written model: listening is optimal two levels deep
+# (Q*(listen) = 2.31 against -46.9 for opening a door).
+expect_exit 0 plan --problem tiger --planner full --depth 2 --obs-samples 40 --particles 40 --json
+[[ "$(json_get 'd["action"]')" == 0 ]] || fail "tiger: listen expected, got $(json_get 'd["action"]')"
+json_get 'len(d["q"]) == 3 and d["q"][0] > d["q"][1] + 10 and d["q"][0] > d["q"][2] + 10' | grep -q True \
+  || fail "tiger: Q estimates $(json_get 'd["q"]')"
+expect_exit 0 plan --problem tiger --planner adaptive --depth 2 --obs-samples 10 --particles 10 --json
+[[ "$(json_get 'd["certified"]')" == True ]] || fail "tiger: adaptive should certify listen"
+
+# Usage errors, each saying why.
+expect_exit 2 plan --problem nowhere --planner full
+expect_exit 2 plan --problem tabular --planner full
+expect_contains "$SCRATCH/err" "needs a Cassandra .POMDP file"
+expect_exit 2 plan --problem beacon --planner full --pomdp "$tiger"
+expect_exit 2 plan --problem tiger --planner full --pomdp "$tiger"
+expect_exit 2 run --problem tiger
+expect_contains "$SCRATCH/err" "problems with one: beacon"
+expect_exit 2 pil --problem tabular --target native
+expect_contains "$SCRATCH/err" "problems with one: beacon"

@@ -62,9 +62,13 @@ class AdaptiveSparsePlanner {
     double g[kA] = {};  // lb rule blind: the value of repeating action a from this node
   };
 
+  // One planning session from `root`. The deadline is read only during the
+  // call, and must be a named object: a temporary deadline does not bind (the
+  // overload without one runs to completion).
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline& deadline = NoDeadline{}, IterationObserver observer = {}) {
+              const Deadline& deadline, IterationObserver observer = {}) {
+    const typename SparseEngine<Model, Profile>::Session session(engine_);
     Result result;
     records_.clear();
     if (!engine_.begin(model, params, deadline) || root.size() == 0 || params.switch_per_iteration < 1 ||
@@ -176,6 +180,15 @@ class AdaptiveSparsePlanner {
                        (params.lb_rule == LbRule::certified || params.lb_rule == LbRule::blind);
     return result;
   }
+
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params) {
+    const NoDeadline none;
+    return plan(model, root, params, none);
+  }
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline&& deadline, IterationObserver observer = {}) = delete;
 
   // Root bounds of iteration 0, 1, ... of the last session.
   std::span<const Record> iterations() const { return records_.span(); }

@@ -32,10 +32,13 @@ class FullSparsePlanner {
 
   // One planning session from `root`. No heap; the deadline is polled at the
   // shallow levels (SparseEngine::check_deadline) and ends the session with
-  // the actions finished so far.
+  // the actions finished so far. It is read only during the call, and must be
+  // a named object: a temporary deadline does not bind (the overload without
+  // one runs to completion).
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline& deadline = NoDeadline{}) {
+              const Deadline& deadline) {
+    const typename SparseEngine<Model, Profile>::Session session(engine_);
     Result result;
     if (!engine_.begin(model, params, deadline) || root.size() == 0) {
       result.status = Status::invalid_argument;
@@ -76,6 +79,15 @@ class FullSparsePlanner {
                                           model.discount(), params.guarantee_confidence);
     return result;
   }
+
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params) {
+    const NoDeadline none;
+    return plan(model, root, params, none);
+  }
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline&& deadline) = delete;
 
   std::uint64_t weight_failures() const { return engine_.weight_failures(); }
 

@@ -91,7 +91,26 @@ class SparseEngine {
     std::size_t prop_size = 0;
   };
 
-  // Sets up a session; false if a parameter is outside the profile.
+  // Held by a plan call for its whole length: the engine reads the caller's
+  // model and deadline only while that call runs and forgets them when it
+  // returns, so a deadline that was a temporary of the call (NoDeadline{})
+  // cannot be read after it is gone.
+  class [[nodiscard]] Session {
+   public:
+    explicit Session(SparseEngine& engine) : engine_(&engine) {}
+    ~Session() {
+      engine_->model_ = nullptr;
+      engine_->deadline_ = nullptr;
+    }
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+   private:
+    SparseEngine* engine_;
+  };
+
+  // Sets up a session; false if a parameter is outside the profile. The
+  // deadline must outlive the session: a temporary does not bind.
   bool begin(const Model& model, const SparseParams& params, const Deadline& deadline) {
     model_ = &model;
     params_ = params;
@@ -107,6 +126,7 @@ class SparseEngine {
            params.obs_samples <= Profile::kMaxObsSamples && params.particles >= 1 &&
            static_cast<std::size_t>(params.particles) <= kN && num_actions_ >= 1 && num_actions_ <= kA;
   }
+  bool begin(const Model& model, const SparseParams& params, const Deadline&& deadline) = delete;
 
   // Copies the root belief into level 0, resampled systematically to N
   // particles when it holds a different number.

@@ -98,7 +98,7 @@ class InProcessFirmware final : public FirmwareEndpoint {
   void stop() override {}
   nlohmann::json describe() const override {
     return {{"profile", Firmware::kName},
-            {"planner", config_.use_adaptive_planner ? "adaptive" : "full"},
+            {"planner", Planner::kName},
             {"particles", config_.filter_particles},
             {"obs_samples", config_.planner.obs_samples},
             {"depth", config_.planner.depth},
@@ -115,8 +115,7 @@ class InProcessFirmware final : public FirmwareEndpoint {
 
 template <typename Firmware>
 std::unique_ptr<FirmwareEndpoint> make_for(const beacon::BeaconMission& mission, PlannerKind planner,
-                                           firmware::MissionConfig config, bool realtime) {
-  config.use_adaptive_planner = planner == PlannerKind::adaptive;
+                                           const firmware::MissionConfig& config, bool realtime) {
   if (planner == PlannerKind::full) {
     using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
     return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, config, realtime);

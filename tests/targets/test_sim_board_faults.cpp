@@ -165,3 +165,13 @@ TEST_CASE("the in-process firmware is deterministic for a seed") {
   CHECK(ra.actions == rb.actions);
   CHECK(std::bit_cast<std::uint64_t>(ra.total_reward) == std::bit_cast<std::uint64_t>(rb.total_reward));
 }
+
+TEST_CASE("the in-process firmware reports the planner it runs") {
+  // describe()'s "planner" comes from the planner type the endpoint was built with.
+  const beacon::BeaconMission mission = beacon::default_mission();
+  for (const ProfileKind profile : {ProfileKind::mcu, ProfileKind::default_profile}) {
+    CAPTURE(static_cast<int>(profile));
+    CHECK(make_in_process_firmware(mission, profile, PlannerKind::full)->describe()["planner"] == "full");
+    CHECK(make_in_process_firmware(mission, profile, PlannerKind::adaptive)->describe()["planner"] == "adaptive");
+  }
+}

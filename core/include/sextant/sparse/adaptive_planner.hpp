@@ -40,6 +40,7 @@ class AdaptiveSparsePlanner {
   using State = typename Model::State;
   using Result = SparseResult<kA>;
   using Record = IterationRecord<kA>;
+  static constexpr const char* kName = "adaptive";  // reports name the planner by this
 
   // A stored posterior. The fields its candidate scores are computed from
   // come first (refresh_scores).

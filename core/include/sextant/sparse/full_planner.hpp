@@ -29,6 +29,7 @@ class FullSparsePlanner {
  public:
   using State = typename Model::State;
   using Result = SparseResult<Profile::kMaxActions>;
+  static constexpr const char* kName = "full";  // reports name the planner by this
 
   // One planning session from `root`. No heap; the deadline is polled at the
   // shallow levels (SparseEngine::check_deadline) and ends the session with

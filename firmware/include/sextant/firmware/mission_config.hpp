@@ -29,8 +29,9 @@ struct MissionConfig {
   // Planning deadline per step, on the board's clock.
   std::uint64_t plan_budget_us = 500'000;
   // The planner's run-time parameters (within the profile's capacities).
+  // (Which planner runs is the firmware's planner type, fixed at compile
+  // time: an image holds the workspace of one planner only.)
   sparse::SparseParams planner{};
-  bool use_adaptive_planner = true;
   // Particles of the robot's filter (<= the app's capacity).
   int filter_particles = 32;
 };

@@ -29,7 +29,6 @@ struct McuFirmware {
     c.planner.obs_samples = 8;
     c.planner.particles = 16;
     c.planner.max_iterations = 50;
-    c.use_adaptive_planner = true;
     return c;
   }
 };
@@ -48,7 +47,6 @@ struct DefaultFirmware {
     c.planner.obs_samples = 10;
     c.planner.particles = 20;
     c.planner.max_iterations = 200;
-    c.use_adaptive_planner = true;
     return c;
   }
 };

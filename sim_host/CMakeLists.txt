@@ -13,8 +13,8 @@ list(REMOVE_ITEM SEXTANT_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 
 add_library(sextant_host STATIC ${SEXTANT_HOST_SOURCES})
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(sextant_host PUBLIC sextant_core sextant_hal sextant_firmware nlohmann_json::nlohmann_json
-                      PRIVATE sextant_warnings)
+target_link_libraries(sextant_host PUBLIC sextant_core sextant_hal sextant_firmware sextant_heap_count
+                      nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -1,8 +1,9 @@
 #pragma once
 // A scoped allocation guard (architecture.md): while a guard is alive, every
 // call of the replaced global operator new/delete and malloc/free/calloc/
-// realloc is counted. Tests wrap each planning call in one and check the count
-// is zero. Linked into every test binary from tests/support/alloc_guard.cpp.
+// realloc is counted (by the counting allocator of heap_count/, which the
+// command line's heap count shares). Tests wrap each planning call in one and
+// check the count is zero. Linked into every test binary.
 #include <cstddef>
 
 namespace sextant::test {

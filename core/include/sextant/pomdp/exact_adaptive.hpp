@@ -30,6 +30,7 @@
 #include "sextant/pomdp/belief_ops.hpp"
 #include "sextant/pomdp/exact_adaptive_types.hpp"
 #include "sextant/pomdp/exact_full.hpp"
+#include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/pomdp/tabular_pomdp.hpp"
 
 namespace sextant::exact {
@@ -55,6 +56,8 @@ class FractionTopology final : public TopologyInit {
 
 template <class Profile>
 class AdaptiveExactPlanner {
+  static_assert(fits_exact_planner<Profile>());
+
  public:
   static constexpr int kMaxStates = Profile::max_states;
   static constexpr int kMaxActions = Profile::max_actions;

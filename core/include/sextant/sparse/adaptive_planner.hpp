@@ -27,6 +27,7 @@
 #include "sextant/base/fixed_vector.hpp"
 #include "sextant/base/pool.hpp"
 #include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
 
 namespace sextant::sparse {
@@ -34,7 +35,7 @@ namespace sextant::sparse {
 template <GenerativeModel Model, typename Profile>
 class AdaptiveSparsePlanner {
   static constexpr int kA = Profile::kMaxActions;
-  static_assert(kA <= 8, "beta_mask holds 8 actions");
+  static_assert(fits_sparse_engine<Profile>());  // beta_mask: kA <= 8 (profile_limits.hpp)
 
  public:
   using State = typename Model::State;

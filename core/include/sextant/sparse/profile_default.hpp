@@ -4,6 +4,8 @@
 // whole tree above the leaves stored for d = 3, C = 50, |A| = 4).
 #include <cstddef>
 
+#include "sextant/sparse/profile_limits.hpp"
+
 namespace sextant::sparse {
 
 struct DefaultProfile {
@@ -16,5 +18,6 @@ struct DefaultProfile {
   static constexpr int kMaxIterations = 2000;
   static constexpr const char* kName = "default";
 };
+static_assert(fits_sparse_engine<DefaultProfile>());
 
 }  // namespace sextant::sparse

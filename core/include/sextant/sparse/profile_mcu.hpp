@@ -5,6 +5,8 @@
 // tests/core/test_sparse_memory.cpp).
 #include <cstddef>
 
+#include "sextant/sparse/profile_limits.hpp"
+
 namespace sextant::sparse {
 
 struct McuProfile {
@@ -17,5 +19,6 @@ struct McuProfile {
   static constexpr int kMaxIterations = 200;
   static constexpr const char* kName = "mcu";
 };
+static_assert(fits_sparse_engine<McuProfile>());
 
 }  // namespace sextant::sparse

@@ -27,6 +27,7 @@
 #include "sextant/base/random.hpp"
 #include "sextant/sparse/generative_model.hpp"
 #include "sextant/sparse/particle_belief.hpp"
+#include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_types.hpp"
 
 namespace sextant::sparse {
@@ -64,6 +65,8 @@ struct LeafValue {
 
 template <GenerativeModel Model, typename Profile>
 class SparseEngine {
+  static_assert(fits_sparse_engine<Profile>());
+
  public:
   using State = typename Model::State;
   using Observation = typename Model::Observation;

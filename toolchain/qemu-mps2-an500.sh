@@ -5,9 +5,8 @@
 # The program's stdout/stderr are the semihosting console (this terminal).
 #   toolchain/qemu-mps2-an500.sh program.elf [args...]
 #
-# Test cases too big for the board (4 MiB of RAM) are listed, with the reason,
-# in tests/targets/mcu_exclusions.txt; their doctest filters are added here and
-# announced on stderr, and doctest reports them as skipped.
+# Test cases too big for the board (4 MiB of RAM) are skipped by the test
+# binaries themselves (SEXTANT_SKIP_ON_MCU in tests/support/on_mcu.hpp).
 # SEXTANT_QEMU_TIMEOUT (seconds, default 900): a hung program fails instead of
 # blocking ctest forever.
 set -euo pipefail
@@ -18,16 +17,7 @@ fi
 elf=$1
 shift
 args=("$@")
-
-exclusions="$(dirname "$0")/../tests/targets/mcu_exclusions.txt"
 name=$(basename "$elf")
-if [ -f "$exclusions" ]; then
-  while read -r binary filter reason; do
-    [ "$binary" = "$name" ] || continue
-    echo "mps2-an500: $name: $filter (${reason#\# })" >&2
-    args+=("$filter")
-  done < <(grep -v '^[[:space:]]*#' "$exclusions")
-fi
 
 # qemu's option syntax: a comma inside a value is written twice.
 config="enable=on,target=native,arg=${name//,/,,}"

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "alloc_guard.hpp"
+#include "on_mcu.hpp"
 #include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_full.hpp"
 #include "sextant/pomdp/exact_profiles.hpp"
@@ -97,7 +98,8 @@ TEST_CASE("sparse-sampling estimates approach the exact Q as C = N grows (tolera
   CHECK(mean_error_large < mean_error_small);
 }
 
-TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z ends at the full numbers") {
+TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z ends at the full numbers" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   // An action-dependent reward: the deepest level is switchable, so letting
   // the refinement run to tau_Z (every stored node switched, stored depth =
   // depth) must land exactly on the full planner's estimates, which exercises
@@ -150,7 +152,8 @@ TEST_CASE("adaptive on a tabular model: tau_Z equals full; refinement to tau_Z e
   }
 }
 
-TEST_CASE("initial original depth: the root level starts original; depth d is tau_Z") {
+TEST_CASE("initial original depth: the root level starts original; depth d is tau_Z" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   const TabularProblem problem(5);
   const TabularPomdp m = problem.storage.view();
   const TabularGenerative& model = problem.model;
@@ -186,7 +189,8 @@ TEST_CASE("initial original depth: the root level starts original; depth d is ta
   CHECK(adaptive->plan(model, root, p).status == Status::invalid_argument);
 }
 
-TEST_CASE("blind lower bound: between the certified lb and ub at every iteration, tau_Z lands on the full numbers") {
+TEST_CASE("blind lower bound: between the certified lb and ub at every iteration, tau_Z lands on the full numbers" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   // Same samples for both rules (common random numbers): on every topology the
   // blind lb is the certified lb or the value of an "act, then repeat" policy
   // inside the same tree, so certified lb <= blind lb <= ub, and the ub is the
@@ -245,7 +249,8 @@ TEST_CASE("blind lower bound: between the certified lb and ub at every iteration
   CHECK(raised > 0);  // the rule does something on these problems
 }
 
-TEST_CASE("blind lower bound: at tau_O it approaches the exact planner's blind bound as C = N grow") {
+TEST_CASE("blind lower bound: at tau_O it approaches the exact planner's blind bound as C = N grow" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   // The exact planner computes the blind bound from state tables (algorithm.md
   // sections 3 and 5); the sparse estimate of the same topology must approach
   // it (tolerance 0.1 at C = N = 100, as for the estimates above). The problems

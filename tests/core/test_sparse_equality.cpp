@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "alloc_guard.hpp"
+#include "on_mcu.hpp"
 #include "sextant/beacon/beacon_mission.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -47,7 +48,8 @@ SparseParams small_params(int depth, int c, int n, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)") {
+TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap; the MCU profile's planners are exercised by firmware_test_mission and the firmware image")) {
   Fixture f(12);
   for (int depth = 1; depth <= 3; ++depth) {
     for (bool leaf_expectation : {false, true}) {
@@ -73,7 +75,7 @@ TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)") {
   }
 }
 
-TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3") {
+TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3" * SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   Fixture f(10);
   SparseParams p = small_params(3, 5, 10, 77);
   p.initial_original_fraction = 1.0;
@@ -88,7 +90,7 @@ TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3") {
   }
 }
 
-TEST_CASE("the same seed gives the same result; another seed another one") {
+TEST_CASE("the same seed gives the same result; another seed another one" * SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   Fixture f(20);
   SparseParams p = small_params(2, 8, 20, 31);
   const Adaptive::Result a1 = f.adaptive->plan(f.model, f.root, p);

@@ -1,8 +1,10 @@
 # The checks on cross-built images: the symbol check (no allocator, no
 # exception machinery), the size report, processor-in-the-loop runs and the
 # determinism comparison across targets. The PIL tests need the host's
-# `sextant` (and, for the comparison, the aarch64 image): toolchain/test.sh
-# builds the host and aarch64 presets before the cortex-m7 one.
+# `sextant` (and, for the comparison, the aarch64 image) from those presets'
+# build trees: toolchain/test.sh builds the host and aarch64 presets before
+# the cortex-m7 one. When one is missing the check script exits 77 and ctest
+# reports the test as skipped, with what to build.
 set(SEXTANT_HOST_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/host-debug CACHE PATH
     "Host build whose sextant drives the PIL tests")
 set(SEXTANT_AARCH64_BUILD_DIR ${PROJECT_SOURCE_DIR}/build/aarch64 CACHE PATH
@@ -25,7 +27,7 @@ endif()
 if(SEXTANT_TARGET STREQUAL "aarch64" AND TARGET sextant_firmware_linux)
   add_test(NAME targets_pil_aarch64 COMMAND ${here}/pil_check.sh ${host_sextant} aarch64
            $<TARGET_FILE:sextant_firmware_linux> --seed 3 --dropout 0.2 --outliers 0.05 --steps 14)
-  set_tests_properties(targets_pil_aarch64 PROPERTIES LABELS targets)
+  set_tests_properties(targets_pil_aarch64 PROPERTIES LABELS targets SKIP_RETURN_CODE 77)
 endif()
 
 if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
@@ -49,4 +51,5 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
            ${SEXTANT_AARCH64_BUILD_DIR}/firmware/sextant_firmware_linux ${image})
   set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_size_report
                        targets_pil_mps2_an500 targets_same_actions_x86_aarch64_m7 PROPERTIES LABELS targets)
+  set_tests_properties(targets_pil_mps2_an500 targets_same_actions_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -5,14 +5,22 @@
 # built for the host behind the link), aarch64 (qemu-aarch64) and the
 # Cortex-M7 (qemu-system-arm mps2-an500). Runs several seeds, with sensor faults on so
 # that the gate and the sensor-loss logic take part.
+# Exits 77 (ctest: skipped) when the host's sextant or the aarch64 image is
+# not built: they come from the host-debug and aarch64 presets' build trees.
 #   compare_actions.sh SEXTANT AARCH64_IMAGE M7_IMAGE
 set -euo pipefail
 sextant=$1
 aarch64_image=$2
 m7_image=$3
-for f in "$sextant" "$aarch64_image" "$m7_image"; do
-  [ -f "$f" ] || { echo "FAIL: $f not found (toolchain/test.sh builds the host and aarch64 presets first)" >&2; exit 1; }
-done
+[ -x "$sextant" ] || {
+  echo "skipped: host sextant not built ($sextant); build the host-debug preset first (toolchain/test.sh does)" >&2
+  exit 77
+}
+[ -f "$aarch64_image" ] || {
+  echo "skipped: aarch64 firmware image not built ($aarch64_image); build the aarch64 preset first (toolchain/test.sh does)" >&2
+  exit 77
+}
+[ -f "$m7_image" ] || { echo "FAIL: $m7_image not found" >&2; exit 1; }
 extract() { grep -o '"actions":\[[^]]*\]' <<<"$1"; grep -o '"total_reward":[^,}]*' <<<"$1"; }
 failures=0
 for seed in 1 2 3 4; do

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # A processor-in-the-loop run: the host simulator drives the firmware image
-# under emulation; passes when the mission reaches the goal.
+# under emulation; passes when the mission reaches the goal. Exits 77
+# (ctest: skipped) when the host's sextant is not built: a cross preset's
+# ctest finds it in another preset's build tree.
 #   pil_check.sh SEXTANT TARGET IMAGE [extra sextant pil flags]
 set -euo pipefail
 sextant=$1
@@ -8,8 +10,8 @@ target=$2
 image=$3
 shift 3
 if [ ! -x "$sextant" ]; then
-  echo "FAIL: host sextant not found at $sextant (build the host preset first; toolchain/test.sh does)" >&2
-  exit 1
+  echo "skipped: host sextant not built ($sextant); build the host-debug preset first (toolchain/test.sh does)" >&2
+  exit 77
 fi
 out=$("$sextant" pil --target "$target" --firmware "$image" --json "$@")
 echo "$out"

@@ -49,7 +49,8 @@ SparseParams small_params(int depth, int c, int n, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)" *
-          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap; the MCU profile's planners are exercised by firmware_test_mission and the firmware image")) {
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap; "
+                              "the MCU profile's planners are exercised by firmware_test_mission and the image")) {
   Fixture f(12);
   for (int depth = 1; depth <= 3; ++depth) {
     for (bool leaf_expectation : {false, true}) {
@@ -75,7 +76,8 @@ TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)" *
   }
 }
 
-TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3" * SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
+TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   Fixture f(10);
   SparseParams p = small_params(3, 5, 10, 77);
   p.initial_original_fraction = 1.0;
@@ -90,7 +92,8 @@ TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3" * SEXTANT_SKIP
   }
 }
 
-TEST_CASE("the same seed gives the same result; another seed another one" * SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
+TEST_CASE("the same seed gives the same result; another seed another one" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   Fixture f(20);
   SparseParams p = small_params(2, 8, 20, 31);
   const Adaptive::Result a1 = f.adaptive->plan(f.model, f.root, p);

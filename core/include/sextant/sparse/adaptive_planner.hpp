@@ -27,6 +27,7 @@
 #include "sextant/base/fixed_vector.hpp"
 #include "sextant/base/pool.hpp"
 #include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
 
 namespace sextant::sparse {
@@ -34,12 +35,13 @@ namespace sextant::sparse {
 template <model::GenerativeModel Model, typename Profile>
 class AdaptiveSparsePlanner {
   static constexpr int kA = Profile::kMaxActions;
-  static_assert(kA <= 8, "beta_mask holds 8 actions");
+  static_assert(fits_sparse_engine<Profile>());  // beta_mask: kA <= 8 (profile_limits.hpp)
 
  public:
   using State = typename Model::State;
   using Result = SparseResult<kA>;
   using Record = IterationRecord<kA>;
+  static constexpr const char* kName = "adaptive";  // reports name the planner by this
 
   // A stored posterior. The fields its candidate scores are computed from
   // come first (refresh_scores).
@@ -62,9 +64,13 @@ class AdaptiveSparsePlanner {
     double g[kA] = {};  // lb rule blind: the value of repeating action a from this node
   };
 
+  // One planning session from `root`. The deadline is read only during the
+  // call, and must be a named object: a temporary deadline does not bind (the
+  // overload without one runs to completion).
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline& deadline = NoDeadline{}, IterationObserver observer = {}) {
+              const Deadline& deadline, IterationObserver observer = {}) {
+    const typename SparseEngine<Model, Profile>::Session session(engine_);
     Result result;
     records_.clear();
     if (!engine_.begin(model, params, deadline) || root.size() == 0 || params.switch_per_iteration < 1 ||
@@ -176,6 +182,15 @@ class AdaptiveSparsePlanner {
                        (params.lb_rule == LbRule::certified || params.lb_rule == LbRule::blind);
     return result;
   }
+
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params) {
+    const NoDeadline none;
+    return plan(model, root, params, none);
+  }
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline&& deadline, IterationObserver observer = {}) = delete;
 
   // Root bounds of iteration 0, 1, ... of the last session.
   std::span<const Record> iterations() const { return records_.span(); }

@@ -81,16 +81,19 @@ std::string field_name(Index row, Index column) {
 
 }  // namespace
 
-DeployPrior read_prior_csv(const std::string& path, int grid) {
+DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int grid) {
   const Index n = static_cast<Index>(grid) * grid;
-  std::istringstream in(read_text_file(path));
   DeployPrior prior;
   prior.path = path;
   prior.covariance.resize(n, n);
-  std::string text;
   int line_number = 0;
   Index row = 0;
-  while (std::getline(in, text)) {
+  for (std::size_t pos = 0; pos < csv.size();) {
+    // One line, as std::getline would split it: up to '\n' or the end.
+    std::size_t end = csv.find('\n', pos);
+    if (end == std::string_view::npos) end = csv.size();
+    const std::string_view text = csv.substr(pos, end - pos);
+    pos = end + 1;
     ++line_number;
     const std::string line = trim(text);
     if (line.empty() || line[0] == '#') continue;
@@ -150,5 +153,7 @@ DeployPrior read_prior_csv(const std::string& path, int grid) {
   prior.description = "file " + path;
   return prior;
 }
+
+DeployPrior read_prior_csv(const std::string& path, int grid) { return parse_prior_csv(read_text_file(path), path, grid); }
 
 }  // namespace sextant::io

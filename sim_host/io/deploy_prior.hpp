@@ -5,6 +5,7 @@
 // CSV file. Host code: these allocate and may throw (InputError for bad files).
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sextant/infospace/types.hpp"
@@ -37,5 +38,7 @@ DeployPrior make_smooth_prior(int grid, double length_scale, double nugget, std:
 // when the prior is factorised (check_and_factorise in deploy_session.hpp).
 // Throws cli::InputError "FILE:LINE: row i, column j: expected ...".
 DeployPrior read_prior_csv(const std::string& path, int grid);
+// The same on text already in memory; `path` names it in messages.
+DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int grid);
 
 }  // namespace sextant::io

@@ -14,6 +14,6 @@ if(SEXTANT_TARGET STREQUAL "host")
                  ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
   target_link_libraries(firmware_fuzz_corpus_replay PRIVATE sextant_firmware sextant_warnings)
   add_test(NAME firmware_fuzz_corpus_replay
-           COMMAND firmware_fuzz_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+           COMMAND firmware_fuzz_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/frame_decoder)
   set_tests_properties(firmware_fuzz_corpus_replay PROPERTIES LABELS firmware)
 endif()

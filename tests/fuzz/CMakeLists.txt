@@ -1,12 +1,14 @@
-# The libFuzzer build of the link's frame decoder: a project of its own, built
-# with clang (Debian's clang-14 + libclang-rt-14-dev; toolchain/bootstrap.sh
-# --fuzz installs them). The main build replays the corpus as a test
-# (tests/firmware/CMakeLists.txt); this one searches for new inputs:
-#
-#   cmake -S tests/fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14
-#   cmake --build build/fuzz
-#   mkdir -p build/fuzz/new && build/fuzz/fuzz_frame_decoder build/fuzz/new tests/fuzz/corpus -max_total_time=60
-#   build/fuzz/fuzz_frame_decoder -merge=1 tests/fuzz/corpus build/fuzz/new   # keep what adds coverage
+# The libFuzzer builds of the input readers: a project of its own, built with
+# clang (Debian's clang-14 + libclang-rt-14-dev; toolchain/bootstrap.sh
+# --fuzz installs them). One target per reader:
+#   fuzz_frame_decoder  the link's frame decoder (firmware/src/link)
+#   fuzz_cassandra      the Cassandra .POMDP reader (sim_host/io/cassandra_*)
+#   fuzz_scenario       the scenario JSON reader (sim_host/io/scenario.cpp)
+#   fuzz_deploy_prior   the prior covariance CSV reader (sim_host/io/deploy_prior.cpp)
+# The main build replays each kept corpus, tests/fuzz/corpus/TARGET, as a test
+# (tests/firmware/CMakeLists.txt, tests/sim_host/CMakeLists.txt); this one
+# searches for new inputs: toolchain/fuzz.sh TARGET SECONDS builds a target,
+# runs it and merges what adds coverage into its corpus.
 cmake_minimum_required(VERSION 3.22)
 project(sextant_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -23,3 +25,31 @@ target_include_directories(fuzz_frame_decoder PRIVATE ${root}/firmware/include $
 target_compile_options(fuzz_frame_decoder PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
 target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# The host readers: compiled here from their sources (with exceptions and
+# RTTI, like sim_host) together with the few core sources they use.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+add_library(fuzz_readers STATIC
+  ${root}/sim_host/io/cassandra_lexer.cpp ${root}/sim_host/io/cassandra_reader.cpp
+  ${root}/sim_host/io/cassandra_rewards.cpp ${root}/sim_host/io/cassandra_writer.cpp
+  ${root}/sim_host/io/scenario.cpp ${root}/sim_host/io/deploy_prior.cpp ${root}/sim_host/io/text_file.cpp
+  ${root}/sim_host/io/pomdp_file.cpp
+  ${root}/core/src/tabular_pomdp.cpp ${root}/core/src/panic.cpp ${root}/core/src/beacon/beacon_mission.cpp ${root}/core/src/beacon/beacon_model.cpp)
+target_include_directories(fuzz_readers PUBLIC ${root}/sim_host ${root}/sim_host/cli ${root}/core/include
+  ${root}/hal/include ${root}/firmware/include)
+target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(fuzz_readers PUBLIC CLI11::CLI11)
+endif()
+target_compile_options(fuzz_readers PRIVATE -g -O1 -ffp-contract=off -fsanitize=fuzzer-no-link,address,undefined
+  -fno-sanitize-recover=all)
+
+foreach(reader cassandra scenario deploy_prior)
+  add_executable(fuzz_${reader} fuzz_${reader}.cpp)
+  target_link_libraries(fuzz_${reader} PRIVATE fuzz_readers)
+  target_compile_options(fuzz_${reader} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=all -Wall -Wextra -Werror)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli_common.hpp"
+#include "io/pomdp_file.hpp"
 
 namespace sextant::io {
 namespace {
@@ -80,6 +81,11 @@ Token CassandraLexer::scan() {
     ++pos_;
   }
   const std::string_view text = text_.substr(start, pos_ - start);
+  if (text.size() > kMaxTokenBytes) {
+    throw cli::InputError(file_ + ":" + std::to_string(line_) + ": text: expected words and numbers of at most " +
+                          std::to_string(kMaxTokenBytes) + " characters, got one of " + std::to_string(text.size()) +
+                          " starting " + describe(Token{TokenKind::word, text, line_}));
+  }
   if (first == '*') {
     // "*" alone is the wildcard; "*x" is a typo the parser reports in context.
     return Token{text.size() == 1 ? TokenKind::star : TokenKind::word, text, line_};

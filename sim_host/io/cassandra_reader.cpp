@@ -127,7 +127,8 @@ class Parser {
                   const char* row_role, const NameSpace& col_space) const;
   // Counts the table cells a statement writes. Wildcard statements can each
   // cover a whole table; a file repeating them would take hours, so the total
-  // is capped (64 times the tables plus 2^26: far beyond any real file).
+  // is capped (kCellBudgetFactor times the tables plus kCellBudgetExtra: far
+  // beyond any real file).
   void charge(int line, const std::string& field, std::uint64_t cells);
   void set_rewards(int line, const std::string& field, const Target& a, const Target& s, int s_next, int z,
                    double value);
@@ -343,7 +344,7 @@ void Parser::require_declarations(const Token& keyword) {
     observation_.assign(A() * S() * Z(), 0.0);
     transition_line_.assign(A() * S(), 0);
     observation_line_.assign(A() * S(), 0);
-    cell_budget_ = 64 * (A() * S() * S() + A() * S() * Z() + S() * A()) + (std::uint64_t{1} << 26);
+    cell_budget_ = kCellBudgetFactor * (A() * S() * S() + A() * S() * Z() + S() * A()) + kCellBudgetExtra;
     rewards_.emplace(states_.count, actions_.count, observations_.count,
                      kMaxTableEntries - (A() * S() * S() + A() * S() * Z() + S() * A()));
   }
@@ -368,11 +369,14 @@ void Parser::parse_start(const Token& keyword) {
     expect_colon(field);
     std::vector<char> listed(S(), 0);
     bool any = false;
+    bool all = false;  // a '*' lists every state (marked once at the end: a list of many '*' stays linear)
     while (!at_list_end()) {
       const Target t = read_target(states_, field);
-      for (int s = t.first; s < t.last; ++s) listed[static_cast<std::size_t>(s)] = 1;
+      if (t.star) all = true;
+      else listed[static_cast<std::size_t>(t.first)] = 1;
       any = true;
     }
+    if (all) std::fill(listed.begin(), listed.end(), 1);
     if (!any) fail(line_of(lex_.peek()), field, "expected a list of states, got " + describe(lex_.peek()));
     const bool include = field == "start include";
     const auto n = static_cast<std::size_t>(std::count(listed.begin(), listed.end(), include ? 1 : 0));
@@ -580,11 +584,14 @@ void Parser::parse_observation(const Token& keyword) {
   }
 }
 
+static_assert(kCellBudgetExtra == std::uint64_t{1} << 24, "the message below says 2^24");
+
 void Parser::charge(int line, const std::string& field, std::uint64_t cells) {
   cells_written_ += cells;
   if (cells_written_ > cell_budget_) {
     fail(line, field, "expected statements that write at most " + std::to_string(cell_budget_) +
-                          " table cells in all (64 times the tables, plus 2^26), got more (wildcard statements repeated)");
+                          " table cells in all (" + std::to_string(kCellBudgetFactor) +
+                          " times the tables, plus 2^24), got more (wildcard statements repeated)");
   }
 }
 
@@ -730,10 +737,12 @@ PomdpTables parse_cassandra_pomdp(std::string_view text, const std::string& name
 PomdpTables read_cassandra_pomdp(const std::string& path) {
   if (path == "-") {
     std::string text;
-    if (!read_all(stdin, text)) throw cli::InputError("<stdin>: file: expected a readable input, got a read error");
+    const ReadStatus status = read_all(stdin, text, kMaxFileBytes);
+    if (status == ReadStatus::too_large) throw cli::InputError(too_large_message("<stdin>", kMaxFileBytes, "more"));
+    if (status != ReadStatus::ok) throw cli::InputError("<stdin>: file: expected a readable input, got a read error");
     return parse_cassandra_pomdp(text, "<stdin>");
   }
-  return parse_cassandra_pomdp(read_text_file(path), path);
+  return parse_cassandra_pomdp(read_text_file(path, kMaxFileBytes), path);
 }
 
 }  // namespace sextant::io

@@ -14,14 +14,25 @@
 
 namespace sextant::io {
 
-// Limits on what a file may declare, so that a hostile or mistyped file fails
-// with a message instead of exhausting memory.
+// Limits on what a file may hold, so that a hostile or mistyped file fails
+// with a message instead of exhausting memory or time (docs/pomdp-format.md,
+// "Limits").
+// The file itself (or standard input): 2^30 bytes = 1 GiB.
+inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
+// One word or number: names and numbers far longer than any real file's.
+inline constexpr std::size_t kMaxTokenBytes = 256;
 inline constexpr int kMaxStates = 100000;
 inline constexpr int kMaxActions = 100000;
 inline constexpr int kMaxObservations = 100000;
 // A*S*S + A*S*Z + S*A doubles (plus any s'/o-dependent rewards while reading):
 // 2^27 entries = 1 GiB.
 inline constexpr std::uint64_t kMaxTableEntries = std::uint64_t{1} << 27;
+// The table cells the statements of a file may write in all (wildcards
+// repeated can each cover a whole table): kCellBudgetFactor times the table
+// entries, plus kCellBudgetExtra. A file that writes each cell once uses one
+// times the tables; one that sets a default and overrides it, about two.
+inline constexpr std::uint64_t kCellBudgetFactor = 8;
+inline constexpr std::uint64_t kCellBudgetExtra = std::uint64_t{1} << 24;
 
 struct PomdpTables {
   int num_states = 0;

@@ -16,6 +16,7 @@
 
 #include "cli_common.hpp"
 #include "io/pomdp_file.hpp"
+#include "io/text_file.hpp"
 
 namespace {
 
@@ -146,4 +147,29 @@ TEST_CASE("single-byte corruptions of a good file never crash") {
       }
     }
   }
+}
+
+TEST_CASE("a file larger than kMaxFileBytes is refused before it is read") {
+  const std::string path = (std::filesystem::temp_directory_path() / "sextant_test_huge.pomdp").string();
+  { std::FILE* f = std::fopen(path.c_str(), "wb"); REQUIRE(f != nullptr); std::fclose(f); }
+  std::filesystem::resize_file(path, sextant::io::kMaxFileBytes + 1);  // sparse: no disk used
+  CHECK(error_of(path) == path + ": file: expected at most 1073741824 bytes, got 1073741825");
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a stream longer than its limit is refused as it is read") {
+  // Standard input and files without a size (pipes) are counted while read.
+  std::FILE* f = std::tmpfile();
+  REQUIRE(f != nullptr);
+  const std::string chunk(100000, '#');
+  for (int i = 0; i < 3; ++i) std::fwrite(chunk.data(), 1, chunk.size(), f);
+  std::rewind(f);
+  std::string text;
+  CHECK(sextant::io::read_all(f, text, 250000) == sextant::io::ReadStatus::too_large);
+  CHECK(text.size() <= 250000);
+  std::rewind(f);
+  text.clear();
+  CHECK(sextant::io::read_all(f, text, 300000) == sextant::io::ReadStatus::ok);
+  CHECK(text.size() == 300000);
+  std::fclose(f);
 }

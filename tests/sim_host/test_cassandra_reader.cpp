@@ -236,6 +236,10 @@ TEST_CASE("start: vector, uniform, a state, an index, include, exclude") {
   CHECK(same(start("start: 1"), {0.0, 1.0, 0.0, 0.0}));
   CHECK(same(start("start include: a d"), {0.5, 0.0, 0.0, 0.5}));
   CHECK(same(start("start exclude: 0"), {0.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}));
+  // '*' in a list stands for every state, however often it is repeated.
+  CHECK(same(start("start include: b * * c *"), {0.25, 0.25, 0.25, 0.25}));
+  CHECK_THROWS_WITH_AS(parse(pre + "start exclude: * a *\n" + body), doctest::Contains("expected at least one state left"),
+                       sextant::cli::InputError);
   CHECK(same(start("# no start line"), {0.25, 0.25, 0.25, 0.25}));
   // start may come after the T: and O: entries too.
   CHECK(same(parse(pre + body + "start: b\n").initial_belief, {0.0, 1.0, 0.0, 0.0}));

@@ -11,10 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-// Coordinates beyond this are surely a mistake (and would lose precision).
-constexpr double kMaxCoordinate = 1e6;
-constexpr int kMaxSteps = 1000;
-
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -180,9 +176,41 @@ void read_into(const json& doc, Reader& rd, Scenario& sc) {
   if (doc.contains("faults")) sc.faults = rd.object(doc["faults"], "faults");
 }
 
+// Refuses nesting deeper than kMaxScenarioNesting before the JSON parser
+// sees it (the parser itself would take any depth, and printing such a value
+// in a message recurses once per level), naming the line where it gets too
+// deep. Brackets inside strings do not count.
+void check_nesting(const std::string& text, const std::string& name) {
+  int depth = 0;
+  int line = 1;
+  bool in_string = false;
+  bool escaped = false;
+  for (const char c : text) {
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxScenarioNesting) {
+        throw cli::InputError(name + ":" + std::to_string(line) + ": (parse): expected arrays and objects nested at most " +
+                              std::to_string(kMaxScenarioNesting) + " deep, got deeper");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxScenarioBytes) {
+    throw cli::InputError(too_large_message(name, kMaxScenarioBytes, std::to_string(text.size())));
+  }
+  check_nesting(text, name);
   json doc;
   try {
     doc = json::parse(text);
@@ -203,7 +231,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
 }
 
 Scenario read_scenario(const std::string& path) {
-  return parse_scenario(read_text_file(path), path);
+  return parse_scenario(read_text_file(path, kMaxScenarioBytes), path);
 }
 
 nlohmann::json scenario_to_json(const beacon::BeaconMission& m) {

@@ -5,12 +5,25 @@
 // Every field is validated; a problem throws cli::InputError
 // "FILE: JSON.PATH: expected ..., got ..." (exit code 3). Unknown keys are
 // rejected by name; "faults" is reserved for the fault-injection issue.
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "sextant/beacon/beacon_mission.hpp"
 
 namespace sextant::io {
+
+// Limits of a scenario file (docs/beacon-mission.md, "Scenario files"), so
+// that a hostile or mistyped file fails with a message instead of exhausting
+// memory, time or the stack.
+// The file itself: 2^20 bytes = 1 MiB (the default scenario is 634 bytes).
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+// Arrays and objects nested in one another (a scenario needs 3; "faults" may
+// hold more).
+inline constexpr int kMaxScenarioNesting = 64;
+// Coordinates beyond this are surely a mistake (and would lose precision).
+inline constexpr double kMaxCoordinate = 1e6;
+inline constexpr int kMaxSteps = 1000;
 
 struct Scenario {
   beacon::BeaconMission mission = beacon::default_mission();

@@ -4,6 +4,8 @@
 // the JSON path of the offending field.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli_common.hpp"
@@ -109,4 +111,34 @@ TEST_CASE("a missing file or a directory is an input error that names the reason
   CHECK(error_of("no-such-file.json") ==
         kData + "bad/no-such-file.json: file: expected a readable file, got 'No such file or directory'");
   CHECK(error_of("") == kData + "bad/: file: expected a readable file, got a directory");
+}
+
+TEST_CASE("scenario limits: nesting deeper than kMaxScenarioNesting is refused with its line") {
+  CHECK(error_of("deep_nesting.json") ==
+        kData + "bad/deep_nesting.json:2: (parse): expected arrays and objects nested at most 64 deep, got deeper");
+  static_assert(sextant::io::kMaxScenarioNesting == 64);
+  // Exactly the limit is fine ("faults" is passed through unread); brackets
+  // inside strings do not count.
+  const std::string inside = std::string(62, '[') + std::string(62, ']');
+  CHECK_NOTHROW(parse_scenario("{\"faults\": {\"x\": " + inside + ", \"s\": \"[[[[\\\"{{{{\"}}", "limit.json"));
+  CHECK_THROWS_WITH_AS(parse_scenario("{\"faults\": {\"x\": [" + inside + "]}}", "deeper.json"),
+                       "deeper.json:1: (parse): expected arrays and objects nested at most 64 deep, got deeper",
+                       sextant::cli::InputError);
+}
+
+TEST_CASE("scenario limits: a file larger than kMaxScenarioBytes is refused before it is read") {
+  const std::string path = (std::filesystem::temp_directory_path() / "sextant_test_scenario_huge.json").string();
+  { std::ofstream(path) << "{}"; }
+  std::filesystem::resize_file(path, sextant::io::kMaxScenarioBytes + 1);  // sparse: no disk used
+  try {
+    (void)read_scenario(path);
+    FAIL("accepted");
+  } catch (const sextant::cli::InputError& e) {
+    CHECK(std::string(e.what()) == path + ": file: expected at most 1048576 bytes, got 1048577");
+  }
+  std::filesystem::remove(path);
+  // The same text in memory.
+  std::string text = "{\"faults\": {\"x\": \"" + std::string(sextant::io::kMaxScenarioBytes, 'a') + "\"}}";
+  CHECK_THROWS_WITH_AS(parse_scenario(text, "big.json"), "big.json: file: expected at most 1048576 bytes, got 1048597",
+                       sextant::cli::InputError);
 }

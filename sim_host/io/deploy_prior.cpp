@@ -82,6 +82,9 @@ std::string field_name(Index row, Index column) {
 }  // namespace
 
 DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int grid) {
+  if (csv.size() > kMaxPriorFileBytes) {
+    throw cli::InputError(too_large_message(path, kMaxPriorFileBytes, std::to_string(csv.size())));
+  }
   const Index n = static_cast<Index>(grid) * grid;
   DeployPrior prior;
   prior.path = path;
@@ -90,11 +93,15 @@ DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int g
   Index row = 0;
   for (std::size_t pos = 0; pos < csv.size();) {
     // One line, as std::getline would split it: up to '\n' or the end.
-    std::size_t end = csv.find('\n', pos);
-    if (end == std::string_view::npos) end = csv.size();
-    const std::string_view text = csv.substr(pos, end - pos);
-    pos = end + 1;
+    std::size_t eol = csv.find('\n', pos);
+    if (eol == std::string_view::npos) eol = csv.size();
+    const std::string_view text = csv.substr(pos, eol - pos);
+    pos = eol + 1;
     ++line_number;
+    if (text.size() > kMaxPriorLineBytes) {
+      fail(path, line_number, "line: expected at most " + std::to_string(kMaxPriorLineBytes) + " bytes per line, got " +
+                                  std::to_string(text.size()));
+    }
     const std::string line = trim(text);
     if (line.empty() || line[0] == '#') continue;
     if (row == n) {
@@ -109,6 +116,11 @@ DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int g
       if (column == n) {
         fail(path, line_number, "row " + std::to_string(row) + ": expected " + std::to_string(n) +
                                     " comma-separated numbers, found more");
+      }
+      if (field.size() > kMaxPriorFieldBytes) {
+        fail(path, line_number, field_name(row, column) + ": expected a number of at most " +
+                                    std::to_string(kMaxPriorFieldBytes) + " characters, got " +
+                                    std::to_string(field.size()) + " starting '" + field.substr(0, 20) + "...'");
       }
       double value = 0.0;
       const char* first = field.data();
@@ -154,6 +166,6 @@ DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int g
   return prior;
 }
 
-DeployPrior read_prior_csv(const std::string& path, int grid) { return parse_prior_csv(read_text_file(path), path, grid); }
+DeployPrior read_prior_csv(const std::string& path, int grid) { return parse_prior_csv(read_text_file(path, kMaxPriorFileBytes), path, grid); }
 
 }  // namespace sextant::io

@@ -3,6 +3,7 @@
 // (cell c = row * N + col): a random symmetric positive definite matrix (as in
 // the supplement's example), a smooth field (squared-exponential kernel), or a
 // CSV file. Host code: these allocate and may throw (InputError for bad files).
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -11,6 +12,17 @@
 #include "sextant/infospace/types.hpp"
 
 namespace sextant::io {
+
+// Limits of a prior CSV file (docs/deploy.md), so that a hostile or mistyped
+// file fails with a message instead of exhausting memory or time. A grid of
+// 50 x 50 (sextant deploy's largest) written with 17 significant digits
+// takes about 65 KB per line and 160 MB in all.
+// The file itself: 2^28 bytes = 256 MiB.
+inline constexpr std::size_t kMaxPriorFileBytes = std::size_t{1} << 28;
+// One line, comments and blank lines included: 2^20 bytes = 1 MiB.
+inline constexpr std::size_t kMaxPriorLineBytes = std::size_t{1} << 20;
+// One number, after trimming spaces: 64 characters.
+inline constexpr std::size_t kMaxPriorFieldBytes = 64;
 
 struct DeployPrior {
   infospace::RowMajorMatrix covariance;  // n x n, n = grid * grid

@@ -131,3 +131,21 @@ TEST_CASE("generated priors are symmetric positive definite and reproducible") {
     CHECK((session.prior_variance() - p->covariance.diagonal()).cwiseAbs().maxCoeff() < 1e-9);
   }
 }
+
+TEST_CASE("CSV prior limits: numbers, lines and files beyond their limits are refused with FILE:LINE: FIELD") {
+  const std::string long_number = std::string(SEXTANT_SOURCE_DIR) + "/tests/data/prior/bad/number-too-long.csv";
+  CHECK(input_error([&] { io::read_prior_csv(long_number, 2); }) ==
+        long_number + ":3: row 1, column 2: expected a number of at most 64 characters, got 70 starting '0.000000000000000000...'");
+
+  // A comment line of 1 MiB + 1 bytes: every line counts, comments too.
+  const std::string long_line = write_temp("longline.csv", "# " + std::string(io::kMaxPriorLineBytes - 1, 'x') + "\n1\n");
+  CHECK(input_error([&] { io::read_prior_csv(long_line, 1); }) ==
+        long_line + ":1: line: expected at most 1048576 bytes per line, got 1048577");
+  const std::string at_limit = write_temp("atlimit.csv", "# " + std::string(io::kMaxPriorLineBytes - 2, 'x') + "\n1\n");
+  CHECK(io::read_prior_csv(at_limit, 1).covariance(0, 0) == 1.0);
+
+  const std::string huge = write_temp("huge.csv", "1\n");
+  std::filesystem::resize_file(huge, io::kMaxPriorFileBytes + 1);  // sparse: no disk used
+  CHECK(input_error([&] { io::read_prior_csv(huge, 1); }) == huge + ": file: expected at most 268435456 bytes, got 268435457");
+  std::filesystem::remove(huge);
+}

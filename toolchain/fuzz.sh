@@ -3,7 +3,9 @@
 #
 # Builds the libFuzzer target TARGET (tests/fuzz/CMakeLists.txt, clang-14),
 # runs it for SECONDS seconds (one job, -timeout=2: an input that takes more
-# than 2 s is reported as a hang) on its kept corpus tests/fuzz/corpus/TARGET,
+# than 2 s is reported as a hang; memory above 4 GiB as out-of-memory, since a
+# .POMDP file may declare up to 1 GiB of tables) on its kept corpus
+# tests/fuzz/corpus/TARGET,
 # then merges into that corpus the new inputs that add coverage (-merge=1).
 # TARGET is one of: frame_decoder cassandra scenario deploy_prior.
 # The run's output is kept in build/fuzz/TARGET.log; a crash, hang, leak or
@@ -22,8 +24,11 @@ target=$1
 seconds=$2
 shift 2
 
-cmake -S tests/fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
-cmake --build build/fuzz --target "fuzz_$target" -j "${JOBS:-2}"
+# FUZZ_NO_BUILD=1 runs the target as last built (while its sources change).
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then
+  cmake -S tests/fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
+  cmake --build build/fuzz --target "fuzz_$target" -j "${JOBS:-2}"
+fi
 
 corpus=tests/fuzz/corpus/$target
 new=build/fuzz/new/$target
@@ -32,8 +37,8 @@ log=build/fuzz/$target.log
 mkdir -p "$new" "$artifacts"
 
 status=0
-"build/fuzz/fuzz_$target" "$new" "$corpus" -max_total_time="$seconds" -timeout=2 -print_final_stats=1 \
-  -artifact_prefix="$artifacts/" "$@" 2>&1 | tee "$log" || status=$?
+"build/fuzz/fuzz_$target" "$new" "$corpus" -max_total_time="$seconds" -timeout=2 -rss_limit_mb=4096 \
+  -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" 2>&1 | tee "$log" || status=$?
 
 # Keep only what adds coverage to the kept corpus.
 "build/fuzz/fuzz_$target" -merge=1 "$corpus" "$new" 2>&1 | tail -n 2

@@ -6,7 +6,8 @@
 # than 2 s is reported as a hang; memory above 4 GiB as out-of-memory, since a
 # .POMDP file may declare up to 1 GiB of tables) on its kept corpus
 # tests/fuzz/corpus/TARGET,
-# then merges into that corpus the new inputs that add coverage (-merge=1).
+# then merges into that corpus the new inputs that add coverage (-merge=1,
+# counting edges only).
 # TARGET is one of: frame_decoder cassandra scenario deploy_prior.
 # The run's output is kept in build/fuzz/TARGET.log; a crash, hang, leak or
 # sanitizer report leaves its input in build/fuzz/artifacts/TARGET/ and makes
@@ -40,7 +41,8 @@ status=0
 "build/fuzz/fuzz_$target" "$new" "$corpus" -max_total_time="$seconds" -timeout=2 -rss_limit_mb=4096 \
   -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" 2>&1 | tee "$log" || status=$?
 
-# Keep only what adds coverage to the kept corpus.
-"build/fuzz/fuzz_$target" -merge=1 "$corpus" "$new" 2>&1 | tail -n 2
+# Keep only what adds coverage to the kept corpus: new edges (-use_counters=0;
+# new hit counts of known edges would keep thousands of near-duplicates).
+"build/fuzz/fuzz_$target" -merge=1 -use_counters=0 "$corpus" "$new" 2>&1 | tail -n 2
 echo "fuzz.sh: $target: $(ls "$corpus" | wc -l) corpus files; the run's output is in $log" >&2
 exit "$status"

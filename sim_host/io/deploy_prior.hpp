@@ -3,13 +3,26 @@
 // (cell c = row * N + col): a random symmetric positive definite matrix (as in
 // the supplement's example), a smooth field (squared-exponential kernel), or a
 // CSV file. Host code: these allocate and may throw (InputError for bad files).
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sextant/infospace/types.hpp"
 
 namespace sextant::io {
+
+// Limits of a prior CSV file (docs/deploy.md), so that a hostile or mistyped
+// file fails with a message instead of exhausting memory or time. A grid of
+// 50 x 50 (sextant deploy's largest) written with 17 significant digits
+// takes about 65 KB per line and 160 MB in all.
+// The file itself: 2^28 bytes = 256 MiB.
+inline constexpr std::size_t kMaxPriorFileBytes = std::size_t{1} << 28;
+// One line, comments and blank lines included: 2^20 bytes = 1 MiB.
+inline constexpr std::size_t kMaxPriorLineBytes = std::size_t{1} << 20;
+// One number, after trimming spaces: 64 characters.
+inline constexpr std::size_t kMaxPriorFieldBytes = 64;
 
 struct DeployPrior {
   infospace::RowMajorMatrix covariance;  // n x n, n = grid * grid
@@ -37,5 +50,7 @@ DeployPrior make_smooth_prior(int grid, double length_scale, double nugget, std:
 // when the prior is factorised (check_and_factorise in deploy_session.hpp).
 // Throws cli::InputError "FILE:LINE: row i, column j: expected ...".
 DeployPrior read_prior_csv(const std::string& path, int grid);
+// The same on text already in memory; `path` names it in messages.
+DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int grid);
 
 }  // namespace sextant::io

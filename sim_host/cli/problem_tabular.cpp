@@ -16,6 +16,10 @@ int plan_tabular(const ProblemInput& input, const SparseCliOptions& o) {
   if (!input.scenario.empty()) throw UsageError("--scenario: the tabular problem reads a --pomdp file, not a scenario");
   const io::PomdpTables tables = io::read_cassandra_pomdp(input.pomdp);
   const TabularPomdp view = tables.view();
+  if (view.num_actions > Profile::kMaxActions) {
+    throw InputError(input.pomdp + ": actions: expected at most " + std::to_string(Profile::kMaxActions) +
+                     " (the particle planners' profile), got " + std::to_string(view.num_actions));
+  }
   planning::TabularModelStorage storage;
   if (!storage.build(view)) {
     throw InputError(input.pomdp + ": (model): expected a valid POMDP, got one that fails validation");

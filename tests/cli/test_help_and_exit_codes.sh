@@ -40,7 +40,8 @@ for c in "${commands[@]}"; do
   # 2^64 - 1, and a range check passes NaN. A command whose help lists one of
   # these options must refuse such values (exit 2, naming the option).
   for bad in "--seed -1" "--seed 18446744073709551616" "--seed 1x" "--deadline-ms nan" "--deadline-ms inf" \
-             "--initial-original-fraction nan" "--timeout nan" "--min-time-ms -inf"; do
+             "--initial-original-fraction nan" "--timeout nan" "--min-time-ms -inf" "--dropout nan" \
+             "--outliers nan" "--nan nan" "--stuck nan" "--delay nan"; do
     read -r option value <<<"$bad"
     grep -qE -- "^ +$option( |,)" "$SCRATCH/help" || continue
     checks=$((checks + 1))

@@ -61,3 +61,9 @@ expect_exit 2 run --problem tiger
 expect_contains "$SCRATCH/err" "problems with one: beacon"
 expect_exit 2 pil --problem tabular --target native
 expect_contains "$SCRATCH/err" "problems with one: beacon"
+
+# A model larger than the profile holds is a bad input file (3) naming the field.
+printf 'discount: 0.9\nvalues: reward\nstates: 2\nactions: 5\nobservations: 1\nT: * : * : * 0.5\nO: * : * : * 1\nR: * : * : * : * 1\n' \
+  >"$SCRATCH/five.pomdp"
+expect_exit 3 plan --planner full --pomdp "$SCRATCH/five.pomdp"
+expect_contains "$SCRATCH/err" "five.pomdp: actions: expected at most 4"

@@ -14,26 +14,13 @@
 #include "sextant/hal/empty_hal.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "small_mission.hpp"
 
 using namespace sextant;
 using namespace sextant::firmware;
+using namespace sextant::mission_test;
 
 namespace {
-
-using Planner = sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>;
-using App = MissionApp<Planner, 32>;
-
-constexpr std::uint64_t kSecond = 1'000'000;
-
-MissionConfig small_config() {
-  MissionConfig c;
-  c.planner.depth = 2;
-  c.planner.obs_samples = 4;
-  c.planner.particles = 16;
-  c.filter_particles = 32;
-  c.sensor_timeout_us = 3 * kSecond;
-  return c;
-}
 
 // What the sensor would report for the true position `x` (beacon 0, no noise).
 hal::BeaconReading reading_at(const beacon::BeaconMission& m, beacon::Point2 x, std::uint64_t t) {
@@ -43,11 +30,6 @@ hal::BeaconReading reading_at(const beacon::BeaconMission& m, beacon::Point2 x, 
   r.timestamp_us = t;
   r.valid = true;
   return r;
-}
-
-Planner& planner() {
-  static Planner p;
-  return p;
 }
 
 }  // namespace

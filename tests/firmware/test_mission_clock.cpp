@@ -13,31 +13,13 @@
 #include "sextant/hal/empty_hal.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "small_mission.hpp"
 
 using namespace sextant;
 using namespace sextant::firmware;
+using namespace sextant::mission_test;
 
 namespace {
-
-using Planner = sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>;
-using App = MissionApp<Planner, 32>;
-
-constexpr std::uint64_t kSecond = 1'000'000;
-
-MissionConfig small_config() {
-  MissionConfig c;
-  c.planner.depth = 2;
-  c.planner.obs_samples = 4;
-  c.planner.particles = 16;
-  c.filter_particles = 32;
-  c.sensor_timeout_us = 3 * kSecond;
-  return c;
-}
-
-Planner& planner() {
-  static Planner p;
-  return p;
-}
 
 // A reading at the belief's estimate (so the innovation gate passes it).
 hal::BeaconReading reading_at_estimate(const beacon::BeaconMission& m, const App& app, std::uint64_t t) {

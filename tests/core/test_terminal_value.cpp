@@ -13,7 +13,7 @@
 #include "sextant/model/knowledge.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
-#include "sextant/sparse/profile_default.hpp"
+#include "sextant/sparse/profile_mcu.hpp"
 
 using namespace sextant;
 using namespace sextant::sparse;
@@ -57,15 +57,19 @@ struct WithTerminal {
 static_assert(model::GenerativeModel<WithTerminal>);
 static_assert(model::HasTerminalValue<WithTerminal>);
 
+// The MCU profile holds these small trees (depth <= 3, C = 5, N = 12), so the
+// test runs unchanged on the microcontroller, whose heap cannot hold the
+// default profile's pool.
+using Profile = McuProfile;
 template <typename M>
-using Full = FullSparsePlanner<M, DefaultProfile>;
+using Full = FullSparsePlanner<M, Profile>;
 template <typename M>
-using Adaptive = AdaptiveSparsePlanner<M, DefaultProfile>;
+using Adaptive = AdaptiveSparsePlanner<M, Profile>;
 
 struct Fixture {
   beacon::BeaconMission mission = beacon::default_mission();
   BeaconModel model{mission.model};
-  ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
+  ParticleBelief<Point2, Profile::kMaxParticles> root;
   Fixture() { REQUIRE(beacon::sample_initial_belief(mission, 12, 5, root) == Status::ok); }
 };
 
@@ -134,7 +138,7 @@ TEST_CASE("with a state-dependent terminal value, adaptive at tau_Z equals full,
       if (!action_reward) continue;
       p.initial_original_fraction = 0.0;
       p.stop_at_separation = false;
-      p.max_iterations = DefaultProfile::kMaxIterations;
+      p.max_iterations = Profile::kMaxIterations;
       p.switch_per_iteration = 4;
       const auto refined = adaptive->plan(m, f.root, p);
       for (int a = 0; a < q.num_actions; ++a) {

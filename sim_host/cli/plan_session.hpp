@@ -21,7 +21,11 @@ int plan_session(const Model& model,
                  const SparseCliOptions& o) {
   const sparse::SparseParams params = to_params(o);
   const auto kind = planning::find_sparse_planner(o.planner);
-  if (!kind) throw UsageError("--planner: expected one of full, adaptive, got '" + o.planner + "'");
+  if (!kind) {
+    std::string names;
+    for (const std::string& n : planning::sparse_planner_names()) names += (names.empty() ? "" : ", ") + n;
+    throw UsageError("--planner: expected one of " + names + ", got '" + o.planner + "'");
+  }
   SparseResult result;
   std::size_t memory = 0, heap = 0;
   std::vector<sparse::IterationRecord<Profile::kMaxActions>> iterations;

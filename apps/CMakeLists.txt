@@ -1,4 +1,7 @@
-# apps/: one folder per application model, each a library that links
-# sextant_core only and compiles under the embedded flags, so it can be
-# planned on every target (docs/adding-a-model.md).
+# apps/: one folder per application. Each has a model library that links
+# sextant_core (and sextant_firmware for its mission adapter) only and
+# compiles under the embedded flags, so it can be planned and flown on every
+# target (docs/adding-a-model.md); host-only parts (scenario files, simulated
+# worlds, plots) sit in the application's host/ folder.
 add_subdirectory(tiger)
+add_subdirectory(beacon)

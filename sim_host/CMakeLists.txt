@@ -1,20 +1,36 @@
-# sim_host/: the host simulator (one more board), file formats, the `sextant`
-# command line, reports and plots. Host-only libraries live here and nowhere else.
+# sim_host/: the `sextant` command line, its planning sessions and the
+# problem table (io/ and report/ are a library of their own, sim_host/io).
+# Host-only libraries live here and in the applications' host/ folders.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 
-file(GLOB SEXTANT_HOST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planning/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-list(REMOVE_ITEM SEXTANT_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
-
-add_library(sextant_host STATIC ${SEXTANT_HOST_SOURCES})
+add_library(sextant_host STATIC
+  cli/bench_deploy.cpp
+  cli/bench_exact.cpp
+  cli/bench_sparse.cpp
+  cli/cli_common.cpp
+  cli/cmd_bench.cpp
+  cli/cmd_deploy.cpp
+  cli/cmd_exact.cpp
+  cli/cmd_pil.cpp
+  cli/cmd_plan.cpp
+  cli/cmd_problems.cpp
+  cli/cmd_random_pomdp.cpp
+  cli/cmd_run.cpp
+  cli/commands.cpp
+  cli/fault_flags.cpp
+  cli/heap_counter.cpp
+  cli/problem_beacon.cpp
+  cli/problem_tabular.cpp
+  cli/problem_tiger.cpp
+  cli/problems.cpp
+  cli/sparse_cli.cpp
+  planning/exact_session.cpp
+  planning/sparse_planners.cpp
+  planning/tabular_setup.cpp)
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(sextant_host PUBLIC sextant_core sextant_hal sextant_firmware sextant_app_tiger sextant_heap_count
-                      nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
+target_link_libraries(sextant_host PUBLIC sextant_core sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
+                      sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -5,7 +5,8 @@ find_path(SEXTANT_DOCTEST_DIR doctest/doctest.h PATHS /usr/include NO_CMAKE_FIND
 
 add_library(sextant_test_support STATIC support/doctest_main.cpp support/alloc_guard.cpp)
 target_include_directories(sextant_test_support PUBLIC support ${SEXTANT_DOCTEST_DIR})
-target_link_libraries(sextant_test_support PUBLIC sextant_core sextant_heap_count PRIVATE sextant_warnings)
+# The beacon application is the planners' continuous test model as well.
+target_link_libraries(sextant_test_support PUBLIC sextant_core sextant_app_beacon sextant_heap_count PRIVATE sextant_warnings)
 # Cross targets: the board runtime of test binaries (start-up code, linker
 # script, doctest's heap), defined by firmware/ when the target needs one.
 if(TARGET sextant_test_board)

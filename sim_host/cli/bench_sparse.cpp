@@ -20,13 +20,13 @@
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
-#include "io/scenario.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 #include "planning/tabular_setup.hpp"
-#include "sextant/beacon/mission.hpp"
+#include "sextant/sparse/replanning_loop.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sparse_cli.hpp"
-#include "world/beacon_world.hpp"
+#include "sextant/beacon/host/world.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -198,7 +198,7 @@ int bench_sparse(int argc, char** argv) {
 
     // --- Experiment 3: first planning session -----------------------------
     {
-      const io::Scenario sc;
+      const beacon::host::ScenarioFile sc;
       const beacon::BeaconModel model(sc.mission.model);
       // Allocated (and zeroed) once, as on the robot: sessions reuse the workspace.
       auto full = std::make_unique<sparse::FullSparsePlanner<beacon::BeaconModel, Profile>>();
@@ -248,10 +248,10 @@ int bench_sparse(int argc, char** argv) {
           sparse::SparseParams improved = p;
           improved.leaf_expectation = true;
           using Adaptive = sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>;
-          beacon::Mission<Adaptive, Profile::kMaxParticles> mission(model, *adaptive, p, static_cast<std::uint64_t>(s));
+          sparse::ReplanningLoop<beacon::BeaconModel, Adaptive, Profile::kMaxParticles> mission(model, *adaptive, p, static_cast<std::uint64_t>(s));
           (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
           mission.start(*root);
-          world::BeaconWorld world(sc.mission, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
+          beacon::host::BeaconWorld world(sc.mission, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
           double total_full = 0.0, total_adaptive = 0.0;
           beacon::Point2 reading;
           bool have = false;
@@ -271,7 +271,7 @@ int bench_sparse(int argc, char** argv) {
             if (st.plan.certified) ++steps.certified;
             ++steps.outcomes[sparse::to_string(st.plan.outcome)];
             steps.regret_bounds.push_back(st.plan.regret_bound);
-            const world::WorldStep w = world.apply(st.action);
+            const beacon::host::WorldStep w = world.apply(st.action);
             if (w.collided) ++collisions;
             reading = w.reading;
             have = true;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "io/input_error.hpp"
 #include "sextant/base/bound_rules.hpp"
 
 namespace sextant::cli {
@@ -26,20 +27,6 @@ std::string shortest_text(double x);
 CLI::Validator finite_range(double lo, double hi);
 // A seed: a decimal integer in [0, 2^64 - 1].
 CLI::Validator seed_value();
-
-// A problem with an input file. what() is the whole message:
-// "FILE:LINE: FIELD: expected ...".
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Options that parse one by one but do not go together (e.g. a problem and
-// an input it does not read). what() is the whole message.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Runs `body` and turns errors into the contract's exit codes and a message
 // on stderr: InputError -> 3, UsageError -> 2, anything else -> 1.

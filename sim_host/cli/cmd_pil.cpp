@@ -25,12 +25,13 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "io/scenario.hpp"
+#include "fault_flags.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 #include "problems.hpp"
 #include "sextant/link/frame.hpp"
 #include "sextant/link/messages.hpp"
-#include "world/faults.hpp"
-#include "world/sim_board.hpp"
+#include "sextant/beacon/host/faults.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -38,7 +39,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The firmware as a child process speaking the link over two pipes.
-class RemoteFirmware final : public world::FirmwareEndpoint {
+class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
  public:
   RemoteFirmware(std::vector<std::string> argv, std::string target, double timeout_s)
       : argv_(std::move(argv)), target_(std::move(target)), timeout_s_(timeout_s) {}
@@ -55,7 +56,7 @@ class RemoteFirmware final : public world::FirmwareEndpoint {
     }
   }
 
-  world::CycleOutput cycle(const link::TickMsg& tick) override {
+  beacon::host::CycleOutput cycle(const link::TickMsg& tick) override {
     pending_ = {};
     send(tick);
     for (;;) {
@@ -63,7 +64,7 @@ class RemoteFirmware final : public world::FirmwareEndpoint {
       link::CommandMsg cmd;
       if (link::decode(f, cmd) != Status::ok) throw std::runtime_error("pil: malformed command from the firmware");
       if (cmd.step != tick.step) continue;  // an answer to an older (repeated) tick
-      world::CycleOutput out = std::move(pending_);
+      beacon::host::CycleOutput out = std::move(pending_);
       out.command = cmd;
       return out;
     }
@@ -170,7 +171,7 @@ class RemoteFirmware final : public world::FirmwareEndpoint {
         stats_ = decoder_.stats();
         if (f.type == static_cast<std::uint8_t>(type)) return f;
         if (f.type == static_cast<std::uint8_t>(link::MessageType::telemetry)) {
-          hal::TelemetryRecord r;
+          hal::StepRecord r;
           if (link::decode(f, r) == Status::ok) pending_.records.push_back(r);
         } else if (f.type == static_cast<std::uint8_t>(link::MessageType::log)) {
           link::LogMsg m;
@@ -205,7 +206,7 @@ class RemoteFirmware final : public world::FirmwareEndpoint {
   link::FrameDecoder decoder_;
   link::DecoderStats stats_{};
   link::HelloAckMsg ack_{};
-  world::CycleOutput pending_;
+  beacon::host::CycleOutput pending_;
 };
 
 // The build tree holding the `sextant` binary, and the image the README's
@@ -241,7 +242,7 @@ int cmd_pil(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool json = false;
   double timeout_s = 120.0;
-  world::FaultFlags fault_flags;
+  beacon::host::FaultFlags fault_flags;
   app.add_option("--target", target, "where the firmware runs")
       ->required()
       ->check(CLI::IsMember({"mps2-an500", "aarch64", "native"}));
@@ -254,17 +255,17 @@ int cmd_pil(int argc, char** argv) {
   app.add_option("--timeout", timeout_s, "seconds to wait for each answer of the firmware")
       ->check(finite_range(1.0, 3600.0));
   app.add_flag("--json", json, "print one JSON object");
-  world::add_fault_flags(app, fault_flags);
+  add_fault_flags(app, fault_flags);
   if (const std::optional<int> code = parse_arguments(app, argc, argv)) return *code;
 
   return run_guarded("pil", [&]() -> int {
     (void)closed_loop_problem(problem, "pil");
-    io::Scenario scenario;
-    if (!scenario_path.empty()) scenario = io::read_scenario(scenario_path);
+    beacon::host::ScenarioFile scenario;
+    if (!scenario_path.empty()) scenario = beacon::host::read_scenario(scenario_path);
     // The images carry the built-in mission (firmware/boards/*/main.cpp):
     // a scenario may change only the faults and the number of steps.
-    nlohmann::json wanted = io::scenario_to_json(scenario.mission);
-    nlohmann::json built_in = io::scenario_to_json(beacon::default_mission());
+    nlohmann::json wanted = beacon::host::scenario_to_json(scenario.mission);
+    nlohmann::json built_in = beacon::host::scenario_to_json(beacon::default_scenario());
     wanted.erase("steps");
     built_in.erase("steps");
     if (wanted != built_in) {
@@ -274,10 +275,10 @@ int cmd_pil(int argc, char** argv) {
                    scenario_path.c_str());
       return kExitUsage;
     }
-    world::LoopOptions options;
+    beacon::host::LoopOptions options;
     options.seed = seed;
     options.steps = steps > 0 ? steps : scenario.mission.steps;
-    options.faults = world::apply_fault_flags(world::faults_from_json(scenario.faults, scenario.source),
+    options.faults = beacon::host::apply_fault_flags(beacon::host::faults_from_json(scenario.faults, scenario.source),
                                               fault_flags);
     const fs::path firmware = firmware_path.empty() ? default_firmware(target) : fs::path(firmware_path);
     if (!fs::is_regular_file(firmware)) {
@@ -287,8 +288,8 @@ int cmd_pil(int argc, char** argv) {
                        " && cmake --build --preset ...)");
     }
     RemoteFirmware remote(emulator_command(target, firmware), target, timeout_s);
-    const world::LoopResult result = world::run_closed_loop(scenario.mission, options, remote);
-    const nlohmann::json out = world::loop_result_json(result, remote.describe());
+    const beacon::host::LoopResult result = beacon::host::run_closed_loop(scenario.mission, options, remote);
+    const nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
     for (const std::string& line : result.logs) std::fprintf(stderr, "firmware: %s\n", line.c_str());
     if (json) {
       print_json(out);

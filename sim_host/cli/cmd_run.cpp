@@ -12,14 +12,15 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "io/scenario.hpp"
+#include "fault_flags.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 #include "problems.hpp"
 #include "report/svg_bounds.hpp"
-#include "report/svg_trajectory.hpp"
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/beacon/host/trajectory_svg.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sparse_cli.hpp"
-#include "world/faults.hpp"
-#include "world/sim_board.hpp"
+#include "sextant/beacon/host/faults.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -42,57 +43,57 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 struct RunChoice {
-  world::ProfileKind profile = world::ProfileKind::default_profile;
-  world::FaultConfig faults{};
+  beacon::host::ProfileKind profile = beacon::host::ProfileKind::default_profile;
+  beacon::host::FaultConfig faults{};
 };
 
-int run_with(const io::Scenario& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
+int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
              const RunChoice& choice) {
-  const world::PlannerKind kind = o.planner == "full" ? world::PlannerKind::full : world::PlannerKind::adaptive;
+  const beacon::host::PlannerKind kind = o.planner == "full" ? beacon::host::PlannerKind::full : beacon::host::PlannerKind::adaptive;
   // --profile mcu runs exactly what the firmware images run (their settings);
   // the default profile takes the planner flags.
-  firmware::MissionConfig config = firmware::DefaultFirmware::config();
-  if (choice.profile == world::ProfileKind::mcu) {
-    config = firmware::McuFirmware::config();
+  firmware::MissionConfig config = beacon::DefaultFirmware::config();
+  if (choice.profile == beacon::host::ProfileKind::mcu) {
+    config = beacon::McuFirmware::config();
   } else {
     config.planner = to_params(o);
     config.filter_particles = o.particles;
   }
   if (o.deadline_ms > 0.0) config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
-  if (config.filter_particles > static_cast<int>(firmware::DefaultFirmware::kFilterCapacity)) {
-    throw std::runtime_error("--particles: at most " + std::to_string(firmware::DefaultFirmware::kFilterCapacity));
+  if (config.filter_particles > static_cast<int>(beacon::DefaultFirmware::kFilterCapacity)) {
+    throw std::runtime_error("--particles: at most " + std::to_string(beacon::DefaultFirmware::kFilterCapacity));
   }
-  auto fw = world::make_in_process_firmware(sc.mission, choice.profile, kind, config, o.deadline_ms > 0.0);
+  auto fw = beacon::host::make_in_process_firmware(sc.mission, choice.profile, kind, config, o.deadline_ms > 0.0);
 
   std::vector<StepRecord> records;
-  std::vector<report::TrajectoryStep> plot_steps;
+  std::vector<beacon::host::TrajectoryStep> plot_steps;
   report::BoundsSeries first_bounds;
   bool filter_failures = false;
-  world::LoopOptions lo;
+  beacon::host::LoopOptions lo;
   lo.steps = steps;
   lo.seed = o.seed;
   lo.faults = choice.faults;
-  lo.on_cycle = [&](const world::CycleInfo& c) {
-    const world::CycleOutput& out = *c.output;
+  lo.on_cycle = [&](const beacon::host::CycleInfo& c) {
+    const beacon::host::CycleOutput& out = *c.output;
     StepRecord rec;
     rec.action = out.command.acted ? static_cast<int>(out.command.action) : -1;
     rec.truth_before = c.truth_before;
     rec.truth_after = c.truth_after;
-    if (!out.records.empty()) rec.mean = {out.records.back().estimate[0], out.records.back().estimate[1]};
+    if (!out.records.empty()) rec.mean = {out.records.back().summary[0], out.records.back().summary[1]};  // the beacon summary: mean x, mean y, spread
     rec.reward = c.reward;
     rec.collided = c.collided;
     rec.at_goal = c.at_goal;
     rec.planning_s = c.wall_s;
-    const bool planned = !out.records.empty() && out.records.back().mode == hal::MissionMode::tracking;
+    const bool planned = !out.records.empty() && out.records.back().mode == hal::LoopMode::acting;
     rec.outcome = planned ? out.plan_outcome : std::string(hal::to_string(out.records.empty()
-                                                                              ? hal::MissionMode::holding
+                                                                              ? hal::LoopMode::holding
                                                                               : out.records.back().mode));
     rec.iterations = planned ? out.plan_iterations : 0;
     for (const std::string& line : out.logs) {
       if (line.find("filter:") == 0) filter_failures = true;
       std::fprintf(stderr, "step %d: firmware: %s\n", c.step + 1, line.c_str());
     }
-    report::TrajectoryStep ps;
+    beacon::host::TrajectoryStep ps;
     ps.truth = rec.truth_before;
     ps.particles = out.particles;
     plot_steps.push_back(std::move(ps));
@@ -108,7 +109,7 @@ int run_with(const io::Scenario& sc, const SparseCliOptions& o, int steps, const
                  rec.truth_before.x, rec.truth_before.y, rec.truth_after.x, rec.truth_after.y, rec.mean.x, rec.mean.y,
                  rec.reward, c.collided ? ", COLLISION" : "", c.at_goal ? ", goal reached" : "");
   };
-  const world::LoopResult result = world::run_closed_loop(sc.mission, lo, *fw);
+  const beacon::host::LoopResult result = beacon::host::run_closed_loop(sc.mission, lo, *fw);
   const nlohmann::json firmware_json = fw->describe();
   const bool reached = result.reached_goal;
   const int collisions = result.collisions;
@@ -131,7 +132,7 @@ int run_with(const io::Scenario& sc, const SparseCliOptions& o, int steps, const
     write_file(dir / "trajectory.csv", csv.str());
     const beacon::Point2 last = records.empty() ? sc.mission.true_start : records.back().truth_after;
     write_file(dir / "trajectory.svg",
-               report::trajectory_svg(sc.mission, plot_steps, last,
+               beacon::host::trajectory_svg(sc.mission, plot_steps, last,
                                       "beacon mission, " + o.planner + " planner, seed " + std::to_string(o.seed)));
     write_file(dir / "bounds.svg", report::bounds_svg(first_bounds, "root bounds of the first planning session (" +
                                                                         o.planner + ")"));
@@ -148,7 +149,7 @@ int run_with(const io::Scenario& sc, const SparseCliOptions& o, int steps, const
     for (const auto& r : records) j["actions"].push_back(r.action);
     j["planner"] = o.planner;
     j["memory_bytes"] = memory_bytes;
-    const nlohmann::json extra = world::loop_result_json(result, firmware_json);
+    const nlohmann::json extra = beacon::host::loop_result_json(result, firmware_json);
     for (const char* key : {"holds", "readings", "faults", "firmware"}) j[key] = extra[key];
     j["filter_weight_failures"] = filter_failures;
     j["final_position"] = {records.empty() ? sc.mission.true_start.x : records.back().truth_after.x,
@@ -179,16 +180,16 @@ int cmd_run(int argc, char** argv) {
   std::string profile = "default";
   app.add_option("--profile", profile, "default: the planner flags; mcu: the firmware images' settings")
       ->check(CLI::IsMember({"default", "mcu"}));
-  world::FaultFlags fault_flags;
-  world::add_fault_flags(app, fault_flags);
+  beacon::host::FaultFlags fault_flags;
+  add_fault_flags(app, fault_flags);
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant run", [&]() -> int {
     (void)closed_loop_problem(problem, "run");
-    const io::Scenario sc = scenario_path.empty() ? io::Scenario{} : io::read_scenario(scenario_path);
+    const beacon::host::ScenarioFile sc = scenario_path.empty() ? beacon::host::ScenarioFile{} : beacon::host::read_scenario(scenario_path);
     const int n = steps > 0 ? steps : sc.mission.steps;
     RunChoice choice;
-    choice.profile = profile == "mcu" ? world::ProfileKind::mcu : world::ProfileKind::default_profile;
-    choice.faults = world::apply_fault_flags(world::faults_from_json(sc.faults, sc.source), fault_flags);
+    choice.profile = profile == "mcu" ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile;
+    choice.faults = beacon::host::apply_fault_flags(beacon::host::faults_from_json(sc.faults, sc.source), fault_flags);
     return run_with(sc, o, n, out_dir, choice);
   });
 }

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/pomdp_file.hpp"
 
 namespace sextant::io {

@@ -9,7 +9,7 @@
 #include <optional>
 #include <unordered_map>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/cassandra_lexer.hpp"
 #include "io/cassandra_rewards.hpp"
 #include "io/pomdp_file.hpp"

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/text_file.hpp"
 
 namespace sextant::io {

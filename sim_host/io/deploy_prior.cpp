@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/text_file.hpp"
 #include "sextant/base/random.hpp"
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/cpu_clock.hpp"
 #include "sextant/infospace/marginals.hpp"
 #include "sextant/infospace/sqrt_information.hpp"

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 
 namespace sextant::io {
 

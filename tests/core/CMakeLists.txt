@@ -7,13 +7,14 @@ foreach(source ${SEXTANT_CORE_TESTS})
 endforeach()
 
 # The capacity limits of the planners' profiles (sparse/profile_limits.hpp,
-# pomdp/exact_profiles.hpp, firmware/profiles.hpp): a profile one past a
+# pomdp/exact_profiles.hpp, firmware/profile.hpp): a profile one past a
 # limit must not compile, and the compiler must name the limit; every
 # capacity at its limit compiles. The compiler runs as the test (host only).
 if(SEXTANT_TARGET STREQUAL "host")
   set(limits_source ${CMAKE_CURRENT_SOURCE_DIR}/limits/profile_over_limit.cpp)
   set(limits_compile ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/core/include
-      -I${PROJECT_SOURCE_DIR}/hal/include -I${PROJECT_SOURCE_DIR}/firmware/include)
+      -I${PROJECT_SOURCE_DIR}/hal/include -I${PROJECT_SOURCE_DIR}/firmware/include
+      -I${PROJECT_SOURCE_DIR}/apps/beacon/include)
   add_test(NAME core_profile_limits_at_limit COMMAND ${limits_compile} -DSPARSE_PARTICLES=65536 -DSPARSE_ACTIONS=8
            -DSPARSE_DEPTH=255 -DSPARSE_STORED_DEPTH=255 -DEXACT_ACTIONS=32767 -DEXACT_DEPTH=255
            -DFIRMWARE_ACTIONS=8 -DFIRMWARE_FILTER_PARTICLES=32 ${limits_source})
@@ -26,7 +27,7 @@ if(SEXTANT_TARGET STREQUAL "host")
     "stored_depth|-DSPARSE_STORED_DEPTH=4|kMaxStoredDepth: at most kMaxDepth"
     "exact_actions|-DEXACT_ACTIONS=32768|max_actions: PropagatedNode::action is 16-bit"
     "exact_depth|-DEXACT_DEPTH=256|max_depth: PosteriorNode::depth is 8-bit"
-    "beacon_actions|-DFIRMWARE_ACTIONS=3|kMaxActions: the beacon model's actions"
+    "beacon_actions|-DFIRMWARE_ACTIONS=3|kMaxActions: the application's actions must fit the profile"
     "filter_particles|-DFIRMWARE_FILTER_PARTICLES=33|filter_particles: at most kFilterCapacity")
   foreach(case IN LISTS limit_cases)
     string(REPLACE "|" ";" fields "${case}")

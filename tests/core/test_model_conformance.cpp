@@ -11,7 +11,7 @@
 #include <span>
 
 #include "alloc_guard.hpp"
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/model/conformance.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "test_models.hpp"
@@ -56,7 +56,7 @@ ConformanceReport check_tabular(const Model& m) {
 // The default mission's initial belief, plus the goal (the largest reward)
 // and an obstacle's centre (the penalty).
 struct Beacon {
-  beacon::BeaconMission mission = beacon::default_mission();
+  beacon::Scenario mission = beacon::default_scenario();
   sparse::ParticleBelief<beacon::Point2, 16> belief;
   beacon::Point2 states[10];
 

@@ -9,7 +9,7 @@
 
 #include "alloc_guard.hpp"
 #include "on_mcu.hpp"
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
@@ -25,7 +25,7 @@ using Full = FullSparsePlanner<BeaconModel, DefaultProfile>;
 using Adaptive = AdaptiveSparsePlanner<BeaconModel, DefaultProfile>;
 
 struct Fixture {
-  beacon::BeaconMission mission = beacon::default_mission();
+  beacon::Scenario mission = beacon::default_scenario();
   BeaconModel model{mission.model};
   ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
   std::unique_ptr<Full> full = std::make_unique<Full>();

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "alloc_guard.hpp"
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
@@ -27,7 +27,7 @@ using DefaultFull = FullSparsePlanner<BeaconModel, DefaultProfile>;
 // the robot's belief, the mission parameters.
 constexpr std::size_t kMcuBudget = 512 * 1024;
 constexpr std::size_t kMcuMissionBytes =
-    sizeof(McuAdaptive) + sizeof(ParticleBelief<Point2, McuProfile::kMaxParticles>) + sizeof(beacon::BeaconMission);
+    sizeof(McuAdaptive) + sizeof(ParticleBelief<Point2, McuProfile::kMaxParticles>) + sizeof(beacon::Scenario);
 static_assert(kMcuMissionBytes < kMcuBudget / 2, "the MCU profile must leave half of the 512 KiB free");
 
 TEST_CASE("workspace sizes of the default and the MCU profile") {
@@ -44,7 +44,7 @@ TEST_CASE("workspace sizes of the default and the MCU profile") {
 TEST_CASE("the MCU profile plans the default mission without heap and reports pool limits") {
   static McuAdaptive planner;  // static: as on the board, not on the stack
   static McuFull full;
-  const beacon::BeaconMission m = beacon::default_mission();
+  const beacon::Scenario m = beacon::default_scenario();
   const BeaconModel model(m.model);
   ParticleBelief<Point2, McuProfile::kMaxParticles> belief;
   REQUIRE(beacon::sample_initial_belief(m, 32, 3, belief) == Status::ok);

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/model/knowledge.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -67,7 +67,7 @@ template <typename M>
 using Adaptive = AdaptiveSparsePlanner<M, Profile>;
 
 struct Fixture {
-  beacon::BeaconMission mission = beacon::default_mission();
+  beacon::Scenario mission = beacon::default_scenario();
   BeaconModel model{mission.model};
   ParticleBelief<Point2, Profile::kMaxParticles> root;
   Fixture() { REQUIRE(beacon::sample_initial_belief(mission, 12, 5, root) == Status::ok); }

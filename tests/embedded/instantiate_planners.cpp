@@ -9,10 +9,10 @@
 
 #include "sextant/base/deadline.hpp"
 #include "sextant/beacon/beacon_model.hpp"
-#include "sextant/beacon/mission.hpp"
+#include "sextant/sparse/replanning_loop.hpp"
 #include "sextant/firmware/link_runner.hpp"
-#include "sextant/firmware/mission.hpp"
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/firmware/mission_loop.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
@@ -78,20 +78,28 @@ template void embedded_check::plan_all<TabularGenerative, sparse::McuProfile, sp
     const sparse::SparseParams&, const Deadline&, sparse::FullSparsePlanner<TabularGenerative, sparse::McuProfile>&,
     sparse::AdaptiveSparsePlanner<TabularGenerative, sparse::McuProfile>&);
 
-// The beacon mission loop and the firmware's mission application, with either planner of either firmware profile.
-template class beacon::Mission<firmware::McuFirmware::Planner, firmware::McuFirmware::kFilterCapacity>;
-template class beacon::Mission<firmware::DefaultFirmware::Planner, firmware::DefaultFirmware::kFilterCapacity>;
-template class beacon::Mission<sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
-                               firmware::McuFirmware::kFilterCapacity>;
-template class beacon::Mission<sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
-                               firmware::DefaultFirmware::kFilterCapacity>;
-template class firmware::MissionApp<firmware::McuFirmware::Planner, firmware::McuFirmware::kFilterCapacity>;
-template class firmware::MissionApp<firmware::DefaultFirmware::Planner, firmware::DefaultFirmware::kFilterCapacity>;
-template class firmware::MissionApp<sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
-                                    firmware::McuFirmware::kFilterCapacity>;
-template class firmware::MissionApp<sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
-                                    firmware::DefaultFirmware::kFilterCapacity>;
-template class firmware::LinkRunner<firmware::McuFirmware>;
-template class firmware::LinkRunner<firmware::DefaultFirmware>;
+// The replanning loop and the firmware's mission loop, on the beacon
+// application, with either planner of either firmware profile.
+template class sparse::ReplanningLoop<beacon::BeaconModel, beacon::McuFirmware::Planner,
+                                      beacon::McuFirmware::kFilterCapacity>;
+template class sparse::ReplanningLoop<beacon::BeaconModel, beacon::DefaultFirmware::Planner,
+                                      beacon::DefaultFirmware::kFilterCapacity>;
+template class sparse::ReplanningLoop<beacon::BeaconModel, sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
+                                      beacon::McuFirmware::kFilterCapacity>;
+template class sparse::ReplanningLoop<beacon::BeaconModel,
+                                      sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
+                                      beacon::DefaultFirmware::kFilterCapacity>;
+template class firmware::MissionLoop<beacon::MissionAdapter, beacon::McuFirmware::Planner,
+                                     beacon::McuFirmware::kFilterCapacity>;
+template class firmware::MissionLoop<beacon::MissionAdapter, beacon::DefaultFirmware::Planner,
+                                     beacon::DefaultFirmware::kFilterCapacity>;
+template class firmware::MissionLoop<beacon::MissionAdapter,
+                                     sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
+                                     beacon::McuFirmware::kFilterCapacity>;
+template class firmware::MissionLoop<beacon::MissionAdapter,
+                                     sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
+                                     beacon::DefaultFirmware::kFilterCapacity>;
+template class firmware::LinkRunner<beacon::McuFirmware>;
+template class firmware::LinkRunner<beacon::DefaultFirmware>;
 
 }  // namespace sextant

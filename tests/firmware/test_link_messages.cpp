@@ -29,14 +29,14 @@ Frame through_the_link(const Message& m, std::uint16_t seq) {
 
 }  // namespace
 
-TEST_CASE("tick messages keep every field, including NaN and infinities") {
+TEST_CASE("tick messages keep every field, the reading's bytes among them") {
   test::AllocationGuard guard;
   TickMsg m;
   m.step = 123456;
   m.time_us = 0x0123456789ABCDEFull;
   m.has_reading = true;
-  m.reading.beacon = 2;
-  m.reading.measurement = {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()};
+  m.reading.size = kMaxReadingBytes;
+  for (std::size_t i = 0; i < kMaxReadingBytes; ++i) m.reading.bytes[i] = static_cast<std::uint8_t>(0xFF - 3 * i);
   m.reading.timestamp_us = 99;
   m.reading.valid = true;
   const Frame f = through_the_link(m, 7);
@@ -45,28 +45,34 @@ TEST_CASE("tick messages keep every field, including NaN and infinities") {
   CHECK(out.step == m.step);
   CHECK(out.time_us == m.time_us);
   CHECK(out.has_reading);
-  CHECK(out.reading.beacon == 2);
-  CHECK(std::isnan(out.reading.measurement[0]));
-  CHECK(std::isinf(out.reading.measurement[1]));
-  CHECK(out.reading.measurement[1] < 0.0);
+  CHECK(out.reading.size == kMaxReadingBytes);
+  CHECK(out.reading.bytes == m.reading.bytes);
   CHECK(out.reading.timestamp_us == 99);
   CHECK(out.reading.valid);
   CHECK(guard.allocations() == 0);
 }
 
-TEST_CASE("doubles cross the link bit for bit") {
+TEST_CASE("a tick whose reading is longer than kMaxReadingBytes is neither encoded nor decoded") {
   TickMsg m;
-  m.reading.measurement = {0.1, -1.0e-300};
-  const Frame f = through_the_link(m, 1);
+  m.has_reading = true;
+  m.reading.size = kMaxReadingBytes + 1;
+  std::array<std::uint8_t, kMaxPayload> payload{};
+  CHECK(encode(m, payload) == 0);
+  // The same claim forged on the wire: a size byte past the limit.
+  TickMsg ok;
+  ok.reading.size = 2;
+  const std::size_t n = encode(ok, payload);
+  REQUIRE(n > 0);
+  payload[4 + 8 + 1 + 8 + 1] = static_cast<std::uint8_t>(kMaxReadingBytes + 1);
+  std::array<std::uint8_t, kMaxFrameSize> frame{};
+  const std::size_t fn =
+      encode_frame(static_cast<std::uint8_t>(MessageType::tick), 1, std::span<const std::uint8_t>(payload.data(), n), frame);
+  FrameDecoder decoder;
+  REQUIRE(decoder.write(std::span<const std::uint8_t>(frame.data(), fn)) == fn);
+  Frame f;
+  REQUIRE(decoder.next(f));
   TickMsg out;
-  REQUIRE(decode(f, out) == Status::ok);
-  std::uint64_t a = 0, b = 0;
-  std::memcpy(&a, &m.reading.measurement[0], 8);
-  std::memcpy(&b, &out.reading.measurement[0], 8);
-  CHECK(a == b);
-  std::memcpy(&a, &m.reading.measurement[1], 8);
-  std::memcpy(&b, &out.reading.measurement[1], 8);
-  CHECK(a == b);
+  CHECK(decode(f, out) == Status::invalid_argument);
 }
 
 TEST_CASE("hello, hello_ack, command and telemetry round-trip") {
@@ -91,24 +97,24 @@ TEST_CASE("hello, hello_ack, command and telemetry round-trip") {
   CHECK(cmd_out.acted);
   CHECK(cmd_out.action == 3);
 
-  hal::TelemetryRecord rec;
+  hal::StepRecord rec;
   rec.step = 5;
   rec.time_us = 5000000;
-  rec.mode = hal::MissionMode::holding;
+  rec.mode = hal::LoopMode::holding;
   rec.action = 1;
   rec.acted = false;
-  rec.estimate = {1.5, -2.25};
-  rec.spread = 0.125;
+  rec.summary = {1.5, -2.25, 0.125, 0.0};
   rec.readings_accepted = 10;
   rec.readings_rejected = 3;
   rec.plan_status = Status::deadline_reached;
   rec.plan_time_us = 777;
-  hal::TelemetryRecord rec_out;
+  hal::StepRecord rec_out;
   REQUIRE(decode(through_the_link(rec, 4), rec_out) == Status::ok);
   CHECK(rec_out.step == 5);
-  CHECK(rec_out.mode == hal::MissionMode::holding);
+  CHECK(rec_out.mode == hal::LoopMode::holding);
   CHECK_FALSE(rec_out.acted);
-  CHECK(rec_out.estimate[1] == doctest::Approx(-2.25));
+  CHECK(rec_out.summary[1] == doctest::Approx(-2.25));
+  CHECK(rec_out.summary[2] == doctest::Approx(0.125));
   CHECK(rec_out.readings_rejected == 3);
   CHECK(rec_out.plan_status == Status::deadline_reached);
   CHECK(rec_out.plan_time_us == 777);
@@ -153,10 +159,10 @@ TEST_CASE("malformed payloads are refused and leave the message untouched") {
     CHECK(out.action == 99);
   }
   SUBCASE("a telemetry mode out of range") {
-    hal::TelemetryRecord rec;
+    hal::StepRecord rec;
     Frame t = through_the_link(rec, 2);
     t.payload[12] = 9;  // the mode byte follows step (4) and time (8)
-    hal::TelemetryRecord rec_out;
+    hal::StepRecord rec_out;
     CHECK(decode(t, rec_out) == Status::invalid_argument);
   }
   SUBCASE("a log line with a NUL inside") {
@@ -170,7 +176,7 @@ TEST_CASE("malformed payloads are refused and leave the message untouched") {
 TEST_CASE("every message fits one frame") {
   std::array<std::uint8_t, kMaxPayload> payload{};
   CHECK(encode(TickMsg{}, payload) > 0);
-  CHECK(encode(hal::TelemetryRecord{}, payload) > 0);
+  CHECK(encode(hal::StepRecord{}, payload) > 0);
   CHECK(encode(make_log(hal::LogLevel::info, "x"), payload) > 0);
   // A shutdown frame has no payload.
   std::array<std::uint8_t, kMaxFrameSize> buf{};

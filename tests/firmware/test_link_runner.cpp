@@ -6,7 +6,7 @@
 
 #include "alloc_guard.hpp"
 #include "sextant/firmware/link_runner.hpp"
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 
 using namespace sextant;
 using namespace sextant::firmware;
@@ -14,7 +14,7 @@ using namespace sextant::firmware;
 namespace {
 
 // Host -> firmware bytes are scripted; firmware -> host bytes are collected.
-class MemoryStream final : public ByteStream {
+class MemoryStream final : public hal::ByteStream {
  public:
   std::vector<std::uint8_t> input;
   std::vector<std::uint8_t> output;
@@ -37,14 +37,16 @@ void put(std::vector<std::uint8_t>& v, const Message& m, std::uint16_t seq, std:
   v.insert(v.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(keep == 0 ? n : keep));
 }
 
-link::TickMsg tick(std::uint32_t step, const beacon::BeaconMission& mission) {
+link::TickMsg tick(std::uint32_t step, const beacon::Scenario& mission) {
   link::TickMsg t;
   t.step = step;
   t.time_us = 1'000'000ull * step;
   if (step > 0) {
     t.has_reading = true;
-    t.reading.measurement = {mission.true_start.x - mission.model.beacons[0].x + 0.01 * step,
-                             mission.true_start.y - mission.model.beacons[0].y};
+    beacon::BeaconReading r;
+    r.measurement = {mission.true_start.x - mission.model.beacons[0].x + 0.01 * step,
+                     mission.true_start.y - mission.model.beacons[0].y};
+    t.reading.size = static_cast<std::uint8_t>(beacon::encode_reading(r, t.reading.bytes));
     t.reading.timestamp_us = t.time_us;
     t.reading.valid = true;
   }
@@ -54,9 +56,10 @@ link::TickMsg tick(std::uint32_t step, const beacon::BeaconMission& mission) {
 }  // namespace
 
 TEST_CASE("the firmware loop answers hello and ticks, ignores garbage and repeats, ends on shutdown") {
-  static const beacon::BeaconMission mission = beacon::default_mission();
+  static const beacon::Scenario mission = beacon::default_scenario();
   static MemoryStream stream;
-  static LinkRunner<McuFirmware> runner(mission, stream);
+  static beacon::MissionAdapter adapter(mission);
+  static LinkRunner<beacon::McuFirmware> runner(adapter, stream);
   std::vector<std::uint8_t>& in = stream.input;
   const std::uint8_t garbage[] = {0x00, 0xA5, 0x17, 0xA5, 0x5A, 0x01};
   in.insert(in.end(), garbage, garbage + sizeof(garbage));
@@ -95,7 +98,7 @@ TEST_CASE("the firmware loop answers hello and ticks, ignores garbage and repeat
       link::HelloAckMsg ack;
       REQUIRE(link::decode(f, ack) == Status::ok);
       CHECK(ack.particles == 32);
-      CHECK(ack.workspace_bytes == LinkRunner<McuFirmware>::workspace_bytes());
+      CHECK(ack.workspace_bytes == LinkRunner<beacon::McuFirmware>::workspace_bytes());
       ++acks;
     } else if (f.type == static_cast<std::uint8_t>(link::MessageType::telemetry)) {
       ++telemetry;

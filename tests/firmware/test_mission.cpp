@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "alloc_guard.hpp"
-#include "sextant/beacon/beacon_mission.hpp"
-#include "sextant/firmware/mission.hpp"
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/firmware/mission_loop.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/hal/empty_hal.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
@@ -23,10 +23,10 @@ using namespace sextant::mission_test;
 namespace {
 
 // What the sensor would report for the true position `x` (beacon 0, no noise).
-hal::BeaconReading reading_at(const beacon::BeaconMission& m, beacon::Point2 x, std::uint64_t t) {
-  hal::BeaconReading r;
-  r.beacon = 0;
-  r.measurement = {x.x - m.model.beacons[0].x, x.y - m.model.beacons[0].y};
+Reading reading_at(const beacon::Scenario& m, beacon::Point2 x, std::uint64_t t) {
+  Reading r;
+  r.value.beacon = 0;
+  r.value.measurement = {x.x - m.model.beacons[0].x, x.y - m.model.beacons[0].y};
   r.timestamp_us = t;
   r.valid = true;
   return r;
@@ -35,8 +35,8 @@ hal::BeaconReading reading_at(const beacon::BeaconMission& m, beacon::Point2 x, 
 }  // namespace
 
 TEST_CASE("start refuses settings out of range") {
-  const beacon::BeaconMission mission = beacon::default_mission();
-  hal::EmptyHal board;
+  const beacon::Scenario mission = beacon::default_scenario();
+  Board board;
   MissionConfig bad = small_config();
   bad.sensor_timeout_us = 0;
   App app(mission, bad, planner(), board.hal());
@@ -45,86 +45,86 @@ TEST_CASE("start refuses settings out of range") {
   too_many.filter_particles = 33;
   App app2(mission, too_many, planner(), board.hal());
   CHECK(app2.start(1) == Status::invalid_argument);
-  MissionConfig nan_gate = small_config();
-  nan_gate.gate.innovation_chi2 = std::numeric_limits<double>::quiet_NaN();
-  App app3(mission, nan_gate, planner(), board.hal());
+  beacon::GateConfig nan_gate;
+  nan_gate.innovation_chi2 = std::numeric_limits<double>::quiet_NaN();
+  App app3(mission, small_config(), planner(), board.hal(), nan_gate);
   CHECK(app3.start(1) == Status::invalid_argument);
 }
 
 TEST_CASE("the gate rejects each kind of bad reading for its own reason") {
-  const beacon::BeaconMission mission = beacon::default_mission();
-  hal::EmptyHal board;
+  const beacon::Scenario mission = beacon::default_scenario();
+  Board board;
   App app(mission, small_config(), planner(), board.hal());
   REQUIRE(app.start(7) == Status::ok);
   board.clock.set(kSecond);
   const beacon::Point2 truth = mission.true_start;
 
-  hal::BeaconReading good = reading_at(mission, truth, kSecond);
-  hal::BeaconReading flagged = good;
+  Reading good = reading_at(mission, truth, kSecond);
+  Reading flagged = good;
   flagged.valid = false;
-  flagged.measurement[0] += 0.01;
-  hal::BeaconReading nan = good;
-  nan.measurement[1] = std::numeric_limits<double>::quiet_NaN();
-  hal::BeaconReading inf = good;
-  inf.measurement[0] = std::numeric_limits<double>::infinity();
-  hal::BeaconReading far = good;
-  far.measurement[0] = 1.0e6;
-  hal::BeaconReading unknown = good;
-  unknown.beacon = 5;
-  unknown.measurement[0] += 0.02;
-  hal::BeaconReading old = good;
+  flagged.value.measurement[0] += 0.01;
+  Reading nan = good;
+  nan.value.measurement[1] = std::numeric_limits<double>::quiet_NaN();
+  Reading inf = good;
+  inf.value.measurement[0] = std::numeric_limits<double>::infinity();
+  Reading far = good;
+  far.value.measurement[0] = 1.0e6;
+  Reading unknown = good;
+  unknown.value.beacon = 5;
+  unknown.value.measurement[0] += 0.02;
+  Reading old = good;
   old.timestamp_us = 0;  // 1 s old: beyond max_age
-  old.measurement[0] += 0.03;
-  hal::BeaconReading outlier = good;
-  outlier.measurement[0] += 4.0;  // 4 m off: far outside the belief's spread
-  for (const hal::BeaconReading& r : {flagged, nan, inf, far, unknown, old, outlier, good}) REQUIRE(board.sensor.push(r));
+  old.value.measurement[0] += 0.03;
+  Reading outlier = good;
+  outlier.value.measurement[0] += 4.0;  // 4 m off: far outside the belief's spread
+  for (const Reading& r : {flagged, nan, inf, far, unknown, old, outlier, good}) REQUIRE(board.sensor.push(r));
 
   test::AllocationGuard guard;
   const CycleReport report = app.cycle();
   CHECK(guard.allocations() == 0);
   CHECK(report.readings_seen == 8);
   CHECK(report.reading_used);
-  const GateCounts& c = app.gate_counts();
-  CHECK(c.by_verdict[static_cast<int>(GateVerdict::flagged_invalid)] == 1);
-  CHECK(c.by_verdict[static_cast<int>(GateVerdict::not_finite)] == 2);
-  CHECK(c.by_verdict[static_cast<int>(GateVerdict::out_of_range)] == 1);
-  CHECK(c.by_verdict[static_cast<int>(GateVerdict::unknown_beacon)] == 1);
-  CHECK(c.by_verdict[static_cast<int>(GateVerdict::stale)] == 1);
-  CHECK(c.by_verdict[static_cast<int>(GateVerdict::outlier)] == 1);
+  const auto& c = app.gate_counts();
+  CHECK(c.by_verdict[static_cast<int>(beacon::GateVerdict::flagged_invalid)] == 1);
+  CHECK(c.by_verdict[static_cast<int>(beacon::GateVerdict::not_finite)] == 2);
+  CHECK(c.by_verdict[static_cast<int>(beacon::GateVerdict::out_of_range)] == 1);
+  CHECK(c.by_verdict[static_cast<int>(beacon::GateVerdict::unknown_beacon)] == 1);
+  CHECK(c.by_verdict[static_cast<int>(beacon::GateVerdict::stale)] == 1);
+  CHECK(c.by_verdict[static_cast<int>(beacon::GateVerdict::outlier)] == 1);
   CHECK(c.accepted() == 1);
 
   // The same bits again next cycle: a stuck sensor.
   board.clock.set(2 * kSecond);
-  hal::BeaconReading stuck = good;
+  Reading stuck = good;
   stuck.timestamp_us = 2 * kSecond;
   REQUIRE(board.sensor.push(stuck));
   app.cycle();
-  CHECK(app.gate_counts().by_verdict[static_cast<int>(GateVerdict::stuck)] == 1);
+  CHECK(app.gate_counts().by_verdict[static_cast<int>(beacon::GateVerdict::stuck)] == 1);
 }
 
 TEST_CASE("without valid readings the robot holds still, says so, and resumes when they return") {
-  const beacon::BeaconMission mission = beacon::default_mission();
-  hal::EmptyHal board;
+  const beacon::Scenario mission = beacon::default_scenario();
+  Board board;
   App app(mission, small_config(), planner(), board.hal());
   REQUIRE(app.start(3) == Status::ok);
   // Cycles at 1 s intervals with no readings at all.
   for (int k = 1; k <= 3; ++k) {
     board.clock.set(static_cast<std::uint64_t>(k) * kSecond);
     const CycleReport r = app.cycle();
-    CHECK(r.mode == hal::MissionMode::tracking);
+    CHECK(r.mode == hal::LoopMode::acting);
     CHECK(r.acted);
   }
   board.clock.set(4 * kSecond);
   CycleReport r = app.cycle();
-  CHECK(r.mode == hal::MissionMode::holding);
+  CHECK(r.mode == hal::LoopMode::holding);
   CHECK_FALSE(r.acted);
-  CHECK(board.drive.holding());
+  CHECK(board.actuator.holding());
   CHECK(std::strstr(board.telemetry.last_line(), "sensor lost") != nullptr);
-  CHECK(board.telemetry.last_record().mode == hal::MissionMode::holding);
+  CHECK(board.telemetry.last_record().mode == hal::LoopMode::holding);
   const std::uint32_t lines = board.telemetry.lines();
   board.clock.set(5 * kSecond);
   r = app.cycle();
-  CHECK(r.mode == hal::MissionMode::holding);
+  CHECK(r.mode == hal::LoopMode::holding);
   CHECK(board.telemetry.lines() == lines);  // said once, not every cycle
   // A reading consistent with the belief brings the robot back. (The robot
   // moved three times before holding, so the reading is at the estimate.)
@@ -133,18 +133,18 @@ TEST_CASE("without valid readings the robot holds still, says so, and resumes wh
   REQUIRE(board.sensor.push(reading_at(mission, {est[0], est[1]}, 6 * kSecond)));
   r = app.cycle();
   CHECK(r.reading_used);
-  CHECK(r.mode == hal::MissionMode::tracking);
+  CHECK(r.mode == hal::LoopMode::acting);
   CHECK(r.acted);
-  CHECK_FALSE(board.drive.holding());
+  CHECK_FALSE(board.actuator.holding());
   CHECK(std::strstr(board.telemetry.last_line(), "resuming") != nullptr);
 }
 
 TEST_CASE("closed loop on the empty board reaches the default mission's goal") {
   // The truth moves by the same model (its own random stream); readings are
   // the model's noisy observations of it.
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   const beacon::BeaconModel model(mission.model);
-  hal::EmptyHal board;
+  Board board;
   MissionConfig config = small_config();
   App app(mission, config, planner(), board.hal());
   REQUIRE(app.start(11) == Status::ok);
@@ -158,8 +158,8 @@ TEST_CASE("closed loop on the empty board reaches the default mission's goal") {
     board.clock.set(t);
     if (k > 0) {
       const beacon::Point2 z = model.sample_observation(truth, 0, world, static_cast<std::uint32_t>(2 * k + 1));
-      hal::BeaconReading r;
-      r.measurement = {z.x, z.y};
+      Reading r;
+      r.value.measurement = {z.x, z.y};
       r.timestamp_us = t;
       r.valid = true;
       REQUIRE(board.sensor.push(r));
@@ -177,11 +177,11 @@ TEST_CASE("closed loop on the empty board reaches the default mission's goal") {
 }
 
 TEST_CASE("the footprint of each firmware profile (the table of docs/targets.md)") {
-  using McuApp = MissionApp<firmware::McuFirmware::Planner, firmware::McuFirmware::kFilterCapacity>;
-  using DefaultApp = MissionApp<firmware::DefaultFirmware::Planner, firmware::DefaultFirmware::kFilterCapacity>;
-  MESSAGE("mcu: planner " << sizeof(firmware::McuFirmware::Planner) << " bytes, app " << sizeof(McuApp)
-                          << " bytes; default: planner " << sizeof(firmware::DefaultFirmware::Planner) << " bytes, app "
+  using McuApp = AppOf<beacon::McuFirmware::Planner, beacon::McuFirmware::kFilterCapacity>;
+  using DefaultApp = AppOf<beacon::DefaultFirmware::Planner, beacon::DefaultFirmware::kFilterCapacity>;
+  MESSAGE("mcu: planner " << sizeof(beacon::McuFirmware::Planner) << " bytes, app " << sizeof(McuApp)
+                          << " bytes; default: planner " << sizeof(beacon::DefaultFirmware::Planner) << " bytes, app "
                           << sizeof(DefaultApp) << " bytes");
   // The MCU image holds the planner and the app in 512 KiB with room for the stack and the rest.
-  CHECK(sizeof(firmware::McuFirmware::Planner) + sizeof(McuApp) < 384u * 1024);
+  CHECK(sizeof(beacon::McuFirmware::Planner) + sizeof(McuApp) < 384u * 1024);
 }

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <cstring>
 
-#include "sextant/beacon/beacon_mission.hpp"
-#include "sextant/firmware/mission.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/firmware/mission_loop.hpp"
 #include "sextant/hal/counter_clock.hpp"
 #include "sextant/hal/empty_hal.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -22,11 +22,11 @@ using namespace sextant::mission_test;
 namespace {
 
 // A reading at the belief's estimate (so the innovation gate passes it).
-hal::BeaconReading reading_at_estimate(const beacon::BeaconMission& m, const App& app, std::uint64_t t) {
+Reading reading_at_estimate(const beacon::Scenario& m, const App& app, std::uint64_t t) {
   const std::array<double, 2> est = app.estimate();
-  hal::BeaconReading r;
-  r.beacon = 0;
-  r.measurement = {est[0] - m.model.beacons[0].x + 1e-3 * static_cast<double>(t % 997),
+  Reading r;
+  r.value.beacon = 0;
+  r.value.measurement = {est[0] - m.model.beacons[0].x + 1e-3 * static_cast<double>(t % 997),
                    est[1] - m.model.beacons[0].y};
   r.timestamp_us = t;
   r.valid = true;
@@ -55,10 +55,10 @@ bool said(const hal::RecordingTelemetry& t, const char* what) { return std::strs
 }  // namespace
 
 TEST_CASE("the first cycle plans and acts, whatever the clock read at start") {
-  const beacon::BeaconMission mission = beacon::default_mission();
-  hal::EmptyHal board;
+  const beacon::Scenario mission = beacon::default_scenario();
+  Board board;
   SettableClock clock;
-  const hal::Hal hal{board.sensor, board.drive, clock, board.telemetry};
+  const hal::Hal hal{board.sensor, board.actuator, clock, board.telemetry};
   App app(mission, small_config(), planner(), hal);
   // The board read "time since boot" at start, then the mission's own time
   // base (about 0) from its first cycle on. Such a step back is no sensor loss.
@@ -66,16 +66,16 @@ TEST_CASE("the first cycle plans and acts, whatever the clock read at start") {
   REQUIRE(app.start(5) == Status::ok);
   clock.now_ = 0;
   const CycleReport r = app.cycle();
-  CHECK(r.mode == hal::MissionMode::tracking);
+  CHECK(r.mode == hal::LoopMode::acting);
   CHECK(r.acted);
   CHECK(board.telemetry.lines() == 0);
 }
 
 TEST_CASE("a clock that starts at an arbitrary value") {
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   for (const std::uint64_t start : {0x0ull, 123'456'789ull, 0xFFFFFF0000000000ull}) {
     CAPTURE(start);
-    hal::EmptyHal board;
+    Board board;
     board.clock.set(start);
     App app(mission, small_config(), planner(), board.hal());
     REQUIRE(app.start(9) == Status::ok);
@@ -84,25 +84,25 @@ TEST_CASE("a clock that starts at an arbitrary value") {
       board.clock.set(t);
       if (k > 0) REQUIRE(board.sensor.push(reading_at_estimate(mission, app, t)));
       const CycleReport r = app.cycle();
-      CHECK(r.mode == hal::MissionMode::tracking);
+      CHECK(r.mode == hal::LoopMode::acting);
       CHECK(r.acted);
       CHECK(board.telemetry.last_record().time_us == t);
     }
     // And a real loss is still seen: no reading for longer than the timeout.
     board.clock.set(start + 7 * kSecond);
-    CHECK(app.cycle().mode == hal::MissionMode::holding);
+    CHECK(app.cycle().mode == hal::LoopMode::holding);
     CHECK(said(board.telemetry, "sensor lost"));
   }
 }
 
 TEST_CASE("a 32-bit hardware counter that wraps during the mission") {
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   constexpr std::uint64_t kTicksPerUs = 25;
   // 1.5 s before the counter wraps (it wraps every 171.8 s at 25 MHz).
   FakeCounter counter(static_cast<std::uint32_t>(0x100000000ull - 1'500'000 * kTicksPerUs));
   hal::CounterClock clock(counter, kTicksPerUs);
-  hal::EmptyHal board;
-  const hal::Hal hal{board.sensor, board.drive, clock, board.telemetry};
+  Board board;
+  const hal::Hal hal{board.sensor, board.actuator, clock, board.telemetry};
   App app(mission, small_config(), planner(), hal);
   REQUIRE(app.start(13) == Status::ok);
   std::uint64_t previous = 0;
@@ -112,36 +112,36 @@ TEST_CASE("a 32-bit hardware counter that wraps during the mission") {
       REQUIRE(board.sensor.push(reading_at_estimate(mission, app, clock.now_us())));
     }
     const CycleReport r = app.cycle();
-    CHECK(r.mode == hal::MissionMode::tracking);
+    CHECK(r.mode == hal::LoopMode::acting);
     CHECK(r.acted);
     if (k > 0) CHECK(board.telemetry.last_record().time_us > previous);
     previous = board.telemetry.last_record().time_us;
   }
   // The sensor goes quiet across no further wrap: the timeout still counts 4 s as 4 s.
   counter.advance(4 * kSecond * kTicksPerUs);
-  CHECK(app.cycle().mode == hal::MissionMode::holding);
+  CHECK(app.cycle().mode == hal::LoopMode::holding);
 }
 
 TEST_CASE("a clock that stalls holds no one back") {
   // A stalled timer: no time passes between cycles, so the sensor timeout
   // cannot run out and the planner's deadline never expires (planning ends by
   // its own budget).
-  const beacon::BeaconMission mission = beacon::default_mission();
-  hal::EmptyHal board;
+  const beacon::Scenario mission = beacon::default_scenario();
+  Board board;
   board.clock.set(42 * kSecond);
   App app(mission, small_config(), planner(), board.hal());
   REQUIRE(app.start(17) == Status::ok);
   for (int k = 0; k < 5; ++k) {
     const CycleReport r = app.cycle();
-    CHECK(r.mode == hal::MissionMode::tracking);
+    CHECK(r.mode == hal::LoopMode::acting);
     CHECK(r.acted);
     CHECK(r.plan_status == Status::ok);
   }
 }
 
 TEST_CASE("readings stamped in the future are rejected and do not count as the sensor working") {
-  const beacon::BeaconMission mission = beacon::default_mission();
-  hal::EmptyHal board;
+  const beacon::Scenario mission = beacon::default_scenario();
+  Board board;
   App app(mission, small_config(), planner(), board.hal());
   REQUIRE(app.start(19) == Status::ok);
   for (int k = 1; k <= 4; ++k) {
@@ -150,14 +150,14 @@ TEST_CASE("readings stamped in the future are rejected and do not count as the s
     REQUIRE(board.sensor.push(reading_at_estimate(mission, app, t + kSecond)));  // one second ahead of the clock
     const CycleReport r = app.cycle();
     CHECK_FALSE(r.reading_used);
-    CHECK(r.mode == (k <= 3 ? hal::MissionMode::tracking : hal::MissionMode::holding));
+    CHECK(r.mode == (k <= 3 ? hal::LoopMode::acting : hal::LoopMode::holding));
   }
-  CHECK(app.gate_counts().by_verdict[static_cast<int>(GateVerdict::stale)] == 4);
+  CHECK(app.gate_counts().by_verdict[static_cast<int>(beacon::GateVerdict::stale)] == 4);
   // A reading on the clock's time brings the robot back.
   board.clock.set(5 * kSecond);
   REQUIRE(board.sensor.push(reading_at_estimate(mission, app, 5 * kSecond)));
   const CycleReport r = app.cycle();
   CHECK(r.reading_used);
-  CHECK(r.mode == hal::MissionMode::tracking);
+  CHECK(r.mode == hal::LoopMode::acting);
   CHECK(said(board.telemetry, "resuming"));
 }

@@ -48,7 +48,7 @@ void decode_messages(const Frame& f) {
   HelloAckMsg ack;
   TickMsg tick;
   CommandMsg command;
-  hal::TelemetryRecord record;
+  hal::StepRecord record;
   LogMsg log;
   int accepted = 0;
   accepted += decode(f, hello) == Status::ok;

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "io/scenario.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 
 namespace {
 
@@ -23,14 +23,14 @@ void require(bool condition) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  sextant::io::Scenario scenario;
+  sextant::beacon::host::ScenarioFile scenario;
   try {
-    scenario = sextant::io::parse_scenario(text, "fuzz.json");
+    scenario = sextant::beacon::host::parse_scenario(text, "fuzz.json");
   } catch (const sextant::cli::InputError&) {
     return 0;
   }
-  const nlohmann::json form = sextant::io::scenario_to_json(scenario.mission);
-  const sextant::io::Scenario again = sextant::io::parse_scenario(form.dump(), "fuzz.json (written)");
-  require(sextant::io::scenario_to_json(again.mission) == form);
+  const nlohmann::json form = sextant::beacon::host::scenario_to_json(scenario.mission);
+  const sextant::beacon::host::ScenarioFile again = sextant::beacon::host::parse_scenario(form.dump(), "fuzz.json (written)");
+  require(sextant::beacon::host::scenario_to_json(again.mission) == form);
   return 0;
 }

@@ -10,6 +10,15 @@
 using namespace sextant;
 using namespace sextant::hal;
 
+namespace {
+// A reading type of the test's own: the HAL holds any plain value.
+struct RangeReading {
+  std::uint32_t id = 0;
+  double range = 0.0;
+};
+using TestSensor = QueuedSensor<RangeReading>;
+}  // namespace
+
 TEST_CASE("clock deadline expires exactly when the clock reaches start + budget") {
   ManualClock clock(1000);
   test::AllocationGuard guard;
@@ -47,30 +56,30 @@ TEST_CASE("manual clock never goes back") {
 }
 
 TEST_CASE("queued sensor yields readings in order and refuses beyond its capacity") {
-  QueuedBeaconSensor sensor;
+  TestSensor sensor;
   test::AllocationGuard guard;
-  BeaconReading r;
+  Reading<RangeReading> r;
   CHECK_FALSE(sensor.poll(r));
-  for (std::uint32_t i = 0; i < QueuedBeaconSensor::kCapacity; ++i) {
-    BeaconReading in;
-    in.beacon = i;
+  for (std::uint32_t i = 0; i < TestSensor::kCapacity; ++i) {
+    Reading<RangeReading> in;
+    in.value.id = i;
     in.timestamp_us = 100 * i;
     in.valid = true;
     REQUIRE(sensor.push(in));
   }
-  BeaconReading extra;
+  Reading<RangeReading> extra;
   CHECK_FALSE(sensor.push(extra));
-  for (std::uint32_t i = 0; i < QueuedBeaconSensor::kCapacity; ++i) {
+  for (std::uint32_t i = 0; i < TestSensor::kCapacity; ++i) {
     REQUIRE(sensor.poll(r));
-    CHECK(r.beacon == i);
+    CHECK(r.value.id == i);
     CHECK(r.timestamp_us == 100 * i);
   }
   CHECK_FALSE(sensor.poll(r));
   CHECK(guard.allocations() == 0);
 }
 
-TEST_CASE("recording drive rejects actions the board does not have") {
-  RecordingDrive drive(4);
+TEST_CASE("recording actuator rejects actions the board does not have") {
+  RecordingActuator drive(4);
   CHECK(drive.apply(3) == Status::ok);
   CHECK(drive.last_action() == 3);
   CHECK(drive.apply(4) == Status::invalid_argument);
@@ -84,9 +93,9 @@ TEST_CASE("recording drive rejects actions the board does not have") {
 
 TEST_CASE("recording telemetry keeps the last record and truncates long lines") {
   RecordingTelemetry telemetry;
-  TelemetryRecord record;
+  StepRecord record;
   record.step = 7;
-  record.mode = MissionMode::holding;
+  record.mode = LoopMode::holding;
   telemetry.record(record);
   CHECK(telemetry.records() == 1);
   CHECK(telemetry.last_record().step == 7);
@@ -118,16 +127,18 @@ TEST_CASE("panic handler scope installs a handler and restores the previous one"
 }
 
 TEST_CASE("the empty board wires its drivers into a Hal") {
-  EmptyHal board;
-  Hal hal = board.hal();
-  BeaconReading r;
+  EmptyHal<RangeReading> board;
+  Hal<RangeReading> hal = board.hal();
+  Reading<RangeReading> r;
   r.valid = true;
+  r.value.range = 2.5;
   REQUIRE(board.sensor.push(r));
-  BeaconReading out;
+  Reading<RangeReading> out;
   CHECK(hal.sensor.poll(out));
   CHECK(out.valid);
-  CHECK(hal.drive.apply(2) == Status::ok);
-  CHECK(board.drive.last_action() == 2);
+  CHECK(out.value.range == doctest::Approx(2.5));
+  CHECK(hal.actuator.apply(2) == Status::ok);
+  CHECK(board.actuator.last_action() == 2);
   board.clock.advance(42);
   CHECK(hal.clock.now_us() == 42);
 }

@@ -9,11 +9,11 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "io/scenario.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 
-using sextant::io::parse_scenario;
-using sextant::io::read_scenario;
-using sextant::io::scenario_to_json;
+using sextant::beacon::host::parse_scenario;
+using sextant::beacon::host::read_scenario;
+using sextant::beacon::host::scenario_to_json;
 
 namespace {
 const std::string kData = std::string(SEXTANT_SOURCE_DIR) + "/tests/data/scenarios/";
@@ -30,19 +30,19 @@ std::string error_of(const std::string& file) {
 
 TEST_CASE("examples/beacon-default.json is the built-in default scenario") {
   const auto from_file = read_scenario(std::string(SEXTANT_SOURCE_DIR) + "/examples/beacon-default.json");
-  const sextant::io::Scenario built_in;
+  const sextant::beacon::host::ScenarioFile built_in;
   CHECK(scenario_to_json(from_file.mission) == scenario_to_json(built_in.mission));
 }
 
 TEST_CASE("the JSON form reads back to the same scenario") {
-  const sextant::io::Scenario built_in;
+  const sextant::beacon::host::ScenarioFile built_in;
   const auto text = scenario_to_json(built_in.mission).dump();
   CHECK(scenario_to_json(parse_scenario(text, "round-trip").mission) == scenario_to_json(built_in.mission));
 }
 
 TEST_CASE("given keys overlay the default; the rest stays") {
   const auto sc = read_scenario(kData + "good/beacons_only.json");
-  const sextant::io::Scenario d;
+  const sextant::beacon::host::ScenarioFile d;
   REQUIRE(sc.mission.model.beacons.size() == 2);
   CHECK(sc.mission.model.beacons[1].x == doctest::Approx(8.0));
   CHECK(sc.mission.model.obstacles.size() == d.mission.model.obstacles.size());
@@ -116,7 +116,7 @@ TEST_CASE("a missing file or a directory is an input error that names the reason
 TEST_CASE("scenario limits: nesting deeper than kMaxScenarioNesting is refused with its line") {
   CHECK(error_of("deep_nesting.json") ==
         kData + "bad/deep_nesting.json:2: (parse): expected arrays and objects nested at most 64 deep, got deeper");
-  static_assert(sextant::io::kMaxScenarioNesting == 64);
+  static_assert(sextant::beacon::host::kMaxScenarioNesting == 64);
   // Exactly the limit is fine ("faults" is passed through unread); brackets
   // inside strings do not count.
   const std::string inside = std::string(62, '[') + std::string(62, ']');
@@ -129,7 +129,7 @@ TEST_CASE("scenario limits: nesting deeper than kMaxScenarioNesting is refused w
 TEST_CASE("scenario limits: a file larger than kMaxScenarioBytes is refused before it is read") {
   const std::string path = (std::filesystem::temp_directory_path() / "sextant_test_scenario_huge.json").string();
   { std::ofstream(path) << "{}"; }
-  std::filesystem::resize_file(path, sextant::io::kMaxScenarioBytes + 1);  // sparse: no disk used
+  std::filesystem::resize_file(path, sextant::beacon::host::kMaxScenarioBytes + 1);  // sparse: no disk used
   try {
     (void)read_scenario(path);
     FAIL("accepted");
@@ -138,7 +138,7 @@ TEST_CASE("scenario limits: a file larger than kMaxScenarioBytes is refused befo
   }
   std::filesystem::remove(path);
   // The same text in memory.
-  std::string text = "{\"faults\": {\"x\": \"" + std::string(sextant::io::kMaxScenarioBytes, 'a') + "\"}}";
+  std::string text = "{\"faults\": {\"x\": \"" + std::string(sextant::beacon::host::kMaxScenarioBytes, 'a') + "\"}}";
   CHECK_THROWS_WITH_AS(parse_scenario(text, "big.json"), "big.json: file: expected at most 1048576 bytes, got 1048597",
                        sextant::cli::InputError);
 }

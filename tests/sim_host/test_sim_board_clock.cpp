@@ -6,17 +6,17 @@
 #include <cstdint>
 #include <vector>
 
-#include "sextant/beacon/beacon_mission.hpp"
-#include "sextant/firmware/profiles.hpp"
-#include "world/sim_board.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
 
 using namespace sextant;
-using namespace sextant::world;
+using namespace sextant::beacon::host;
 
 namespace {
 
 firmware::MissionConfig small_config(std::uint64_t budget_us) {
-  firmware::MissionConfig c = firmware::DefaultFirmware::config();
+  firmware::MissionConfig c = beacon::DefaultFirmware::config();
   c.planner.depth = 2;
   c.planner.obs_samples = 8;
   c.planner.particles = 8;
@@ -26,7 +26,7 @@ firmware::MissionConfig small_config(std::uint64_t budget_us) {
 }
 
 LoopResult fly(std::uint64_t seed, bool realtime, std::uint64_t budget_us, int steps = 4) {
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   auto fw = make_in_process_firmware(mission, ProfileKind::default_profile, PlannerKind::adaptive,
                                      small_config(budget_us), realtime);
   LoopOptions o;

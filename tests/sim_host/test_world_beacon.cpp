@@ -6,17 +6,17 @@
 #include <cmath>
 
 #include "alloc_guard.hpp"
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/sparse/particle_filter.hpp"
-#include "world/beacon_world.hpp"
+#include "sextant/beacon/host/world.hpp"
 
 using namespace sextant;
 using beacon::Point2;
 
 TEST_CASE("the world is deterministic for a seed and moves by the action") {
-  const beacon::BeaconMission m = beacon::default_mission();
-  world::BeaconWorld w1(m, 3), w2(m, 3), w3(m, 4);
-  const world::WorldStep a = w1.apply(0), b = w2.apply(0), c = w3.apply(0);
+  const beacon::Scenario m = beacon::default_scenario();
+  beacon::host::BeaconWorld w1(m, 3), w2(m, 3), w3(m, 4);
+  const beacon::host::WorldStep a = w1.apply(0), b = w2.apply(0), c = w3.apply(0);
   CHECK(a.position.x == doctest::Approx(b.position.x).epsilon(1e-15));
   CHECK(a.reading.y == doctest::Approx(b.reading.y).epsilon(1e-15));
   CHECK_FALSE(std::fabs(a.position.x - c.position.x) < 1e-12);
@@ -25,7 +25,7 @@ TEST_CASE("the world is deterministic for a seed and moves by the action") {
 }
 
 TEST_CASE("motion and reading noise have the scenario's variances") {
-  beacon::BeaconMission m = beacon::default_mission();
+  beacon::Scenario m = beacon::default_scenario();
   m.model.beacons.clear();
   (void)m.model.beacons.push_back({0.0, 0.0});
   m.model.noise_law = beacon::NoiseLaw::grows_with_distance;
@@ -34,8 +34,8 @@ TEST_CASE("motion and reading noise have the scenario's variances") {
   double sum_motion = 0.0, sum_motion_sq = 0.0, sum_read = 0.0, sum_read_sq = 0.0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
-    world::BeaconWorld w(m, static_cast<std::uint64_t>(i) + 1);
-    const world::WorldStep s = w.apply(0);
+    beacon::host::BeaconWorld w(m, static_cast<std::uint64_t>(i) + 1);
+    const beacon::host::WorldStep s = w.apply(0);
     const double dm = s.position.x - 4.0;
     const double dr = s.reading.x - s.position.x;  // beacon at the origin: reading = x + noise
     sum_motion += dm;
@@ -50,33 +50,33 @@ TEST_CASE("motion and reading noise have the scenario's variances") {
 }
 
 TEST_CASE("collisions and the goal are detected from the truth") {
-  beacon::BeaconMission m = beacon::default_mission();
+  beacon::Scenario m = beacon::default_scenario();
   m.model.obstacles.clear();
   // Penalty 200: the goal term is at most 50 / 0.5 = 100 inside this disc, so the sum is negative.
   (void)m.model.obstacles.push_back({{1.0, 0.0}, 0.5, 200.0});
   m.true_start = {0.0, 0.0};
   m.model.goal = {2.0, 0.0};
   m.goal_radius = 0.5;
-  world::BeaconWorld w(m, 9);
-  const world::WorldStep s1 = w.apply(0);
+  beacon::host::BeaconWorld w(m, 9);
+  const beacon::host::WorldStep s1 = w.apply(0);
   CHECK(s1.collided);
   CHECK_FALSE(s1.at_goal);
-  const world::WorldStep s2 = w.apply(0);
+  const beacon::host::WorldStep s2 = w.apply(0);
   CHECK_FALSE(s2.collided);
   CHECK(s2.at_goal);
   CHECK(s2.reward < 0.0);  // the reward of the position it left: inside the obstacle
 }
 
 TEST_CASE("the particle filter tracks the truth in the default scenario") {
-  const beacon::BeaconMission m = beacon::default_mission();
+  const beacon::Scenario m = beacon::default_scenario();
   const beacon::BeaconModel model(m.model);
-  world::BeaconWorld w(m, 21);
+  beacon::host::BeaconWorld w(m, 21);
   sparse::ParticleBelief<Point2, 200> belief;
   REQUIRE(beacon::sample_initial_belief(m, 200, 5, belief) == Status::ok);
   const int actions[] = {0, 1, 0, 1, 0, 1, 0, 1};
   double total_error = 0.0;
   for (int step = 0; step < 8; ++step) {
-    const world::WorldStep s = w.apply(actions[step]);
+    const beacon::host::WorldStep s = w.apply(actions[step]);
     sparse::FilterReport report;
     {
       test::AllocationGuard guard;

@@ -7,17 +7,17 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "world/faults.hpp"
-#include "world/sim_board.hpp"
+#include "sextant/beacon/host/faults.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
 
 using namespace sextant;
-using namespace sextant::world;
+using namespace sextant::beacon::host;
 
 namespace {
 
-hal::BeaconReading clean(std::uint32_t step) {
-  hal::BeaconReading r;
-  r.measurement = {1.0 + 0.001 * step, -2.0};
+beacon::SensorReading clean(std::uint32_t step) {
+  beacon::SensorReading r;
+  r.value.measurement = {1.0 + 0.001 * step, -2.0};
   r.timestamp_us = 1'000'000ull * step;
   r.valid = true;
   return r;
@@ -33,15 +33,15 @@ TEST_CASE("fault injection delivers each fault kind at its rate, reproducibly") 
   int dropped = 0, displaced = 0;
   constexpr int kSteps = 20000;
   for (std::uint32_t k = 0; k < kSteps; ++k) {
-    const std::optional<hal::BeaconReading> ra = a.inject(k, clean(k));
-    const std::optional<hal::BeaconReading> rb = b.inject(k, clean(k));
+    const std::optional<beacon::SensorReading> ra = a.inject(k, clean(k));
+    const std::optional<beacon::SensorReading> rb = b.inject(k, clean(k));
     REQUIRE(ra.has_value() == rb.has_value());
     if (!ra) {
       ++dropped;
       continue;
     }
-    CHECK(std::bit_cast<std::uint64_t>(ra->measurement[0]) == std::bit_cast<std::uint64_t>(rb->measurement[0]));
-    const double dx = ra->measurement[0] - clean(k).measurement[0], dy = ra->measurement[1] - clean(k).measurement[1];
+    CHECK(std::bit_cast<std::uint64_t>(ra->value.measurement[0]) == std::bit_cast<std::uint64_t>(rb->value.measurement[0]));
+    const double dx = ra->value.measurement[0] - clean(k).value.measurement[0], dy = ra->value.measurement[1] - clean(k).value.measurement[1];
     const double d = std::sqrt(dx * dx + dy * dy);
     if (d > 1e-9) {
       ++displaced;
@@ -62,8 +62,8 @@ TEST_CASE("NaN, stuck and delayed readings look as they should") {
     FaultInjector f(c, 1);
     const auto r = f.inject(3, clean(3));
     REQUIRE(r);
-    CHECK(std::isnan(r->measurement[0]));
-    CHECK(std::isnan(r->measurement[1]));
+    CHECK(std::isnan(r->value.measurement[0]));
+    CHECK(std::isnan(r->value.measurement[1]));
   }
   SUBCASE("stuck repeats the previous report bit for bit, with a fresh timestamp") {
     FaultConfig c;
@@ -73,7 +73,7 @@ TEST_CASE("NaN, stuck and delayed readings look as they should") {
     const auto second = f.inject(1, clean(1));
     REQUIRE(first);
     REQUIRE(second);
-    CHECK(std::bit_cast<std::uint64_t>(second->measurement[0]) == std::bit_cast<std::uint64_t>(first->measurement[0]));
+    CHECK(std::bit_cast<std::uint64_t>(second->value.measurement[0]) == std::bit_cast<std::uint64_t>(first->value.measurement[0]));
     CHECK(second->timestamp_us == clean(1).timestamp_us);
     CHECK(f.counts().stuck == 1);
   }
@@ -87,7 +87,7 @@ TEST_CASE("NaN, stuck and delayed readings look as they should") {
     const auto r = f.inject(2, clean(2));
     REQUIRE(r);
     CHECK(r->timestamp_us == clean(0).timestamp_us);
-    CHECK(r->measurement[0] == doctest::Approx(clean(0).measurement[0]));
+    CHECK(r->value.measurement[0] == doctest::Approx(clean(0).value.measurement[0]));
   }
 }
 
@@ -111,7 +111,7 @@ TEST_CASE("the scenario's faults object is validated field by field") {
 }
 
 TEST_CASE("with 20% dropouts and 5% outliers the MCU profile still reaches the goal on most seeds") {
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   int reached = 0;
   constexpr int kSeeds = 20;
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -135,7 +135,7 @@ TEST_CASE("with 20% dropouts and 5% outliers the MCU profile still reaches the g
 TEST_CASE("a sensor that goes silent makes the robot hold and say so, and it resumes") {
   // Dropout 1 from the start: no reading ever arrives, so after the timeout
   // (3 cycles of 1 s) the robot holds for the rest of the run.
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   auto fw = make_in_process_firmware(mission, ProfileKind::mcu, PlannerKind::adaptive);
   LoopOptions o;
   o.seed = 9;
@@ -152,7 +152,7 @@ TEST_CASE("a sensor that goes silent makes the robot hold and say so, and it res
 }
 
 TEST_CASE("the in-process firmware is deterministic for a seed") {
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   LoopOptions o;
   o.seed = 5;
   o.steps = 14;
@@ -168,7 +168,7 @@ TEST_CASE("the in-process firmware is deterministic for a seed") {
 
 TEST_CASE("the in-process firmware reports the planner it runs") {
   // describe()'s "planner" comes from the planner type the endpoint was built with.
-  const beacon::BeaconMission mission = beacon::default_mission();
+  const beacon::Scenario mission = beacon::default_scenario();
   for (const ProfileKind profile : {ProfileKind::mcu, ProfileKind::default_profile}) {
     CAPTURE(static_cast<int>(profile));
     CHECK(make_in_process_firmware(mission, profile, PlannerKind::full)->describe()["planner"] == "full");

@@ -1,5 +1,5 @@
 // The firmware image for the onboard computer (aarch64 Linux; also builds on
-// the x86 host): the mission application with the link on stdin/stdout.
+// the x86 host): the application chosen for the build (firmware/image.hpp) on the mission loop, with the link on stdin/stdout.
 // `sextant pil --target aarch64` starts it under qemu-aarch64 with pipes.
 // Exit codes: 0 after the host's shutdown, 1 if the host went away, 2 if the
 // mission could not start, 70 on a panic.
@@ -8,13 +8,11 @@
 #include <cerrno>
 #include <cstring>
 
-#include "sextant/beacon/beacon_mission.hpp"
-#include "sextant/firmware/link_runner.hpp"
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/firmware/image.hpp"
 
 namespace {
 
-class StdioStream final : public sextant::firmware::ByteStream {
+class StdioStream final : public sextant::hal::ByteStream {
  public:
   std::size_t read(std::span<std::uint8_t> out) override {
     for (;;) {
@@ -46,11 +44,12 @@ void board_panic(const char* message, const char* file, int) {
   _exit(70);
 }
 
-using Runner = sextant::firmware::LinkRunner<sextant::firmware::McuFirmware>;
+using Firmware = sextant::firmware::ImageFirmware;
+using Runner = sextant::firmware::LinkRunner<Firmware>;
 
 StdioStream g_stream;
-const sextant::beacon::BeaconMission g_mission = sextant::beacon::default_mission();
-Runner g_runner(g_mission, g_stream);
+Firmware::Image g_image;
+Runner g_runner(g_image.adapter, g_stream);
 
 }  // namespace
 

@@ -7,13 +7,11 @@
 #include <cstdlib>
 
 #include "cmsdk_uart.hpp"
-#include "sextant/beacon/beacon_mission.hpp"
-#include "sextant/firmware/link_runner.hpp"
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/firmware/image.hpp"
 
 namespace {
 
-class UartStream final : public sextant::firmware::ByteStream {
+class UartStream final : public sextant::hal::ByteStream {
  public:
   explicit UartStream(sextant::board::CmsdkUart& uart) : uart_(&uart) {}
   // Busy-waits for the first byte, then takes what has already arrived.
@@ -47,12 +45,13 @@ void board_panic(const char* message, const char* file, int) {
   std::_Exit(70);
 }
 
-using Runner = sextant::firmware::LinkRunner<sextant::firmware::McuFirmware>;
+using Firmware = sextant::firmware::ImageFirmware;
+using Runner = sextant::firmware::LinkRunner<Firmware>;
 
 sextant::board::CmsdkUart g_uart;
 UartStream g_stream(g_uart);
-const sextant::beacon::BeaconMission g_mission = sextant::beacon::default_mission();
-Runner g_runner(g_mission, g_stream);
+Firmware::Image g_image;
+Runner g_runner(g_image.adapter, g_stream);
 
 }  // namespace
 

@@ -45,7 +45,7 @@ void LinkBoard::send_hello_ack(const link::HelloAckMsg& ack) { send(ack); }
 void LinkBoard::send_command() { send(command_); }
 void LinkBoard::resend_command() { send(command_); }
 
-bool LinkBoard::poll(hal::BeaconReading& out) {
+bool LinkBoard::poll_bytes(link::ReadingBytes& out) {
   if (!reading_pending_) return false;
   out = tick_.reading;
   reading_pending_ = false;
@@ -63,7 +63,7 @@ void LinkBoard::hold() {
   command_.action = 0;
 }
 
-void LinkBoard::record(const hal::TelemetryRecord& record) { send(record); }
+void LinkBoard::record(const hal::StepRecord& record) { send(record); }
 
 void LinkBoard::log(hal::LogLevel level, const char* message) { send(link::make_log(level, message)); }
 

@@ -59,11 +59,11 @@ std::size_t encode(const TickMsg& m, std::span<std::uint8_t> out) {
   w.u32(m.step);
   w.u64(m.time_us);
   w.boolean(m.has_reading);
-  w.u32(m.reading.beacon);
-  w.f64(m.reading.measurement[0]);
-  w.f64(m.reading.measurement[1]);
   w.u64(m.reading.timestamp_us);
   w.boolean(m.reading.valid);
+  if (m.reading.size > kMaxReadingBytes) return 0;
+  w.u8(m.reading.size);
+  for (std::size_t i = 0; i < m.reading.size; ++i) w.u8(m.reading.bytes[i]);
   return finish(w);
 }
 Status decode(const Frame& f, TickMsg& m) {
@@ -73,11 +73,11 @@ Status decode(const Frame& f, TickMsg& m) {
   v.step = r.u32();
   v.time_us = r.u64();
   v.has_reading = r.boolean();
-  v.reading.beacon = r.u32();
-  v.reading.measurement[0] = r.f64();
-  v.reading.measurement[1] = r.f64();
   v.reading.timestamp_us = r.u64();
   v.reading.valid = r.boolean();
+  v.reading.size = r.u8();
+  if (v.reading.size > kMaxReadingBytes) r.fail();
+  for (std::size_t i = 0; r.ok() && i < v.reading.size; ++i) v.reading.bytes[i] = r.u8();
   if (finish(r) != Status::ok) return Status::invalid_argument;
   m = v;
   return Status::ok;
@@ -102,36 +102,32 @@ Status decode(const Frame& f, CommandMsg& m) {
   return Status::ok;
 }
 
-std::size_t encode(const hal::TelemetryRecord& m, std::span<std::uint8_t> out) {
+std::size_t encode(const hal::StepRecord& m, std::span<std::uint8_t> out) {
   ByteWriter w(out);
   w.u32(m.step);
   w.u64(m.time_us);
   w.u8(static_cast<std::uint8_t>(m.mode));
   w.u32(m.action);
   w.boolean(m.acted);
-  w.f64(m.estimate[0]);
-  w.f64(m.estimate[1]);
-  w.f64(m.spread);
+  for (const double x : m.summary) w.f64(x);
   w.u32(m.readings_accepted);
   w.u32(m.readings_rejected);
   w.u8(static_cast<std::uint8_t>(m.plan_status));
   w.u64(m.plan_time_us);
   return finish(w);
 }
-Status decode(const Frame& f, hal::TelemetryRecord& m) {
+Status decode(const Frame& f, hal::StepRecord& m) {
   if (check(f, MessageType::telemetry) != Status::ok) return Status::invalid_argument;
   ByteReader r(f.data());
-  hal::TelemetryRecord v;
+  hal::StepRecord v;
   v.step = r.u32();
   v.time_us = r.u64();
   const std::uint8_t mode = r.u8();
-  if (mode > static_cast<std::uint8_t>(hal::MissionMode::goal)) r.fail();
-  v.mode = static_cast<hal::MissionMode>(mode);
+  if (mode > static_cast<std::uint8_t>(hal::LoopMode::done)) r.fail();
+  v.mode = static_cast<hal::LoopMode>(mode);
   v.action = r.u32();
   v.acted = r.boolean();
-  v.estimate[0] = r.f64();
-  v.estimate[1] = r.f64();
-  v.spread = r.f64();
+  for (double& x : v.summary) x = r.f64();
   v.readings_accepted = r.u32();
   v.readings_rejected = r.u32();
   const std::uint8_t status = r.u8();

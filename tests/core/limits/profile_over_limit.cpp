@@ -54,7 +54,7 @@ template class sextant::exact::AdaptiveExactPlanner<ExactProfile>;
 // A firmware profile's settings against its capacities (-DFIRMWARE_ACTIONS,
 // -DFIRMWARE_FILTER_PARTICLES): the MCU firmware with one of them changed.
 #if defined(FIRMWARE_ACTIONS) || defined(FIRMWARE_FILTER_PARTICLES)
-#include "sextant/firmware/profiles.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #ifndef FIRMWARE_ACTIONS
 #define FIRMWARE_ACTIONS 4
 #endif
@@ -64,7 +64,7 @@ template class sextant::exact::AdaptiveExactPlanner<ExactProfile>;
 struct FirmwareProfile : sextant::sparse::McuProfile {
   static constexpr int kMaxActions = FIRMWARE_ACTIONS;
 };
-struct Firmware : sextant::firmware::McuFirmware {
+struct Firmware : sextant::beacon::McuFirmware {
   using Profile = FirmwareProfile;
   static constexpr sextant::firmware::MissionConfig config() {
     sextant::firmware::MissionConfig c = McuFirmware::config();

@@ -1,8 +1,9 @@
 #pragma once
 // The firmware's side of the processor-in-the-loop link, as a HAL board: the
-// host's tick supplies the clock and the reading; the drive's command goes
-// back as a command frame, telemetry as telemetry and log frames. The byte
-// stream underneath is the board's (a UART, stdin/stdout).
+// host's tick supplies the clock and the reading (as the application's bytes;
+// LinkSensor decodes them); the actuator's command goes back as a command
+// frame, telemetry as telemetry and log frames. The byte stream underneath is
+// the board's (a UART, stdin/stdout).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -13,19 +14,12 @@
 
 namespace sextant::firmware {
 
-class ByteStream {
- public:
-  virtual ~ByteStream() = default;
-  // Blocks until at least one byte is available; returns how many were read,
-  // 0 at end of stream (the host went away).
-  virtual std::size_t read(std::span<std::uint8_t> out) = 0;
-  virtual void write(std::span<const std::uint8_t> bytes) = 0;
-};
+using hal::ByteStream;
 
 // What the host asked for next.
 enum class HostRequest : std::uint8_t { hello, tick, repeated_tick, shutdown, end_of_stream };
 
-class LinkBoard final : public hal::BeaconSensor, public hal::Drive, public hal::Clock, public hal::Telemetry {
+class LinkBoard final : public hal::Actuator, public hal::Clock, public hal::Telemetry {
  public:
   explicit LinkBoard(ByteStream& stream) : stream_(&stream) {}
 
@@ -40,18 +34,17 @@ class LinkBoard final : public hal::BeaconSensor, public hal::Drive, public hal:
   void send_command();
   void resend_command();
 
-  // hal::BeaconSensor: the tick's reading, once.
-  bool poll(hal::BeaconReading& out) override;
-  // hal::Drive
+  // The tick's reading as bytes, once.
+  bool poll_bytes(link::ReadingBytes& out);
+  // hal::Actuator
   Status apply(std::uint32_t action) override;
   void hold() override;
   // hal::Clock: the host's time, from the tick.
   std::uint64_t now_us() const override { return tick_.time_us; }
   // hal::Telemetry
-  void record(const hal::TelemetryRecord& record) override;
+  void record(const hal::StepRecord& record) override;
   void log(hal::LogLevel level, const char* message) override;
 
-  hal::Hal hal() { return hal::Hal{*this, *this, *this, *this}; }
   [[nodiscard]] const link::DecoderStats& decoder_stats() const { return decoder_.stats(); }
 
  private:
@@ -70,6 +63,27 @@ class LinkBoard final : public hal::BeaconSensor, public hal::Drive, public hal:
   bool reading_pending_ = false;
   link::CommandMsg command_{};
   std::uint16_t next_sequence_ = 0;
+};
+
+// The link's sensor for readings of type `Value`, decoded by `Codec`
+// (Codec::decode_reading(bytes, value) -> bool). Bytes that do not decode
+// arrive as a reading flagged invalid, so the loop's gate counts them.
+template <typename Value, typename Codec>
+class LinkSensor final : public hal::Sensor<Value> {
+ public:
+  explicit LinkSensor(LinkBoard& board) : board_(&board) {}
+  bool poll(hal::Reading<Value>& out) override {
+    link::ReadingBytes raw;
+    if (!board_->poll_bytes(raw)) return false;
+    hal::Reading<Value> r;
+    r.timestamp_us = raw.timestamp_us;
+    r.valid = Codec::decode_reading(std::span<const std::uint8_t>(raw.bytes.data(), raw.size), r.value) && raw.valid;
+    out = r;
+    return true;
+  }
+
+ private:
+  LinkBoard* board_;
 };
 
 }  // namespace sextant::firmware

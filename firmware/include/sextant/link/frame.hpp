@@ -23,7 +23,7 @@ namespace sextant::link {
 
 inline constexpr std::uint8_t kSync0 = 0xA5;
 inline constexpr std::uint8_t kSync1 = 0x5A;
-inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::uint8_t kProtocolVersion = 2;  // 2: readings as application bytes
 inline constexpr std::size_t kHeaderSize = 7;
 inline constexpr std::size_t kCrcSize = 2;
 inline constexpr std::size_t kMaxPayload = 96;

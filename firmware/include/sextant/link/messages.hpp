@@ -3,8 +3,13 @@
 //
 //   host -> firmware: hello (start a mission), tick (one step: the time and
 //                     the reading that arrived, if any), shutdown
-//   firmware -> host: hello_ack (protocol and profile), command (the drive's
-//                     action or a hold), telemetry (one record per step), log
+//   firmware -> host: hello_ack (protocol and profile), command (the
+//                     actuator's action or a hold), telemetry (one record per
+//                     step), log
+//
+// The messages know no application: a reading travels as the bytes of the
+// application's reading codec (at most kMaxReadingBytes), with its time and
+// validity flag; telemetry carries the loop's generic step record.
 //
 // One tick, one command: the host waits for the command of step k before it
 // moves the world (lock-step, so a run is reproducible).
@@ -16,7 +21,6 @@
 #include <span>
 
 #include "sextant/base/status.hpp"
-#include "sextant/hal/beacon_sensor.hpp"
 #include "sextant/hal/telemetry.hpp"
 #include "sextant/link/frame.hpp"
 
@@ -45,11 +49,22 @@ struct HelloAckMsg {
   std::uint32_t workspace_bytes = 0;    // sizeof the mission's whole state
 };
 
+inline constexpr std::size_t kMaxReadingBytes = 64;
+
+// A reading as bytes: what the application's codec wrote, plus the HAL's
+// timestamp and validity flag.
+struct ReadingBytes {
+  std::array<std::uint8_t, kMaxReadingBytes> bytes{};
+  std::uint8_t size = 0;
+  std::uint64_t timestamp_us = 0;
+  bool valid = false;
+};
+
 struct TickMsg {
   std::uint32_t step = 0;
   std::uint64_t time_us = 0;            // the host's (simulated) clock
   bool has_reading = false;
-  hal::BeaconReading reading{};         // meaningful when has_reading
+  ReadingBytes reading{};               // meaningful when has_reading
 };
 
 struct CommandMsg {
@@ -69,14 +84,14 @@ std::size_t encode(const HelloMsg& m, std::span<std::uint8_t> out);
 std::size_t encode(const HelloAckMsg& m, std::span<std::uint8_t> out);
 std::size_t encode(const TickMsg& m, std::span<std::uint8_t> out);
 std::size_t encode(const CommandMsg& m, std::span<std::uint8_t> out);
-std::size_t encode(const hal::TelemetryRecord& m, std::span<std::uint8_t> out);
+std::size_t encode(const hal::StepRecord& m, std::span<std::uint8_t> out);
 std::size_t encode(const LogMsg& m, std::span<std::uint8_t> out);
 
 Status decode(const Frame& f, HelloMsg& m);
 Status decode(const Frame& f, HelloAckMsg& m);
 Status decode(const Frame& f, TickMsg& m);
 Status decode(const Frame& f, CommandMsg& m);
-Status decode(const Frame& f, hal::TelemetryRecord& m);
+Status decode(const Frame& f, hal::StepRecord& m);
 Status decode(const Frame& f, LogMsg& m);
 
 // The frame type each message travels in.
@@ -84,7 +99,7 @@ constexpr MessageType type_of(const HelloMsg&) { return MessageType::hello; }
 constexpr MessageType type_of(const HelloAckMsg&) { return MessageType::hello_ack; }
 constexpr MessageType type_of(const TickMsg&) { return MessageType::tick; }
 constexpr MessageType type_of(const CommandMsg&) { return MessageType::command; }
-constexpr MessageType type_of(const hal::TelemetryRecord&) { return MessageType::telemetry; }
+constexpr MessageType type_of(const hal::StepRecord&) { return MessageType::telemetry; }
 constexpr MessageType type_of(const LogMsg&) { return MessageType::log; }
 
 // Copies `text` into a log message, truncating to kMaxLogText characters.

@@ -11,18 +11,19 @@
 namespace sextant::hal {
 
 // Yields the readings pushed into it, oldest first.
-class QueuedBeaconSensor final : public BeaconSensor {
+template <typename Value>
+class QueuedSensor final : public Sensor<Value> {
  public:
   static constexpr std::size_t kCapacity = 64;
 
   // false (and nothing queued) when the queue is full.
-  [[nodiscard]] bool push(const BeaconReading& reading) {
+  [[nodiscard]] bool push(const Reading<Value>& reading) {
     if (count_ == kCapacity) return false;
     queue_[(head_ + count_) % kCapacity] = reading;
     ++count_;
     return true;
   }
-  [[nodiscard]] bool poll(BeaconReading& out) override {
+  [[nodiscard]] bool poll(Reading<Value>& out) override {
     if (count_ == 0) return false;
     out = queue_[head_];
     head_ = (head_ + 1) % kCapacity;
@@ -32,15 +33,15 @@ class QueuedBeaconSensor final : public BeaconSensor {
   [[nodiscard]] std::size_t pending() const { return count_; }
 
  private:
-  std::array<BeaconReading, kCapacity> queue_{};
+  std::array<Reading<Value>, kCapacity> queue_{};
   std::size_t head_ = 0;
   std::size_t count_ = 0;
 };
 
 // Remembers the last command and counts them.
-class RecordingDrive final : public Drive {
+class RecordingActuator final : public Actuator {
  public:
-  explicit RecordingDrive(std::uint32_t num_actions = 4) : num_actions_(num_actions) {}
+  explicit RecordingActuator(std::uint32_t num_actions = 4) : num_actions_(num_actions) {}
 
   [[nodiscard]] Status apply(std::uint32_t action) override {
     if (action >= num_actions_) return Status::invalid_argument;
@@ -94,7 +95,7 @@ class RecordingTelemetry final : public Telemetry {
  public:
   static constexpr std::size_t kLineCapacity = 96;
 
-  void record(const TelemetryRecord& r) override {
+  void record(const StepRecord& r) override {
     last_record_ = r;
     ++records_;
   }
@@ -106,27 +107,28 @@ class RecordingTelemetry final : public Telemetry {
     ++lines_;
   }
 
-  [[nodiscard]] const TelemetryRecord& last_record() const { return last_record_; }
+  [[nodiscard]] const StepRecord& last_record() const { return last_record_; }
   [[nodiscard]] std::uint32_t records() const { return records_; }
   [[nodiscard]] const char* last_line() const { return last_line_.data(); }
   [[nodiscard]] LogLevel last_level() const { return last_level_; }
   [[nodiscard]] std::uint32_t lines() const { return lines_; }
 
  private:
-  TelemetryRecord last_record_{};
+  StepRecord last_record_{};
   std::uint32_t records_ = 0;
   std::array<char, kLineCapacity> last_line_{};
   LogLevel last_level_ = LogLevel::info;
   std::uint32_t lines_ = 0;
 };
 
-// The four drivers together, wired as a Hal.
+// The four drivers together, wired as a Hal for readings of type `Value`.
+template <typename Value>
 struct EmptyHal {
-  QueuedBeaconSensor sensor;
-  RecordingDrive drive;
+  QueuedSensor<Value> sensor;
+  RecordingActuator actuator;
   ManualClock clock;
   RecordingTelemetry telemetry;
-  Hal hal() { return Hal{sensor, drive, clock, telemetry}; }
+  Hal<Value> hal() { return Hal<Value>{sensor, actuator, clock, telemetry}; }
 };
 
 }  // namespace sextant::hal

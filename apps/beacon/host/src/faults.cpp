@@ -1,12 +1,12 @@
-#include "world/faults.hpp"
+#include "sextant/beacon/host/faults.hpp"
 
 #include <cmath>
 #include <limits>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "sextant/base/random.hpp"
 
-namespace sextant::world {
+namespace sextant::beacon::host {
 namespace {
 
 void check_probability(double p, const std::string& where, const char* key) {
@@ -62,17 +62,6 @@ FaultConfig faults_from_json(const nlohmann::json& j, const std::string& source)
   return c;
 }
 
-void add_fault_flags(CLI::App& app, FaultFlags& f) {
-  app.add_option("--dropout", f.dropout, "probability that a reading is lost")->check(cli::finite_range(0.0, 1.0));
-  app.add_option("--outliers", f.outlier, "probability that a reading is displaced (outlier)")
-      ->check(cli::finite_range(0.0, 1.0));
-  app.add_option("--nan", f.nan, "probability that a reading is NaN")->check(cli::finite_range(0.0, 1.0));
-  app.add_option("--stuck", f.stuck, "probability that the sensor repeats its last report")
-      ->check(cli::finite_range(0.0, 1.0));
-  app.add_option("--delay", f.delay, "probability that an old reading arrives instead")->check(cli::finite_range(0.0, 1.0));
-  app.add_option("--delay-steps", f.delay_steps, "how many cycles a delayed reading is late")->check(CLI::Range(1, 15));
-}
-
 FaultConfig apply_fault_flags(FaultConfig c, const FaultFlags& f) {
   if (f.dropout) c.dropout = *f.dropout;
   if (f.outlier) c.outlier = *f.outlier;
@@ -97,7 +86,7 @@ nlohmann::json to_json(const FaultCounts& n) {
 
 FaultInjector::FaultInjector(const FaultConfig& config, std::uint64_t seed) : config_(config), seed_(seed) {}
 
-std::optional<hal::BeaconReading> FaultInjector::inject(std::uint32_t step, const hal::BeaconReading& clean) {
+std::optional<SensorReading> FaultInjector::inject(std::uint32_t step, const SensorReading& clean) {
   history_[step % kHistory] = clean;
   history_step_[step % kHistory] = step;
   history_valid_[step % kHistory] = true;
@@ -108,7 +97,7 @@ std::optional<hal::BeaconReading> FaultInjector::inject(std::uint32_t step, cons
     ++counts_.dropouts;
     return std::nullopt;
   }
-  hal::BeaconReading r = clean;
+  SensorReading r = clean;
   const auto lag = static_cast<std::uint32_t>(config_.delay_steps);
   const std::uint32_t old_slot = (step - lag) % kHistory;
   const bool have_old = step >= lag && history_valid_[old_slot] && history_step_[old_slot] == step - lag;
@@ -116,16 +105,16 @@ std::optional<hal::BeaconReading> FaultInjector::inject(std::uint32_t step, cons
     r = history_[old_slot];  // keeps its old timestamp
     ++counts_.delayed;
   } else if (draws.uniform(2) < config_.stuck && last_delivered_) {
-    r.measurement = last_delivered_->measurement;
+    r.value.measurement = last_delivered_->value.measurement;
     ++counts_.stuck;
   } else if (draws.uniform(3) < config_.nan) {
-    r.measurement = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    r.value.measurement = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
     ++counts_.nans;
   } else if (draws.uniform(4) < config_.outlier) {
     constexpr double kTwoPi = 6.283185307179586476925286766559;
     const double angle = kTwoPi * draws.uniform(5);
-    r.measurement[0] += config_.outlier_distance * std::cos(angle);
-    r.measurement[1] += config_.outlier_distance * std::sin(angle);
+    r.value.measurement[0] += config_.outlier_distance * std::cos(angle);
+    r.value.measurement[1] += config_.outlier_distance * std::sin(angle);
     ++counts_.outliers;
   }
   last_delivered_ = r;
@@ -133,4 +122,4 @@ std::optional<hal::BeaconReading> FaultInjector::inject(std::uint32_t step, cons
   return r;
 }
 
-}  // namespace sextant::world
+}  // namespace sextant::beacon::host

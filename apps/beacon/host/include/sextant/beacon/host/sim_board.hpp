@@ -1,6 +1,6 @@
 #pragma once
 // The host simulator as one more HAL board (ArduPilot SITL): the firmware's
-// mission application runs against it unchanged. The world (beacon_world)
+// mission loop runs the beacon application against it unchanged. The world (beacon_world)
 // keeps the ground truth; the board hands the firmware only what the sensor
 // reports, after fault injection; the firmware's commands move the truth.
 //
@@ -16,16 +16,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/beacon/reading_gate.hpp"
 #include "sextant/firmware/mission_config.hpp"
 #include "sextant/hal/hal.hpp"
 #include "sextant/link/messages.hpp"
-#include "world/faults.hpp"
+#include "sextant/beacon/host/faults.hpp"
 
-namespace sextant::world {
+namespace sextant::beacon::host {
+
+// A sensor reading as it travels in a tick (the beacon reading's link codec).
+link::ReadingBytes to_link(const SensorReading& reading);
 
 // The HAL drivers of the simulated robot (host side: may allocate).
-class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::Clock, public hal::Telemetry {
+class SimBoard final : public hal::Sensor<BeaconReading>, public hal::Actuator, public hal::Clock, public hal::Telemetry {
  public:
   // realtime: the clock adds the wall time spent inside the cycle to the
   // tick's simulated time, so a planning deadline expires in real time
@@ -41,33 +45,33 @@ class SimBoard final : public hal::BeaconSensor, public hal::Drive, public hal::
   void end_cycle() { in_cycle_ = false; }
   [[nodiscard]] link::CommandMsg command() const { return command_; }
 
-  bool poll(hal::BeaconReading& out) override;
+  bool poll(SensorReading& out) override;
   Status apply(std::uint32_t action) override;
   void hold() override;
   std::uint64_t now_us() const override;
-  void record(const hal::TelemetryRecord& record) override;
+  void record(const hal::StepRecord& record) override;
   void log(hal::LogLevel level, const char* message) override;
 
-  hal::Hal hal() { return hal::Hal{*this, *this, *this, *this}; }
-  std::vector<hal::TelemetryRecord> take_records();
+  hal::Hal<BeaconReading> hal() { return hal::Hal<BeaconReading>{*this, *this, *this, *this}; }
+  std::vector<hal::StepRecord> take_records();
   std::vector<std::string> take_logs();
 
  private:
   bool realtime_;
-  std::deque<hal::BeaconReading> pending_;
+  std::deque<SensorReading> pending_;
   std::uint64_t now_us_ = 0;          // the current tick's simulated time
   std::int64_t cycle_start_ns_ = 0;   // wall clock at begin_cycle (realtime only)
   bool in_cycle_ = false;             // wall time counts only inside a cycle
   mutable std::uint64_t last_read_us_ = 0;
   link::CommandMsg command_{};
-  std::vector<hal::TelemetryRecord> records_;
+  std::vector<hal::StepRecord> records_;
   std::vector<std::string> logs_;
 };
 
 // What one cycle of the firmware produced.
 struct CycleOutput {
   link::CommandMsg command{};
-  std::vector<hal::TelemetryRecord> records;
+  std::vector<hal::StepRecord> records;
   std::vector<std::string> logs;
   // In process only (the host can look inside): the belief after the cycle,
   // and the planning session's outcome and per-iteration root bounds.
@@ -93,11 +97,11 @@ class FirmwareEndpoint {
 enum class PlannerKind { full, adaptive };
 enum class ProfileKind { default_profile, mcu };
 
-// The mission application in this process, on a SimBoard, with the
-// profile's settings (firmware/profiles.hpp) or the caller's.
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+// The mission loop in this process, on a SimBoard, with the profile's
+// settings (beacon/firmware_profiles.hpp) or the caller's.
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
                                                            ProfileKind profile, PlannerKind planner);
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
                                                            ProfileKind profile, PlannerKind planner,
                                                            const firmware::MissionConfig& config, bool realtime);
 
@@ -128,17 +132,17 @@ struct LoopResult {
   double planning_time_s = 0.0;       // wall time the firmware spent in its cycles
   std::vector<int> actions;           // -1: the robot held still that cycle
   std::vector<beacon::Point2> truth;  // true positions, starting position first
-  std::vector<hal::TelemetryRecord> telemetry;
+  std::vector<hal::StepRecord> telemetry;
   std::vector<std::string> logs;
   FaultCounts faults{};
   int holds = 0;
 };
 
 // Runs the mission: stops at the goal (the truth within goal_radius) or after `steps` cycles.
-LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptions& options,
+LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options,
                            FirmwareEndpoint& firmware);
 
 // The run/pil JSON of docs/cli.md (plus extra keys: holds, readings, faults, profile).
 nlohmann::json loop_result_json(const LoopResult& result, const nlohmann::json& profile);
 
-}  // namespace sextant::world
+}  // namespace sextant::beacon::host

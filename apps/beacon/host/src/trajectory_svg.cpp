@@ -1,4 +1,4 @@
-#include "report/svg_trajectory.hpp"
+#include "sextant/beacon/host/trajectory_svg.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,10 @@
 
 #include "report/svg_common.hpp"
 
-namespace sextant::report {
+namespace sextant::beacon::host {
+using namespace sextant::report;  // the SVG toolkit of sim_host/report
 
-std::string trajectory_svg(const beacon::BeaconMission& m, const std::vector<TrajectoryStep>& steps,
+std::string trajectory_svg(const beacon::Scenario& m, const std::vector<TrajectoryStep>& steps,
                            const beacon::Point2& final_truth, const std::string& title) {
   // Data range: everything that is drawn, with a margin, square.
   double x0 = final_truth.x, x1 = final_truth.x, y0 = final_truth.y, y1 = final_truth.y;
@@ -96,4 +97,4 @@ std::string trajectory_svg(const beacon::BeaconMission& m, const std::vector<Tra
   return s.str();
 }
 
-}  // namespace sextant::report
+}  // namespace sextant::beacon::host

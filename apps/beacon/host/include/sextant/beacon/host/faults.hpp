@@ -8,12 +8,11 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "sextant/hal/beacon_sensor.hpp"
+#include "sextant/beacon/reading_gate.hpp"
 
-namespace sextant::world {
+namespace sextant::beacon::host {
 
 struct FaultConfig {
   double dropout = 0.0;           // P(the reading is lost)
@@ -32,13 +31,12 @@ nlohmann::json faults_to_json(const FaultConfig& config);
 // Throws cli::InputError naming `where` for a probability outside [0, 1] etc.
 void validate_faults(const FaultConfig& config, const std::string& where);
 
-// Command-line overrides (--dropout, --outliers, --nan, --stuck, --delay,
-// --delay-steps): each replaces the scenario's value when given.
+// Overrides (the command line's --dropout, --outliers, --nan, --stuck,
+// --delay, --delay-steps): each replaces the scenario's value when given.
 struct FaultFlags {
   std::optional<double> dropout, outlier, nan, stuck, delay;
   std::optional<int> delay_steps;
 };
-void add_fault_flags(CLI::App& app, FaultFlags& flags);
 // The scenario's faults with the flags applied (validated; InputError names "command line").
 FaultConfig apply_fault_flags(FaultConfig config, const FaultFlags& flags);
 
@@ -58,7 +56,7 @@ class FaultInjector {
 
   // The clean reading of cycle `step` in; what the sensor delivers out
   // (nothing when dropped).
-  std::optional<hal::BeaconReading> inject(std::uint32_t step, const hal::BeaconReading& clean);
+  std::optional<SensorReading> inject(std::uint32_t step, const SensorReading& clean);
 
   [[nodiscard]] const FaultCounts& counts() const { return counts_; }
 
@@ -67,11 +65,11 @@ class FaultInjector {
 
   FaultConfig config_;
   std::uint64_t seed_;
-  hal::BeaconReading history_[kHistory]{};  // clean readings by step, for delays
+  SensorReading history_[kHistory]{};  // clean readings by step, for delays
   std::uint32_t history_step_[kHistory]{};   // which step each slot holds
   bool history_valid_[kHistory]{};
-  std::optional<hal::BeaconReading> last_delivered_;
+  std::optional<SensorReading> last_delivered_;
   FaultCounts counts_{};
 };
 
-}  // namespace sextant::world
+}  // namespace sextant::beacon::host

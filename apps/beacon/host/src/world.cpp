@@ -1,13 +1,13 @@
-#include "world/beacon_world.hpp"
+#include "sextant/beacon/host/world.hpp"
 
 #include <cmath>
 
 #include "sextant/base/panic.hpp"
 #include "sextant/base/random.hpp"
 
-namespace sextant::world {
+namespace sextant::beacon::host {
 
-BeaconWorld::BeaconWorld(const beacon::BeaconMission& mission, std::uint64_t seed)
+BeaconWorld::BeaconWorld(const beacon::Scenario& mission, std::uint64_t seed)
     : mission_(&mission), model_(mission.model), seed_(seed), position_(mission.true_start) {}
 
 bool BeaconWorld::at_goal() const {
@@ -31,4 +31,4 @@ WorldStep BeaconWorld::apply(int action) {
   return out;
 }
 
-}  // namespace sextant::world
+}  // namespace sextant::beacon::host

@@ -1,11 +1,11 @@
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 
 #include <cmath>
 
 namespace sextant::beacon {
 
-BeaconMission default_mission() {
-  BeaconMission m;
+Scenario default_scenario() {
+  Scenario m;
   BeaconParams& p = m.model;
   (void)p.beacons.push_back({3.0, 4.8});
   (void)p.obstacles.push_back({{2.0, 1.5}, 1.0, 50.0});
@@ -47,7 +47,7 @@ bool cholesky2(const double cov[2][2], double l[2][2]) {
   return true;
 }
 
-Status validate(const BeaconMission& m) {
+Status validate(const Scenario& m) {
   if (validate(m.model) != Status::ok) return Status::invalid_argument;
   double l[2][2];
   if (!cholesky2(m.initial_cov, l)) return Status::invalid_argument;

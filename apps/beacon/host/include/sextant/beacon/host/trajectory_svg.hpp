@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 
-namespace sextant::report {
+namespace sextant::beacon::host {
 
 struct TrajectoryStep {
   beacon::Point2 truth;                    // true position at the start of the step
@@ -15,7 +15,7 @@ struct TrajectoryStep {
 };
 
 // `final_truth`: the true position after the last action.
-std::string trajectory_svg(const beacon::BeaconMission& mission, const std::vector<TrajectoryStep>& steps,
+std::string trajectory_svg(const beacon::Scenario& mission, const std::vector<TrajectoryStep>& steps,
                            const beacon::Point2& final_truth, const std::string& title);
 
-}  // namespace sextant::report
+}  // namespace sextant::beacon::host

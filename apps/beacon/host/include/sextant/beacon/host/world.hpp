@@ -6,10 +6,10 @@
 // random numbers come from (seed, Purpose::world), independent of the planner's.
 #include <cstdint>
 
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/beacon/beacon_model.hpp"
 
-namespace sextant::world {
+namespace sextant::beacon::host {
 
 struct WorldStep {
   beacon::Point2 position;  // the true position after the action
@@ -21,7 +21,7 @@ struct WorldStep {
 
 class BeaconWorld {
  public:
-  BeaconWorld(const beacon::BeaconMission& mission, std::uint64_t seed);
+  BeaconWorld(const beacon::Scenario& mission, std::uint64_t seed);
 
   // Applies action a to the truth. Panics (SEXTANT_CHECK) on an action index out of range.
   WorldStep apply(int action);
@@ -31,11 +31,11 @@ class BeaconWorld {
   int steps() const { return step_; }
 
  private:
-  const beacon::BeaconMission* mission_;
+  const beacon::Scenario* mission_;
   beacon::BeaconModel model_;
   std::uint64_t seed_;
   beacon::Point2 position_;
   int step_ = 0;
 };
 
-}  // namespace sextant::world
+}  // namespace sextant::beacon::host

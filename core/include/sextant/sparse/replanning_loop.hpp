@@ -1,33 +1,33 @@
 #pragma once
-// The closed-loop mission step (sense -> filter -> plan), in one place so
-// that the firmware application can run it behind the HAL unchanged: each
-// call takes the sensor reading that followed the previous action (none on
-// the first step), updates the robot's particle belief, plans from it and
-// returns the action to drive. Acting and sensing belong to the caller (the
-// host simulator's world, or the board's drivers).
+// The replanning loop of the benchmarks (filter -> plan, for any model): each
+// call takes the reading that followed the previous action (none on the
+// first step), updates the particle belief, plans from it and returns the
+// action. Acting and sensing belong to the caller. It has no HAL, no gate and
+// no clock: the firmware's mission loop (firmware/mission_loop.hpp) is the
+// one that runs on a robot; this one measures planners on a belief sequence.
 #include <cstdint>
 
 #include "sextant/base/deadline.hpp"
-#include "sextant/beacon/beacon_model.hpp"
+#include "sextant/model/generative_model.hpp"
 #include "sextant/sparse/particle_filter.hpp"
 #include "sextant/sparse/sparse_types.hpp"
 
-namespace sextant::beacon {
+namespace sextant::sparse {
 
-template <typename Planner, std::size_t N>
-class Mission {
+template <model::GenerativeModel Model, typename Planner, std::size_t N>
+class ReplanningLoop {
  public:
-  using Belief = sparse::ParticleBelief<Point2, N>;
+  using Belief = ParticleBelief<typename Model::State, N>;
   using PlanResult = typename Planner::Result;
 
   struct Step {
     int action = 0;
     PlanResult plan{};
     bool filtered = false;  // false on the first step (no reading yet)
-    sparse::FilterReport filter{};
+    FilterReport filter{};
   };
 
-  Mission(const BeaconModel& model, Planner& planner, const sparse::SparseParams& params, std::uint64_t seed)
+  ReplanningLoop(const Model& model, Planner& planner, const SparseParams& params, std::uint64_t seed)
       : model_(&model), planner_(&planner), params_(params), seed_(seed) {}
 
   void start(const Belief& initial) {
@@ -37,14 +37,14 @@ class Mission {
   }
 
   // One step. `reading` is the reading taken after the previous action.
-  Step step(const Point2* reading, const Deadline& deadline = NoDeadline{}) {
+  Step step(const typename Model::Observation* reading, const Deadline& deadline = NoDeadline{}) {
     Step s;
     if (reading != nullptr && last_action_ >= 0) {
-      s.filter = sparse::filter_update(*model_, belief_, last_action_, *reading, seed_,
+      s.filter = filter_update(*model_, belief_, last_action_, *reading, seed_,
                                        static_cast<std::uint32_t>(step_));
       s.filtered = true;
     }
-    sparse::SparseParams p = params_;
+    SparseParams p = params_;
     p.seed = mix64(seed_ ^ mix64(static_cast<std::uint64_t>(step_) + 0x5E55ull));
     s.plan = planner_->plan(*model_, belief_, p, deadline);
     s.action = s.plan.action;
@@ -57,13 +57,13 @@ class Mission {
   int steps_taken() const { return step_; }
 
  private:
-  const BeaconModel* model_;
+  const Model* model_;
   Planner* planner_;
-  sparse::SparseParams params_;
+  SparseParams params_;
   std::uint64_t seed_;
   Belief belief_{};
   int step_ = 0;
   int last_action_ = -1;
 };
 
-}  // namespace sextant::beacon
+}  // namespace sextant::sparse

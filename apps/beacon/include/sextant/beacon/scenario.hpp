@@ -11,7 +11,7 @@
 
 namespace sextant::beacon {
 
-struct BeaconMission {
+struct Scenario {
   BeaconParams model;
   Point2 initial_mean{};
   double initial_cov[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // symmetric positive definite
@@ -20,15 +20,15 @@ struct BeaconMission {
   double goal_radius = 0.5;  // success: the true position within this distance of the goal
 };
 
-BeaconMission default_mission();
+Scenario default_scenario();
 
 // Checks the model and the mission fields; invalid_argument on the first violation.
-Status validate(const BeaconMission& mission);
+Status validate(const Scenario& mission);
 
 // n particles drawn from N(initial_mean, initial_cov) (Cholesky of the 2x2
 // covariance), equally weighted; draws from (seed, Purpose::filter).
 template <std::size_t N>
-Status sample_initial_belief(const BeaconMission& m, std::size_t n, std::uint64_t seed,
+Status sample_initial_belief(const Scenario& m, std::size_t n, std::uint64_t seed,
                              sparse::ParticleBelief<Point2, N>& belief);
 
 // The 2x2 Cholesky factor L (lower) of the covariance; false if not positive definite.
@@ -41,7 +41,7 @@ bool cholesky2(const double cov[2][2], double l[2][2]);
 namespace sextant::beacon {
 
 template <std::size_t N>
-Status sample_initial_belief(const BeaconMission& m, std::size_t n, std::uint64_t seed,
+Status sample_initial_belief(const Scenario& m, std::size_t n, std::uint64_t seed,
                              sparse::ParticleBelief<Point2, N>& belief) {
   double l[2][2];
   if (n == 0 || n > N || !cholesky2(m.initial_cov, l)) return Status::invalid_argument;

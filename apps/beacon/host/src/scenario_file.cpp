@@ -1,12 +1,12 @@
-#include "io/scenario.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/text_file.hpp"
 
-namespace sextant::io {
+namespace sextant::beacon::host {
 namespace {
 
 using nlohmann::json;
@@ -81,8 +81,8 @@ class Reader {
   std::string file_;
 };
 
-void read_into(const json& doc, Reader& rd, Scenario& sc) {
-  beacon::BeaconMission& m = sc.mission;
+void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
+  beacon::Scenario& m = sc.mission;
   beacon::BeaconParams& p = m.model;
   rd.object(doc, "(top level)");
   rd.only_keys(doc, "",
@@ -206,9 +206,9 @@ void check_nesting(const std::string& text, const std::string& name) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const std::string& name) {
+ScenarioFile parse_scenario(const std::string& text, const std::string& name) {
   if (text.size() > kMaxScenarioBytes) {
-    throw cli::InputError(too_large_message(name, kMaxScenarioBytes, std::to_string(text.size())));
+    throw cli::InputError(io::too_large_message(name, kMaxScenarioBytes, std::to_string(text.size())));
   }
   check_nesting(text, name);
   json doc;
@@ -221,7 +221,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
     throw cli::InputError(name + ": (parse): expected valid JSON, got " + e.what());
   }
   Reader rd(name);
-  Scenario sc;
+  ScenarioFile sc;
   sc.source = name;
   read_into(doc, rd, sc);
   if (validate(sc.mission) != Status::ok) {
@@ -230,11 +230,11 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
   return sc;
 }
 
-Scenario read_scenario(const std::string& path) {
-  return parse_scenario(read_text_file(path, kMaxScenarioBytes), path);
+ScenarioFile read_scenario(const std::string& path) {
+  return parse_scenario(io::read_text_file(path, kMaxScenarioBytes), path);
 }
 
-nlohmann::json scenario_to_json(const beacon::BeaconMission& m) {
+nlohmann::json scenario_to_json(const beacon::Scenario& m) {
   const beacon::BeaconParams& p = m.model;
   json j;
   j["beacons"] = json::array();
@@ -258,4 +258,4 @@ nlohmann::json scenario_to_json(const beacon::BeaconMission& m) {
   return j;
 }
 
-}  // namespace sextant::io
+}  // namespace sextant::beacon::host

@@ -1,7 +1,7 @@
 #pragma once
 // Beacon navigation scenario files (docs/beacon-mission.md): JSON whose keys
 // all are optional and overlay the built-in default scenario
-// (sextant::beacon::default_mission(), also examples/beacon-default.json).
+// (sextant::beacon::default_scenario(), also examples/beacon-default.json).
 // Every field is validated; a problem throws cli::InputError
 // "FILE: JSON.PATH: expected ..., got ..." (exit code 3). Unknown keys are
 // rejected by name; "faults" is reserved for the fault-injection issue.
@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sextant/beacon/beacon_mission.hpp"
+#include "sextant/beacon/scenario.hpp"
 
-namespace sextant::io {
+namespace sextant::beacon::host {
 
 // Limits of a scenario file (docs/beacon-mission.md, "Scenario files"), so
 // that a hostile or mistyped file fails with a message instead of exhausting
@@ -25,17 +25,17 @@ inline constexpr int kMaxScenarioNesting = 64;
 inline constexpr double kMaxCoordinate = 1e6;
 inline constexpr int kMaxSteps = 1000;
 
-struct Scenario {
-  beacon::BeaconMission mission = beacon::default_mission();
+struct ScenarioFile {
+  beacon::Scenario mission = beacon::default_scenario();
   nlohmann::json faults = nlohmann::json::object();  // reserved, passed through unread
   std::string source = "built-in default";
 };
 
 // Reads and validates a scenario file.
-Scenario read_scenario(const std::string& path);
+ScenarioFile read_scenario(const std::string& path);
 // The same on text in memory; `name` stands for the file in messages.
-Scenario parse_scenario(const std::string& text, const std::string& name);
+ScenarioFile parse_scenario(const std::string& text, const std::string& name);
 // The scenario as JSON (every key; reading it back gives the same scenario).
-nlohmann::json scenario_to_json(const beacon::BeaconMission& mission);
+nlohmann::json scenario_to_json(const beacon::Scenario& mission);
 
-}  // namespace sextant::io
+}  // namespace sextant::beacon::host

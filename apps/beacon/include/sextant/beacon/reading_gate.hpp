@@ -8,10 +8,30 @@
 #include <array>
 #include <cstdint>
 
-#include "sextant/firmware/mission_config.hpp"
-#include "sextant/hal/beacon_sensor.hpp"
+#include "sextant/base/status.hpp"
+#include "sextant/beacon/reading.hpp"
+#include "sextant/hal/sensor.hpp"
 
-namespace sextant::firmware {
+namespace sextant::beacon {
+
+struct GateConfig {
+  // A reading whose coordinates exceed this (metres) cannot be physical.
+  double max_abs_measurement = 100.0;
+  // Reject when the normalised innovation squared nu' S^-1 nu exceeds this
+  // (chi-square, 2 degrees of freedom: P(> 16) = 3.4e-4 for a consistent filter).
+  double innovation_chi2 = 16.0;
+  // While holding after a sensor loss the belief may lag: accept more.
+  double holding_innovation_chi2 = 64.0;
+  // Readings older than this when they arrive are stale (delayed); newer than
+  // the clock, or older than the last accepted one, are out of order.
+  std::uint64_t max_age_us = 500'000;
+};
+
+// invalid_argument when a threshold is out of range (NaN, not positive, the
+// holding gate narrower than the normal one, a zero age).
+Status validate(const GateConfig& config);
+
+using SensorReading = hal::Reading<BeaconReading>;
 
 enum class GateVerdict : std::uint8_t {
   accepted = 0,
@@ -40,11 +60,11 @@ class ReadingGate {
 
   // Structural checks that need no belief (flag, finiteness, range, beacon,
   // timing, stuck). Records the reading for the stuck check either way.
-  GateVerdict screen(const hal::BeaconReading& r, std::uint32_t num_beacons, std::uint64_t now_us);
+  GateVerdict screen(const SensorReading& r, std::uint32_t num_beacons, std::uint64_t now_us);
   // The innovation check against the prediction; `holding` widens the gate.
-  GateVerdict innovation(const hal::BeaconReading& r, const PredictedReading& p, bool holding) const;
+  GateVerdict innovation(const SensorReading& r, const PredictedReading& p, bool holding) const;
   // Call for each reading finally accepted (for the out-of-order check).
-  void accepted(const hal::BeaconReading& r) {
+  void accepted(const SensorReading& r) {
     last_accepted_us_ = r.timestamp_us;
     has_accepted_ = true;
   }
@@ -61,4 +81,4 @@ class ReadingGate {
   mutable double last_nis_ = 0.0;
 };
 
-}  // namespace sextant::firmware
+}  // namespace sextant::beacon

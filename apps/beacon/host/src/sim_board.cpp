@@ -1,4 +1,4 @@
-#include "world/sim_board.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
 
 #include <chrono>
 #include <optional>
@@ -6,13 +6,21 @@
 #include <utility>
 
 #include "sextant/beacon/beacon_model.hpp"
-#include "sextant/firmware/mission.hpp"
-#include "sextant/firmware/profiles.hpp"
-#include "world/beacon_world.hpp"
+#include "sextant/firmware/mission_loop.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
+#include "sextant/beacon/host/world.hpp"
 
-namespace sextant::world {
+namespace sextant::beacon::host {
 
 namespace {
+// The tick's reading as the firmware's link sensor decodes it.
+SensorReading from_link(const link::ReadingBytes& raw) {
+  SensorReading r;
+  r.timestamp_us = raw.timestamp_us;
+  r.valid = decode_reading(std::span<const std::uint8_t>(raw.bytes.data(), raw.size), r.value) && raw.valid;
+  return r;
+}
+
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -34,11 +42,11 @@ void SimBoard::begin_cycle(const link::TickMsg& tick) {
   cycle_start_ns_ = steady_ns();
   in_cycle_ = true;
   pending_.clear();
-  if (tick.has_reading) pending_.push_back(tick.reading);
+  if (tick.has_reading) pending_.push_back(from_link(tick.reading));
   command_ = link::CommandMsg{tick.step, false, 0};
 }
 
-bool SimBoard::poll(hal::BeaconReading& out) {
+bool SimBoard::poll(SensorReading& out) {
   if (pending_.empty()) return false;
   out = pending_.front();
   pending_.pop_front();
@@ -46,7 +54,7 @@ bool SimBoard::poll(hal::BeaconReading& out) {
 }
 
 Status SimBoard::apply(std::uint32_t action) {
-  if (action >= beacon::kMaxActions) return Status::invalid_argument;
+  if (action >= kMaxActions) return Status::invalid_argument;
   command_.acted = true;
   command_.action = action;
   return Status::ok;
@@ -57,10 +65,10 @@ void SimBoard::hold() {
   command_.action = 0;
 }
 
-void SimBoard::record(const hal::TelemetryRecord& record) { records_.push_back(record); }
+void SimBoard::record(const hal::StepRecord& record) { records_.push_back(record); }
 void SimBoard::log(hal::LogLevel, const char* message) { logs_.emplace_back(message); }
 
-std::vector<hal::TelemetryRecord> SimBoard::take_records() { return std::exchange(records_, {}); }
+std::vector<hal::StepRecord> SimBoard::take_records() { return std::exchange(records_, {}); }
 std::vector<std::string> SimBoard::take_logs() { return std::exchange(logs_, {}); }
 
 namespace {
@@ -68,11 +76,11 @@ namespace {
 template <typename Firmware, typename Planner>
 class InProcessFirmware final : public FirmwareEndpoint {
  public:
-  using App = firmware::MissionApp<Planner, Firmware::kFilterCapacity>;
+  using App = firmware::MissionLoop<MissionAdapter, Planner, Firmware::kFilterCapacity>;
 
-  InProcessFirmware(const beacon::BeaconMission& mission, const firmware::MissionConfig& config, bool realtime)
-      : config_(config), board_(realtime), planner_(std::make_unique<Planner>()) {
-    app_ = std::make_unique<App>(mission, config_, *planner_, board_.hal());
+  InProcessFirmware(const beacon::Scenario& mission, const firmware::MissionConfig& config, bool realtime)
+      : config_(config), adapter_(mission), board_(realtime), planner_(std::make_unique<Planner>()) {
+    app_ = std::make_unique<App>(adapter_, config_, *planner_, board_.hal());
   }
 
   void start(std::uint64_t seed, std::uint32_t) override {
@@ -115,13 +123,14 @@ class InProcessFirmware final : public FirmwareEndpoint {
 
  private:
   firmware::MissionConfig config_;
+  MissionAdapter adapter_;
   SimBoard board_;
   std::unique_ptr<Planner> planner_;  // the default profile's pool is ~14 MB: not on the stack
   std::unique_ptr<App> app_;
 };
 
 template <typename Firmware>
-std::unique_ptr<FirmwareEndpoint> make_for(const beacon::BeaconMission& mission, PlannerKind planner,
+std::unique_ptr<FirmwareEndpoint> make_for(const beacon::Scenario& mission, PlannerKind planner,
                                            const firmware::MissionConfig& config, bool realtime) {
   if (planner == PlannerKind::full) {
     using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
@@ -131,12 +140,12 @@ std::unique_ptr<FirmwareEndpoint> make_for(const beacon::BeaconMission& mission,
 }
 
 // What the sensor reports at the true position `x` (before faults).
-hal::BeaconReading clean_reading(const beacon::BeaconModel& model, beacon::Point2 truth, beacon::Point2 z,
-                                 std::uint64_t t) {
+SensorReading clean_reading(const beacon::BeaconModel& model, beacon::Point2 truth, beacon::Point2 z,
+                            std::uint64_t t) {
   double distance = 0.0;
-  hal::BeaconReading r;
-  r.beacon = static_cast<std::uint32_t>(model.nearest_beacon(truth, distance));
-  r.measurement = {z.x, z.y};
+  SensorReading r;
+  r.value.beacon = static_cast<std::uint32_t>(model.nearest_beacon(truth, distance));
+  r.value.measurement = {z.x, z.y};
   r.timestamp_us = t;
   r.valid = true;
   return r;
@@ -144,20 +153,28 @@ hal::BeaconReading clean_reading(const beacon::BeaconModel& model, beacon::Point
 
 }  // namespace
 
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
-                                                           ProfileKind profile, PlannerKind planner) {
-  if (profile == ProfileKind::mcu) return make_for<firmware::McuFirmware>(mission, planner, firmware::McuFirmware::config(), false);
-  return make_for<firmware::DefaultFirmware>(mission, planner, firmware::DefaultFirmware::config(), false);
+link::ReadingBytes to_link(const SensorReading& r) {
+  link::ReadingBytes raw;
+  raw.size = static_cast<std::uint8_t>(encode_reading(r.value, raw.bytes));
+  raw.timestamp_us = r.timestamp_us;
+  raw.valid = r.valid;
+  return raw;
 }
 
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::BeaconMission& mission,
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
+                                                           ProfileKind profile, PlannerKind planner) {
+  if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, beacon::McuFirmware::config(), false);
+  return make_for<beacon::DefaultFirmware>(mission, planner, beacon::DefaultFirmware::config(), false);
+}
+
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
                                                            ProfileKind profile, PlannerKind planner,
                                                            const firmware::MissionConfig& config, bool realtime) {
-  if (profile == ProfileKind::mcu) return make_for<firmware::McuFirmware>(mission, planner, config, realtime);
-  return make_for<firmware::DefaultFirmware>(mission, planner, config, realtime);
+  if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, config, realtime);
+  return make_for<beacon::DefaultFirmware>(mission, planner, config, realtime);
 }
 
-LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptions& options,
+LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options,
                            FirmwareEndpoint& firmware) {
   LoopResult result;
   BeaconWorld world(mission, options.seed);
@@ -166,24 +183,24 @@ LoopResult run_closed_loop(const beacon::BeaconMission& mission, const LoopOptio
   firmware.start(options.seed, static_cast<std::uint32_t>(options.steps));
   result.truth.push_back(world.position());
 
-  std::optional<hal::BeaconReading> clean;  // the reading taken after the last cycle's motion
+  std::optional<SensorReading> clean;  // the reading taken after the last cycle's motion
   for (int k = 0; k < options.steps; ++k) {
     const std::uint64_t now = static_cast<std::uint64_t>(k) * options.period_us;
     link::TickMsg tick;
     tick.step = static_cast<std::uint32_t>(k);
     tick.time_us = now;
     if (clean) {
-      const std::optional<hal::BeaconReading> delivered = faults.inject(tick.step, *clean);
+      const std::optional<SensorReading> delivered = faults.inject(tick.step, *clean);
       if (delivered) {
         tick.has_reading = true;
-        tick.reading = *delivered;
+        tick.reading = to_link(*delivered);
       }
     }
     const auto t0 = std::chrono::steady_clock::now();
     CycleOutput out = firmware.cycle(tick);
     const double cycle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.planning_time_s += cycle_s;
-    for (hal::TelemetryRecord& r : out.records) result.telemetry.push_back(r);
+    for (hal::StepRecord& r : out.records) result.telemetry.push_back(r);
     for (std::string& line : out.logs) result.logs.push_back("step " + std::to_string(k) + ": " + line);
     ++result.steps;
 
@@ -245,4 +262,4 @@ nlohmann::json loop_result_json(const LoopResult& r, const nlohmann::json& profi
           {"firmware", profile}};
 }
 
-}  // namespace sextant::world
+}  // namespace sextant::beacon::host

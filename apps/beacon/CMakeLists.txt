@@ -1,0 +1,30 @@
+# Beacon navigation (docs/beacon-mission.md; the paper's Experiment 3): the
+# model, the scenario, the reading and its gate, the mission adapter and the
+# firmware profiles. Embedded flags: the images run it.
+add_library(sextant_app_beacon STATIC
+  src/beacon_model.cpp
+  src/reading.cpp
+  src/reading_gate.cpp
+  src/scenario.cpp)
+target_include_directories(sextant_app_beacon PUBLIC include)
+target_link_libraries(sextant_app_beacon PUBLIC sextant_core sextant_firmware
+                      PRIVATE sextant_warnings sextant_embedded_flags)
+sextant_register_firmware_app(beacon
+  LIBRARY sextant_app_beacon
+  HEADER "sextant/beacon/firmware_profiles.hpp"
+  PROFILES mcu=sextant::beacon::McuFirmware default=sextant::beacon::DefaultFirmware)
+
+# The host side: scenario files, the simulated world and sensor faults, the
+# in-process firmware on a simulated board, the trajectory plot.
+if(SEXTANT_TARGET STREQUAL "host")
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(sextant_app_beacon_host STATIC
+    host/src/faults.cpp
+    host/src/scenario_file.cpp
+    host/src/sim_board.cpp
+    host/src/trajectory_svg.cpp
+    host/src/world.cpp)
+  target_include_directories(sextant_app_beacon_host PUBLIC host/include)
+  target_link_libraries(sextant_app_beacon_host PUBLIC sextant_app_beacon sextant_host_io nlohmann_json::nlohmann_json
+                        PRIVATE sextant_warnings)
+endif()

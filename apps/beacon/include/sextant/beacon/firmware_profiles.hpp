@@ -1,0 +1,70 @@
+#pragma once
+// The beacon application's firmware profiles: which planner runs, over which
+// capacities, with which settings. The images choose one by the CMake cache
+// variable SEXTANT_FIRMWARE_PROFILE (each preset sets it; docs/targets.md).
+// Every image runs the MCU profile by default, so that the same seed gives the
+// same actions on x86 (`sextant run --profile mcu`), aarch64 and the Cortex-M7.
+#include <cstddef>
+
+#include "sextant/beacon/beacon_model.hpp"
+#include "sextant/beacon/mission_adapter.hpp"
+#include "sextant/firmware/mission_config.hpp"
+#include "sextant/firmware/profile.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_default.hpp"
+#include "sextant/sparse/profile_mcu.hpp"
+
+namespace sextant::beacon {
+
+// What a firmware image holds of the application: the built-in default
+// scenario and the adapter over it (a board's main defines one statically).
+struct BeaconImage {
+  Scenario scenario = default_scenario();
+  MissionAdapter adapter{scenario};
+};
+
+// MCU: 32 filter particles, the adaptive planner with depth 2, C = 8 and
+// N = 16 in the tree (McuProfile capacities: N <= 32, C <= 16, depth <= 3).
+struct McuFirmware {
+  using Adapter = MissionAdapter;
+  using Image = BeaconImage;
+  using Profile = sparse::McuProfile;
+  using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
+  static constexpr std::size_t kFilterCapacity = firmware::kFilterCapacity<Profile>;
+  static constexpr const char* kName = "mcu";
+
+  static constexpr firmware::MissionConfig config() {
+    firmware::MissionConfig c;
+    c.filter_particles = 32;
+    c.planner.depth = 2;
+    c.planner.obs_samples = 8;
+    c.planner.particles = 16;
+    c.planner.max_iterations = 50;
+    return c;
+  }
+};
+static_assert(firmware::settings_fit<McuFirmware>());
+
+// Host / onboard computer: 100 filter particles, depth 3, C = 10, N = 20.
+struct DefaultFirmware {
+  using Adapter = MissionAdapter;
+  using Image = BeaconImage;
+  using Profile = sparse::DefaultProfile;
+  using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
+  static constexpr std::size_t kFilterCapacity = firmware::kFilterCapacity<Profile>;
+  static constexpr const char* kName = "default";
+
+  static constexpr firmware::MissionConfig config() {
+    firmware::MissionConfig c;
+    c.filter_particles = 100;
+    c.planner.depth = 3;
+    c.planner.obs_samples = 10;
+    c.planner.particles = 20;
+    c.planner.max_iterations = 200;
+    return c;
+  }
+};
+static_assert(firmware::settings_fit<DefaultFirmware>());
+
+}  // namespace sextant::beacon

@@ -1,0 +1,49 @@
+#pragma once
+// What an application supplies to run on the firmware's mission loop: its
+// model, the type its sensor delivers, and the few decisions that only it can
+// make (docs/adding-a-model.md, "From a model to a firmware image"). The
+// loop itself (firmware/mission_loop.hpp) is the same for every application.
+//
+// An adapter A provides:
+//   using Model = ...;    a model::GenerativeModel
+//   using Reading = ...;  the sensor's value type (plain, fixed size)
+//   static constexpr int kNumVerdicts;  gate verdicts; 0 means accepted
+//   const Model& model() const;
+//   Status validate() const;           the application's settings, before anything runs
+//   void reset();                      a new mission starts (the gate forgets its history)
+//   template <size_t N> Status sample_initial_belief(size_t n, uint64_t seed, ParticleBelief<State, N>&) const;
+//   template <class Belief> uint8_t gate(const hal::Reading<Reading>&, const Belief& predicted,
+//                                        uint64_t now_us, bool holding);
+//       screens one reading against the predicted belief; 0 accepts it. A
+//       gate that accepts everything valid and finite is a correct start.
+//   Model::Observation observation(const Reading&) const;  the model's view of an accepted reading
+//   template <class Belief> bool done(const Belief&) const; the goal test (false: never done)
+//   template <class Belief> std::array<double, hal::kSummarySize> summary(const Belief&) const;
+//       what the telemetry reports of the belief (e.g. the mean position and spread)
+//   static const char* verdict_name(uint8_t);
+//   static constexpr int kMaxActions;  optional: the most actions the
+//       application's models have, checked against each profile's capacity
+#include <concepts>
+#include <cstdint>
+
+#include "sextant/base/status.hpp"
+#include "sextant/hal/sensor.hpp"
+#include "sextant/model/generative_model.hpp"
+
+namespace sextant::firmware {
+
+template <typename A>
+concept MissionAdapter = requires(const A& a, A& mutable_a, const typename A::Reading& value) {
+  typename A::Model;
+  typename A::Reading;
+  requires model::GenerativeModel<typename A::Model>;
+  requires model::PlainValue<typename A::Reading>;
+  requires A::kNumVerdicts >= 1;
+  { a.model() } -> std::same_as<const typename A::Model&>;
+  { a.validate() } -> std::same_as<Status>;
+  { mutable_a.reset() };
+  { a.observation(value) } -> std::same_as<typename A::Model::Observation>;
+  { A::verdict_name(std::uint8_t{0}) } -> std::convertible_to<const char*>;
+};
+
+}  // namespace sextant::firmware

@@ -167,13 +167,15 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  CLI::App app{"The closed-loop beacon mission in the host simulator", "sextant run"};
+  CLI::App app{"A closed-loop mission in the host simulator (default: the beacon mission)", "sextant run"};
   SparseCliOptions o;
   std::string scenario_path, out_dir;
   int steps = 0;
   std::string problem;
   add_problem_option(app, problem);
   app.add_option("--scenario", scenario_path, "beacon scenario file (JSON); default: the built-in one");
+  std::string pomdp_path;
+  app.add_option("--pomdp", pomdp_path, "Cassandra .POMDP file (--problem tabular)");
   app.add_option("--steps", steps, "steps at most (default: the scenario's)")->check(CLI::Range(1, 1000));
   app.add_option("--out", out_dir, "write trajectory.csv, trajectory.svg and bounds.svg into this directory");
   add_planner_options(app, o, false);
@@ -184,7 +186,17 @@ int cmd_run(int argc, char** argv) {
   add_fault_flags(app, fault_flags);
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant run", [&]() -> int {
-    (void)closed_loop_problem(problem, "run");
+    const Problem& chosen = closed_loop_problem(problem.empty() && !pomdp_path.empty() ? "tabular" : problem, "run",
+                                                true);
+    if (!chosen.closed_loop) {
+      // The problem flies on a board whose world is its model: the beacon
+      // world's options do not apply.
+      if (!out_dir.empty()) throw UsageError("--out: the " + std::string(chosen.name) + " mission writes no plots");
+      if (profile != "default") throw UsageError("--profile: the " + std::string(chosen.name) + " mission takes the planner flags");
+      const ProblemInput input{scenario_path, pomdp_path};
+      return chosen.run_model(input, o, steps > 0 ? steps : 10);
+    }
+    if (!pomdp_path.empty()) throw UsageError("--pomdp: the beacon mission reads a --scenario, not a .POMDP file");
     const beacon::host::ScenarioFile sc = scenario_path.empty() ? beacon::host::ScenarioFile{} : beacon::host::read_scenario(scenario_path);
     const int n = steps > 0 ? steps : sc.mission.steps;
     RunChoice choice;

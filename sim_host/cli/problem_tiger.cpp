@@ -1,6 +1,7 @@
 // Tiger for `sextant plan`: the hand-written generative model of apps/tiger
 // (the smallest example of the model interface), from the uniform belief.
 #include "cli_common.hpp"
+#include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
 #include "sextant/tiger/tiger_model.hpp"
@@ -23,6 +24,20 @@ int plan_tiger(const ProblemInput& input, const SparseCliOptions& o) {
   }
   (void)root.normalise();
   return plan_session(model, root, o);
+}
+
+// The closed loop: the tiger starts behind the left door (the robot's belief
+// is uniform); every opened door puts it back at random (the model's own
+// transition), so a run of k steps scores the listening and opening policy.
+int run_tiger(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  if (!input.pomdp.empty() || !input.scenario.empty()) {
+    throw UsageError("--problem tiger: takes no --scenario or --pomdp (the model is fixed; see apps/tiger)");
+  }
+  static const tiger::TigerModel model;
+  const auto uniform = [](const RandomStream& stream, std::uint32_t i) {
+    return static_cast<int>(stream.below(i, 2));
+  };
+  return run_model_mission("tiger", model, uniform, tiger::kTigerLeft, o, steps);
 }
 
 }  // namespace sextant::cli

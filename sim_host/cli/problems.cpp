@@ -11,9 +11,9 @@ std::span<const Problem> problems() {
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
-       "--pomdp FILE (required)", false, plan_tabular},
+       "--pomdp FILE (required)", false, plan_tabular, run_tabular},
       {"tiger", "the Tiger problem as a hand-written generative model (apps/tiger): listen or open a door",
-       "none (the model is fixed)", false, plan_tiger},
+       "none (the model is fixed)", false, plan_tiger, run_tiger},
   }};
   return table;
 }
@@ -43,12 +43,13 @@ void add_problem_option(CLI::App& app, std::string& problem) {
       ->check(CLI::IsMember(problem_names()));
 }
 
-const Problem& closed_loop_problem(const std::string& name, const char* command) {
+const Problem& closed_loop_problem(const std::string& name, const char* command, bool model_world_ok) {
   const Problem& p = chosen_problem(name.empty() ? std::string("beacon") : name, ProblemInput{});
-  if (!p.closed_loop) {
+  const auto flies = [&](const Problem& q) { return q.closed_loop || (model_world_ok && q.run_model != nullptr); };
+  if (!flies(p)) {
     std::string with;
     for (const Problem& q : problems()) {
-      if (q.closed_loop) with += (with.empty() ? "" : ", ") + std::string(q.name);
+      if (flies(q)) with += (with.empty() ? "" : ", ") + std::string(q.name);
     }
     throw UsageError(std::string("--problem: ") + command + " flies a mission; the " + std::string(p.name) +
                      " problem has none (problems with one: " + with + ")");

@@ -22,10 +22,13 @@ struct Problem {
   std::string_view name;
   std::string_view summary;
   std::string_view inputs;  // which of --scenario / --pomdp it reads, for the listing
-  bool closed_loop;         // `sextant run` / `sextant pil` fly it
+  bool closed_loop;         // `sextant run` / `sextant pil` fly it in its own simulated world
   // One planning session (`sextant plan`); returns the exit code. Throws
   // InputError for a bad input file.
   int (*plan)(const ProblemInput& input, const SparseCliOptions& options);
+  // `sextant run` on a board whose world is the model (cli/model_run.hpp),
+  // for `steps` cycles; nullptr when the problem has its own world (closed_loop).
+  int (*run_model)(const ProblemInput& input, const SparseCliOptions& options, int steps) = nullptr;
 };
 
 std::span<const Problem> problems();
@@ -36,12 +39,15 @@ std::vector<std::string> problem_names();
 const Problem& chosen_problem(const std::string& name, const ProblemInput& input);
 // Registers --problem on a command that flies missions (`run`, `pil`).
 void add_problem_option(CLI::App& app, std::string& problem);
-// The problem a mission command names; UsageError when it has no closed loop.
-const Problem& closed_loop_problem(const std::string& name, const char* command);
+// The problem a mission command names; UsageError when it has no closed loop
+// (for `run`, a model-world loop counts: `model_world_ok`).
+const Problem& closed_loop_problem(const std::string& name, const char* command, bool model_world_ok = false);
 
 // The entries (one file each).
 int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
+int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
 
 }  // namespace sextant::cli

@@ -57,10 +57,36 @@ expect_exit 2 plan --problem tabular --planner full
 expect_contains "$SCRATCH/err" "needs a Cassandra .POMDP file"
 expect_exit 2 plan --problem beacon --planner full --pomdp "$tiger"
 expect_exit 2 plan --problem tiger --planner full --pomdp "$tiger"
-expect_exit 2 run --problem tiger
-expect_contains "$SCRATCH/err" "problems with one: beacon"
+expect_exit 2 run --problem tiger --out "$SCRATCH/plots"
+expect_contains "$SCRATCH/err" "writes no plots"
+expect_exit 2 run --problem tiger --deadline-ms 50
+expect_contains "$SCRATCH/err" "simulated time"
+expect_exit 2 run --problem tabular
+expect_contains "$SCRATCH/err" "needs a Cassandra .POMDP file"
 expect_exit 2 pil --problem tabular --target native
 expect_contains "$SCRATCH/err" "problems with one: beacon"
+
+# A mission on a board whose world is the model (the firmware's mission loop,
+# cli/model_run.hpp): tiger and tabular fly `run`; the same seed gives the
+# same actions, and the Tiger's robot listens before it opens a door.
+expect_exit 0 problems --json
+json_get '[p["commands"] for p in d["problems"] if p["name"] == "tiger"][0] == ["plan", "run"]' | grep -q True \
+  || fail "tiger flies run"
+mission=(--depth 2 --obs-samples 10 --particles 30 --seed 5 --steps 8 --json)
+expect_exit 0 run --problem tiger "${mission[@]}"
+cp "$SCRATCH/out" "$SCRATCH/tiger_run.json"
+expect_exit 0 run --problem tiger "${mission[@]}"
+cmp -s <(json_get 'd["actions"]') <(python3 -c "import json; print(json.load(open('$SCRATCH/tiger_run.json'))['actions'])") \
+  || fail "tiger run: not reproducible"
+json_get 'd["steps"] == 8 and all(a in (0, 1, 2) for a in d["actions"]) and d["actions"][0] == 0' | grep -q True \
+  || fail "tiger run: actions $(json_get 'd["actions"]')"
+# Each listen costs 1, each opened door gives +10 or -100.
+json_get 'round(d["total_reward"] + d["actions"].count(0)) % 10 == 0' | grep -q True \
+  || fail "tiger run: total reward $(json_get 'd["total_reward"]') for actions $(json_get 'd["actions"]')"
+expect_exit 0 run --problem tabular --pomdp "$tiger" "${mission[@]}"
+json_get 'd["problem"] == "tabular" and d["steps"] == 8' | grep -q True || fail "tabular run"
+expect_exit 0 run --pomdp "$tiger" "${mission[@]}"
+json_get 'd["problem"] == "tabular"' | grep -q True || fail "--pomdp alone runs the tabular problem"
 
 # A model larger than the profile holds is a bad input file (3) naming the field.
 printf 'discount: 0.9\nvalues: reward\nstates: 2\nactions: 5\nobservations: 1\nT: * : * : * 0.5\nO: * : * : * 1\nR: * : * : * : * 1\n' \

@@ -4,7 +4,7 @@
 file(GLOB SEXTANT_FIRMWARE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SEXTANT_FIRMWARE_TESTS})
   get_filename_component(stem ${source} NAME_WE)
-  sextant_add_test(firmware_${stem} SOURCES ${source} LIBS sextant_firmware LABELS firmware)
+  sextant_add_test(firmware_${stem} SOURCES ${source} LIBS sextant_firmware sextant_app_tiger LABELS firmware)
 endforeach()
 
 # The frame decoder's fuzz corpus, replayed through the fuzz target's entry

@@ -1,0 +1,92 @@
+#pragma once
+// `sextant run` for a problem without a simulator of its own: the firmware's
+// mission loop (firmware/mission_loop.hpp) with the plain model adapter, on a
+// board whose world is the model (firmware/model_world.hpp). The same code a
+// firmware image runs; only the board is simulated. One line per step on
+// stderr, the summary (or JSON) on stdout.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "planning/sparse_planners.hpp"
+#include "sextant/firmware/mission_loop.hpp"
+#include "sextant/firmware/model_adapter.hpp"
+#include "sextant/firmware/model_world.hpp"
+#include "sparse_cli.hpp"
+
+namespace sextant::cli {
+
+template <model::GenerativeModel Model, typename InitialState>
+int run_model_mission(const std::string& problem, const Model& model, InitialState initial,
+                      const typename Model::State& truth, const SparseCliOptions& o, int steps) {
+  if (o.deadline_ms > 0.0) {
+    throw UsageError("--deadline-ms: the " + problem + " mission runs on simulated time (its board's clock stands "
+                     "still while planning); the iteration budget bounds each cycle");
+  }
+  const auto kind = planning::find_sparse_planner(o.planner);
+  if (!kind) throw UsageError("--planner: expected one of the sparse planners, got '" + o.planner + "'");
+  using Adapter = firmware::ModelAdapter<Model, InitialState>;
+  firmware::MissionConfig config;
+  config.planner = to_params(o);
+  config.filter_particles = o.particles;
+
+  std::vector<int> actions;
+  double total = 0.0, discounted = 0.0, discount = 1.0, planning_s = 0.0;
+  std::size_t memory = 0;
+  std::uint32_t holds = 0, rejected = 0;
+  bool started = true;
+  planning::with_sparse_planner<Model, Profile>(*kind, [&]<typename Planner>() {
+    using Loop = firmware::MissionLoop<Adapter, Planner, Profile::kMaxParticles>;
+    Adapter adapter(model, initial);
+    firmware::ModelWorldBoard<Model> board(model, truth, o.seed);
+    board.set_log_sink([](hal::LogLevel, const char* line) { std::fprintf(stderr, "  firmware: %s\n", line); });
+    auto planner = std::make_unique<Planner>();
+    auto loop = std::make_unique<Loop>(adapter, config, *planner, board.hal());
+    memory = sizeof(Planner) + sizeof(Loop);
+    if (loop->start(o.seed) != Status::ok) {
+      started = false;
+      return;
+    }
+    for (int k = 0; k < steps; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const firmware::CycleReport r = loop->cycle();
+      const double cycle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      planning_s += cycle_s;
+      const auto w = board.advance();
+      actions.push_back(w.acted ? w.action : -1);
+      total += w.reward;
+      discounted += discount * w.reward;
+      discount *= model.discount();
+      std::fprintf(stderr, "step %d/%d: %s %d, reward %.3f, cycle %.3f s (%s, %d iterations)\n", k + 1, steps,
+                   w.acted ? "action" : "held", w.action, w.reward, cycle_s, hal::to_string(r.mode),
+                   r.planned ? loop->last_plan().iterations : 0);
+    }
+    holds = board.holds();
+    rejected = loop->gate_counts().rejected();
+  });
+  if (!started) throw UsageError("--particles: the filter holds 1 to " + std::to_string(Profile::kMaxParticles));
+  if (o.json) {
+    nlohmann::json j;
+    j["problem"] = problem;
+    j["planner"] = o.planner;
+    j["steps"] = static_cast<int>(actions.size());
+    j["actions"] = actions;
+    j["total_reward"] = total;
+    j["discounted_return"] = discounted;
+    j["planning_time_s"] = planning_s;
+    j["holds"] = holds;
+    j["readings_rejected"] = rejected;
+    j["memory_bytes"] = memory;
+    print_json(j);
+  } else {
+    std::printf("%s: %zu steps; total reward %.3f (discounted %.3f); planning time %.3f s (%s planner, %zu bytes)\n",
+                problem.c_str(), actions.size(), total, discounted, planning_s, o.planner.c_str(), memory);
+  }
+  return kExitOk;
+}
+
+}  // namespace sextant::cli

@@ -199,7 +199,7 @@ int bench_sparse(int argc, char** argv) {
     // --- Experiment 3: first planning session -----------------------------
     {
       const beacon::host::ScenarioFile sc;
-      const beacon::BeaconModel model(sc.mission.model);
+      const beacon::BeaconModel model(sc.scenario.model);
       // Allocated (and zeroed) once, as on the robot: sessions reuse the workspace.
       auto full = std::make_unique<sparse::FullSparsePlanner<beacon::BeaconModel, Profile>>();
       auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>>();
@@ -208,7 +208,7 @@ int bench_sparse(int argc, char** argv) {
       Series plain_paper, plain_ours, improved_paper, improved_ours, improved_ours_le, improved_blind;
       std::fprintf(stderr, "Experiment 3, first planning session (d=3, C=N=50), %d seeds...\n", seeds);
       for (int s = 1; s <= seeds; ++s) {
-        (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
+        (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
         sparse::SparseParams p;
         p.depth = 3;
         p.obs_samples = 50;
@@ -249,13 +249,13 @@ int bench_sparse(int argc, char** argv) {
           improved.leaf_expectation = true;
           using Adaptive = sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>;
           sparse::ReplanningLoop<beacon::BeaconModel, Adaptive, Profile::kMaxParticles> mission(model, *adaptive, p, static_cast<std::uint64_t>(s));
-          (void)beacon::sample_initial_belief(sc.mission, 50, static_cast<std::uint64_t>(s), *root);
+          (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
           mission.start(*root);
-          beacon::host::BeaconWorld world(sc.mission, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
+          beacon::host::BeaconWorld world(sc.scenario, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
           double total_full = 0.0, total_adaptive = 0.0;
           beacon::Point2 reading;
           bool have = false;
-          for (int k = 0; k < sc.mission.steps; ++k) {
+          for (int k = 0; k < sc.scenario.steps; ++k) {
             const double t0 = thread_cpu_seconds();
             const auto st = mission.step(have ? &reading : nullptr);
             const double t1 = thread_cpu_seconds();

@@ -260,11 +260,11 @@ int cmd_pil(int argc, char** argv) {
 
   return run_guarded("pil", [&]() -> int {
     (void)closed_loop_problem(problem, "pil");
-    beacon::host::ScenarioFile scenario;
-    if (!scenario_path.empty()) scenario = beacon::host::read_scenario(scenario_path);
-    // The images carry the built-in mission (firmware/boards/*/main.cpp):
+    beacon::host::ScenarioFile file;
+    if (!scenario_path.empty()) file = beacon::host::read_scenario(scenario_path);
+    // The images carry the built-in scenario (apps/beacon firmware_profiles.hpp, BeaconImage):
     // a scenario may change only the faults and the number of steps.
-    nlohmann::json wanted = beacon::host::scenario_to_json(scenario.mission);
+    nlohmann::json wanted = beacon::host::scenario_to_json(file.scenario);
     nlohmann::json built_in = beacon::host::scenario_to_json(beacon::default_scenario());
     wanted.erase("steps");
     built_in.erase("steps");
@@ -277,8 +277,8 @@ int cmd_pil(int argc, char** argv) {
     }
     beacon::host::LoopOptions options;
     options.seed = seed;
-    options.steps = steps > 0 ? steps : scenario.mission.steps;
-    options.faults = beacon::host::apply_fault_flags(beacon::host::faults_from_json(scenario.faults, scenario.source),
+    options.steps = steps > 0 ? steps : file.scenario.steps;
+    options.faults = beacon::host::apply_fault_flags(beacon::host::faults_from_json(file.faults, file.source),
                                               fault_flags);
     const fs::path firmware = firmware_path.empty() ? default_firmware(target) : fs::path(firmware_path);
     if (!fs::is_regular_file(firmware)) {
@@ -288,7 +288,7 @@ int cmd_pil(int argc, char** argv) {
                        " && cmake --build --preset ...)");
     }
     RemoteFirmware remote(emulator_command(target, firmware), target, timeout_s);
-    const beacon::host::LoopResult result = beacon::host::run_closed_loop(scenario.mission, options, remote);
+    const beacon::host::LoopResult result = beacon::host::run_closed_loop(file.scenario, options, remote);
     const nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
     for (const std::string& line : result.logs) std::fprintf(stderr, "firmware: %s\n", line.c_str());
     if (json) {

@@ -63,7 +63,7 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
   if (config.filter_particles > static_cast<int>(beacon::DefaultFirmware::kFilterCapacity)) {
     throw std::runtime_error("--particles: at most " + std::to_string(beacon::DefaultFirmware::kFilterCapacity));
   }
-  auto fw = beacon::host::make_in_process_firmware(sc.mission, choice.profile, kind, config, o.deadline_ms > 0.0);
+  auto fw = beacon::host::make_in_process_firmware(sc.scenario, choice.profile, kind, config, o.deadline_ms > 0.0);
 
   std::vector<StepRecord> records;
   std::vector<beacon::host::TrajectoryStep> plot_steps;
@@ -109,7 +109,7 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
                  rec.truth_before.x, rec.truth_before.y, rec.truth_after.x, rec.truth_after.y, rec.mean.x, rec.mean.y,
                  rec.reward, c.collided ? ", COLLISION" : "", c.at_goal ? ", goal reached" : "");
   };
-  const beacon::host::LoopResult result = beacon::host::run_closed_loop(sc.mission, lo, *fw);
+  const beacon::host::LoopResult result = beacon::host::run_closed_loop(sc.scenario, lo, *fw);
   const nlohmann::json firmware_json = fw->describe();
   const bool reached = result.reached_goal;
   const int collisions = result.collisions;
@@ -130,9 +130,9 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
           << "," << (r.at_goal ? 1 : 0) << "," << r.planning_s << "," << r.outcome << "," << r.iterations << "\n";
     }
     write_file(dir / "trajectory.csv", csv.str());
-    const beacon::Point2 last = records.empty() ? sc.mission.true_start : records.back().truth_after;
+    const beacon::Point2 last = records.empty() ? sc.scenario.true_start : records.back().truth_after;
     write_file(dir / "trajectory.svg",
-               beacon::host::trajectory_svg(sc.mission, plot_steps, last,
+               beacon::host::trajectory_svg(sc.scenario, plot_steps, last,
                                       "beacon mission, " + o.planner + " planner, seed " + std::to_string(o.seed)));
     write_file(dir / "bounds.svg", report::bounds_svg(first_bounds, "root bounds of the first planning session (" +
                                                                         o.planner + ")"));
@@ -152,8 +152,8 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
     const nlohmann::json extra = beacon::host::loop_result_json(result, firmware_json);
     for (const char* key : {"holds", "readings", "faults", "firmware"}) j[key] = extra[key];
     j["filter_weight_failures"] = filter_failures;
-    j["final_position"] = {records.empty() ? sc.mission.true_start.x : records.back().truth_after.x,
-                           records.empty() ? sc.mission.true_start.y : records.back().truth_after.y};
+    j["final_position"] = {records.empty() ? sc.scenario.true_start.x : records.back().truth_after.x,
+                           records.empty() ? sc.scenario.true_start.y : records.back().truth_after.y};
     print_json(j);
   } else {
     std::printf("%s after %zu steps; %d collisions; total reward %.2f; planning time %.3f s (%s planner, %zu bytes)\n",
@@ -198,7 +198,7 @@ int cmd_run(int argc, char** argv) {
     }
     if (!pomdp_path.empty()) throw UsageError("--pomdp: the beacon mission reads a --scenario, not a .POMDP file");
     const beacon::host::ScenarioFile sc = scenario_path.empty() ? beacon::host::ScenarioFile{} : beacon::host::read_scenario(scenario_path);
-    const int n = steps > 0 ? steps : sc.mission.steps;
+    const int n = steps > 0 ? steps : sc.scenario.steps;
     RunChoice choice;
     choice.profile = profile == "mcu" ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile;
     choice.faults = beacon::host::apply_fault_flags(beacon::host::faults_from_json(sc.faults, sc.source), fault_flags);

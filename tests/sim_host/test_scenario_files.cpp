@@ -31,38 +31,38 @@ std::string error_of(const std::string& file) {
 TEST_CASE("examples/beacon-default.json is the built-in default scenario") {
   const auto from_file = read_scenario(std::string(SEXTANT_SOURCE_DIR) + "/examples/beacon-default.json");
   const sextant::beacon::host::ScenarioFile built_in;
-  CHECK(scenario_to_json(from_file.mission) == scenario_to_json(built_in.mission));
+  CHECK(scenario_to_json(from_file.scenario) == scenario_to_json(built_in.scenario));
 }
 
 TEST_CASE("the JSON form reads back to the same scenario") {
   const sextant::beacon::host::ScenarioFile built_in;
-  const auto text = scenario_to_json(built_in.mission).dump();
-  CHECK(scenario_to_json(parse_scenario(text, "round-trip").mission) == scenario_to_json(built_in.mission));
+  const auto text = scenario_to_json(built_in.scenario).dump();
+  CHECK(scenario_to_json(parse_scenario(text, "round-trip").scenario) == scenario_to_json(built_in.scenario));
 }
 
 TEST_CASE("given keys overlay the default; the rest stays") {
   const auto sc = read_scenario(kData + "good/beacons_only.json");
   const sextant::beacon::host::ScenarioFile d;
-  REQUIRE(sc.mission.model.beacons.size() == 2);
-  CHECK(sc.mission.model.beacons[1].x == doctest::Approx(8.0));
-  CHECK(sc.mission.model.obstacles.size() == d.mission.model.obstacles.size());
-  CHECK(sc.mission.steps == d.mission.steps);
+  REQUIRE(sc.scenario.model.beacons.size() == 2);
+  CHECK(sc.scenario.model.beacons[1].x == doctest::Approx(8.0));
+  CHECK(sc.scenario.model.obstacles.size() == d.scenario.model.obstacles.size());
+  CHECK(sc.scenario.steps == d.scenario.steps);
 
   const auto o = read_scenario(kData + "good/overlay.json");
-  REQUIRE(o.mission.model.obstacles.size() == 3);
-  CHECK(o.mission.model.obstacles[0].penalty == doctest::Approx(20.0));
-  CHECK(o.mission.model.obstacles[1].radius == doctest::Approx(1.0));  // obstacle defaults
-  CHECK(o.mission.model.goal.x == doctest::Approx(6.0));
-  CHECK(o.mission.model.reward_scale == doctest::Approx(50.0));
-  CHECK(o.mission.model.noise_law == sextant::beacon::NoiseLaw::paper_literal);
-  CHECK(o.mission.steps == 12);
+  REQUIRE(o.scenario.model.obstacles.size() == 3);
+  CHECK(o.scenario.model.obstacles[0].penalty == doctest::Approx(20.0));
+  CHECK(o.scenario.model.obstacles[1].radius == doctest::Approx(1.0));  // obstacle defaults
+  CHECK(o.scenario.model.goal.x == doctest::Approx(6.0));
+  CHECK(o.scenario.model.reward_scale == doctest::Approx(50.0));
+  CHECK(o.scenario.model.noise_law == sextant::beacon::NoiseLaw::paper_literal);
+  CHECK(o.scenario.steps == 12);
   CHECK(o.faults.contains("anything"));
 
   const auto all = read_scenario(kData + "good/all_fields.json");
-  CHECK(all.mission.model.actions.size() == 2);
-  CHECK(all.mission.initial_cov[0][1] == doctest::Approx(0.05));
-  CHECK(all.mission.model.discount == doctest::Approx(0.95));
-  CHECK(all.mission.model.noise_base_var == doctest::Approx(0.04));
+  CHECK(all.scenario.model.actions.size() == 2);
+  CHECK(all.scenario.initial_cov[0][1] == doctest::Approx(0.05));
+  CHECK(all.scenario.model.discount == doctest::Approx(0.95));
+  CHECK(all.scenario.model.noise_base_var == doctest::Approx(0.04));
 }
 
 TEST_CASE("bad scenario files are rejected with the file and the field") {

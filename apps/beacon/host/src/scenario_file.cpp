@@ -82,7 +82,7 @@ class Reader {
 };
 
 void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
-  beacon::Scenario& m = sc.mission;
+  beacon::Scenario& m = sc.scenario;
   beacon::BeaconParams& p = m.model;
   rd.object(doc, "(top level)");
   rd.only_keys(doc, "",
@@ -224,7 +224,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& name) {
   ScenarioFile sc;
   sc.source = name;
   read_into(doc, rd, sc);
-  if (validate(sc.mission) != Status::ok) {
+  if (validate(sc.scenario) != Status::ok) {
     throw cli::InputError(name + ": (scenario): expected a valid scenario, got one the model rejects");
   }
   return sc;

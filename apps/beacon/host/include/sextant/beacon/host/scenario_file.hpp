@@ -26,7 +26,7 @@ inline constexpr double kMaxCoordinate = 1e6;
 inline constexpr int kMaxSteps = 1000;
 
 struct ScenarioFile {
-  beacon::Scenario mission = beacon::default_scenario();
+  beacon::Scenario scenario = beacon::default_scenario();
   nlohmann::json faults = nlohmann::json::object();  // reserved, passed through unread
   std::string source = "built-in default";
 };
@@ -36,6 +36,6 @@ ScenarioFile read_scenario(const std::string& path);
 // The same on text in memory; `name` stands for the file in messages.
 ScenarioFile parse_scenario(const std::string& text, const std::string& name);
 // The scenario as JSON (every key; reading it back gives the same scenario).
-nlohmann::json scenario_to_json(const beacon::Scenario& mission);
+nlohmann::json scenario_to_json(const beacon::Scenario& scenario);
 
 }  // namespace sextant::beacon::host

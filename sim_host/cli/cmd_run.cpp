@@ -1,9 +1,11 @@
-// `sextant run`: the closed-loop beacon mission in the host simulator
-// (docs/cli.md). The firmware's mission application (firmware/mission.hpp: gate
-// the reading, filter, plan, act, report) runs on the simulator's board
-// (world/sim_board.hpp); the simulated world applies each command to the
-// truth and produces the next reading, after fault injection (the scenario's
-// "faults" or --dropout/--outliers/...). Progress per step on stderr, a summary (or
+// `sextant run`: a closed-loop mission in the host simulator (docs/cli.md).
+// Beacon (the default): the firmware's mission loop (firmware/mission_loop.hpp:
+// gate the reading, filter, plan, act, report) runs the beacon application on
+// the simulator's board (apps/beacon/host sim_board.hpp); the simulated world
+// applies each command to the truth and produces the next reading, after fault
+// injection (the scenario's "faults" or --dropout/--outliers/...). Other
+// problems fly the same loop on a board whose world is their model
+// (cli/model_run.hpp). Progress per step on stderr, a summary (or
 // one JSON object) on stdout, and with --out DIR: trajectory.csv,
 // trajectory.svg and bounds.svg (the first planning session's root bounds).
 #include <cstdio>
@@ -193,6 +195,11 @@ int cmd_run(int argc, char** argv) {
       // world's options do not apply.
       if (!out_dir.empty()) throw UsageError("--out: the " + std::string(chosen.name) + " mission writes no plots");
       if (profile != "default") throw UsageError("--profile: the " + std::string(chosen.name) + " mission takes the planner flags");
+      const beacon::host::FaultFlags& f = fault_flags;
+      if (f.dropout || f.outlier || f.nan || f.stuck || f.delay || f.delay_steps) {
+        throw UsageError("--dropout/--outliers/--nan/--stuck/--delay: the beacon sensor's faults; the " +
+                         std::string(chosen.name) + " mission reads its model's observations unfaulted");
+      }
       const ProblemInput input{scenario_path, pomdp_path};
       return chosen.run_model(input, o, steps > 0 ? steps : 10);
     }

@@ -63,6 +63,8 @@ expect_exit 2 run --problem tiger --deadline-ms 50
 expect_contains "$SCRATCH/err" "simulated time"
 expect_exit 2 run --problem tabular
 expect_contains "$SCRATCH/err" "needs a Cassandra .POMDP file"
+expect_exit 2 run --problem tiger --dropout 0.5
+expect_contains "$SCRATCH/err" "unfaulted"
 expect_exit 2 pil --problem tabular --target native
 expect_contains "$SCRATCH/err" "problems with one: beacon"
 

@@ -3,7 +3,7 @@
 # --fuzz installs them). One target per reader:
 #   fuzz_frame_decoder  the link's frame decoder (firmware/src/link)
 #   fuzz_cassandra      the Cassandra .POMDP reader (sim_host/io/cassandra_*)
-#   fuzz_scenario       the scenario JSON reader (sim_host/io/scenario.cpp)
+#   fuzz_scenario       the beacon scenario JSON reader (apps/beacon/host/src/scenario_file.cpp)
 #   fuzz_deploy_prior   the prior covariance CSV reader (sim_host/io/deploy_prior.cpp)
 # The main build replays each kept corpus, tests/fuzz/corpus/TARGET, as a test
 # (tests/firmware/CMakeLists.txt, tests/sim_host/CMakeLists.txt); this one
@@ -34,11 +34,12 @@ find_package(CLI11 CONFIG QUIET)
 add_library(fuzz_readers STATIC
   ${root}/sim_host/io/cassandra_lexer.cpp ${root}/sim_host/io/cassandra_reader.cpp
   ${root}/sim_host/io/cassandra_rewards.cpp ${root}/sim_host/io/cassandra_writer.cpp
-  ${root}/sim_host/io/scenario.cpp ${root}/sim_host/io/deploy_prior.cpp ${root}/sim_host/io/text_file.cpp
-  ${root}/sim_host/io/pomdp_file.cpp
-  ${root}/core/src/tabular_pomdp.cpp ${root}/core/src/panic.cpp ${root}/core/src/beacon/beacon_mission.cpp ${root}/core/src/beacon/beacon_model.cpp)
+  ${root}/apps/beacon/host/src/scenario_file.cpp ${root}/sim_host/io/deploy_prior.cpp
+  ${root}/sim_host/io/text_file.cpp ${root}/sim_host/io/pomdp_file.cpp
+  ${root}/core/src/tabular_pomdp.cpp ${root}/core/src/panic.cpp ${root}/apps/beacon/src/scenario.cpp
+  ${root}/apps/beacon/src/beacon_model.cpp)
 target_include_directories(fuzz_readers PUBLIC ${root}/sim_host ${root}/sim_host/cli ${root}/core/include
-  ${root}/hal/include ${root}/firmware/include)
+  ${root}/hal/include ${root}/firmware/include ${root}/apps/beacon/include ${root}/apps/beacon/host/include)
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(fuzz_readers PUBLIC CLI11::CLI11)

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/pomdp_file.hpp"
 
 namespace {

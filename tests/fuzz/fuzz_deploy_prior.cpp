@@ -16,7 +16,7 @@
 #include <string>
 #include <string_view>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "io/deploy_prior.hpp"
 
 namespace {

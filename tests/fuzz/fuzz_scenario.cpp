@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "cli_common.hpp"
+#include "io/input_error.hpp"
 #include "sextant/beacon/host/scenario_file.hpp"
 
 namespace {

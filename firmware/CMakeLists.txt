@@ -1,16 +1,17 @@
 # firmware/: the mission application (sense -> filter -> plan -> act -> report)
 # written against hal/ and core/, and one folder per board.
-file(GLOB SEXTANT_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(SEXTANT_FIRMWARE_SOURCES)
-  add_library(sextant_firmware STATIC ${SEXTANT_FIRMWARE_SOURCES})
-  target_include_directories(sextant_firmware PUBLIC include)
-  target_link_libraries(sextant_firmware PUBLIC sextant_hal sextant_core PRIVATE sextant_warnings sextant_embedded_flags)
-else()
-  add_library(sextant_firmware INTERFACE)
-  target_include_directories(sextant_firmware INTERFACE include)
-  target_link_libraries(sextant_firmware INTERFACE sextant_hal sextant_core)
-endif()
+# Source lists are explicit (a new file is added here, sorted, one per line).
+set(SEXTANT_FIRMWARE_SOURCES
+  src/link/crc16.cpp
+  src/link/frame.cpp
+  src/link/link_board.cpp
+  src/link/messages.cpp
+  src/mission/mission_config.cpp
+  src/mission/reading_gate.cpp
+)
+add_library(sextant_firmware STATIC ${SEXTANT_FIRMWARE_SOURCES})
+target_include_directories(sextant_firmware PUBLIC include)
+target_link_libraries(sextant_firmware PUBLIC sextant_hal sextant_core PRIVATE sextant_warnings sextant_embedded_flags)
 
 if(SEXTANT_TARGET STREQUAL "cortex-m7")
   add_subdirectory(boards/mps2_an500)
@@ -22,7 +23,7 @@ endif()
 # The firmware images: the mission application on each board, the link on the
 # board's byte stream. Linux (the aarch64 onboard computer; also built on the
 # host for quick PIL runs): stdin/stdout. Cortex-M7: UART0 of the mps2-an500.
-if(SEXTANT_FIRMWARE_SOURCES AND SEXTANT_TARGET STREQUAL "cortex-m7")
+if(SEXTANT_TARGET STREQUAL "cortex-m7")
   add_executable(sextant_firmware_mps2_an500 boards/mps2_an500/main.cpp)
   target_link_libraries(sextant_firmware_mps2_an500 PRIVATE sextant_firmware sextant_mps2_an500_runtime
                         sextant_warnings sextant_embedded_flags)
@@ -37,7 +38,7 @@ if(SEXTANT_FIRMWARE_SOURCES AND SEXTANT_TARGET STREQUAL "cortex-m7")
   # The size report (text, data, bss) after every link.
   add_custom_command(TARGET sextant_firmware_mps2_an500 POST_BUILD
     COMMAND arm-none-eabi-size $<TARGET_FILE:sextant_firmware_mps2_an500> VERBATIM)
-elseif(SEXTANT_FIRMWARE_SOURCES)
+else()
   add_executable(sextant_firmware_linux boards/linux_aarch64/main.cpp)
   target_link_libraries(sextant_firmware_linux PRIVATE sextant_firmware sextant_warnings sextant_embedded_flags)
 endif()

@@ -3,13 +3,51 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 
-file(GLOB SEXTANT_HOST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planning/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-list(REMOVE_ITEM SEXTANT_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+# Source lists are explicit (a new file is added here, sorted, one per line);
+# cli/main.cpp is the executable's.
+set(SEXTANT_HOST_SOURCES
+  cli/bench_deploy.cpp
+  cli/bench_exact.cpp
+  cli/bench_sparse.cpp
+  cli/cli_common.cpp
+  cli/cmd_bench.cpp
+  cli/cmd_deploy.cpp
+  cli/cmd_exact.cpp
+  cli/cmd_pil.cpp
+  cli/cmd_plan.cpp
+  cli/cmd_problems.cpp
+  cli/cmd_random_pomdp.cpp
+  cli/cmd_run.cpp
+  cli/commands.cpp
+  cli/heap_counter.cpp
+  cli/problem_beacon.cpp
+  cli/problem_tabular.cpp
+  cli/problem_tiger.cpp
+  cli/problems.cpp
+  cli/sparse_cli.cpp
+  io/cassandra_lexer.cpp
+  io/cassandra_reader.cpp
+  io/cassandra_rewards.cpp
+  io/cassandra_writer.cpp
+  io/cpu_clock.cpp
+  io/deploy_beacons.cpp
+  io/deploy_prior.cpp
+  io/deploy_session.cpp
+  io/pomdp_file.cpp
+  io/random_pomdp.cpp
+  io/scenario.cpp
+  io/text_file.cpp
+  planning/exact_session.cpp
+  planning/sparse_planners.cpp
+  planning/tabular_setup.cpp
+  report/deploy_heatmap.cpp
+  report/svg_bounds.cpp
+  report/svg_common.cpp
+  report/svg_trajectory.cpp
+  world/beacon_world.cpp
+  world/faults.cpp
+  world/sim_board.cpp
+)
 
 add_library(sextant_host STATIC ${SEXTANT_HOST_SOURCES})
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -1,4 +1,8 @@
 # core/: the planner. Knows no hardware, no files, no clock; never allocates.
+# Two libraries, both compiled under the embedded flags:
+#   sextant_core       everything but the information space; needs no Eigen
+#   sextant_infospace  the information-space decisions (src/infospace/,
+#                      include/sextant/infospace/), the one part that uses Eigen
 # Source lists are explicit (a new file is added here, sorted, one per line).
 set(SEXTANT_CORE_SOURCES
   src/belief_ops.cpp
@@ -15,7 +19,6 @@ set(SEXTANT_CORE_BEACON_SOURCES
   src/beacon/beacon_mission.cpp
   src/beacon/beacon_model.cpp
 )
-# The information-space decisions.
 set(SEXTANT_INFOSPACE_SOURCES
   src/infospace/greedy_deploy.cpp
   src/infospace/marginals.cpp
@@ -23,6 +26,10 @@ set(SEXTANT_INFOSPACE_SOURCES
   src/infospace/sqrt_information.cpp
 )
 
-add_library(sextant_core STATIC ${SEXTANT_CORE_SOURCES} ${SEXTANT_CORE_BEACON_SOURCES} ${SEXTANT_INFOSPACE_SOURCES})
+add_library(sextant_core STATIC ${SEXTANT_CORE_SOURCES} ${SEXTANT_CORE_BEACON_SOURCES})
 target_include_directories(sextant_core PUBLIC include)
-target_link_libraries(sextant_core PUBLIC Eigen3::Eigen PRIVATE sextant_warnings sextant_embedded_flags)
+target_link_libraries(sextant_core PRIVATE sextant_warnings sextant_embedded_flags)
+
+add_library(sextant_infospace STATIC ${SEXTANT_INFOSPACE_SOURCES})
+target_link_libraries(sextant_infospace PUBLIC sextant_core Eigen3::Eigen
+                      PRIVATE sextant_warnings sextant_embedded_flags)

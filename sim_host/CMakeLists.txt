@@ -51,8 +51,8 @@ set(SEXTANT_HOST_SOURCES
 
 add_library(sextant_host STATIC ${SEXTANT_HOST_SOURCES})
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(sextant_host PUBLIC sextant_core sextant_hal sextant_firmware sextant_app_tiger sextant_heap_count
-                      nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
+target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_app_tiger
+                      sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -1,9 +1,15 @@
 # Every tests/core/test_*.cpp is its own small binary linked against core only,
-# so these are also the suites that run on the cross targets.
+# so these are also the suites that run on the cross targets. The
+# information-space suites (test_infospace_*.cpp) link sextant_infospace,
+# the part of core that uses Eigen.
 file(GLOB SEXTANT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SEXTANT_CORE_TESTS})
   get_filename_component(stem ${source} NAME_WE)
-  sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core LABELS core)
+  if(stem MATCHES "^test_infospace")
+    sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_infospace LABELS core)
+  else()
+    sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core LABELS core)
+  endif()
 endforeach()
 
 # The capacity limits of the planners' profiles (sparse/profile_limits.hpp,

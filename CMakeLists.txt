@@ -12,18 +12,27 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # host | aarch64 | cortex-m7. The cross toolchain files in toolchain/ set it.
 set(SEXTANT_TARGET "host" CACHE STRING "Target the build is for")
 option(SEXTANT_SANITIZE "Build with AddressSanitizer and UBSan (host only)" OFF)
+# Another project may add Sextant with add_subdirectory (docs/packaging.md):
+# then only the libraries are built, and nothing is installed unless asked.
+option(SEXTANT_BUILD_TOOLS_AND_TESTS "Build sim_host, the sextant command line and the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SEXTANT_INSTALL "Install the libraries, headers and package files (cmake --install)" ${PROJECT_IS_TOP_LEVEL})
 
+include(GNUInstallDirs)
 include(toolchain/cmake/flags.cmake)
 include(toolchain/cmake/eigen.cmake)
-
-enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(hal)
 add_subdirectory(firmware)
 add_subdirectory(apps)
 add_subdirectory(heap_count)
-if(SEXTANT_TARGET STREQUAL "host")
-  add_subdirectory(sim_host)
+if(SEXTANT_BUILD_TOOLS_AND_TESTS)
+  enable_testing()
+  if(SEXTANT_TARGET STREQUAL "host")
+    add_subdirectory(sim_host)
+  endif()
+  add_subdirectory(tests)
 endif()
-add_subdirectory(tests)
+
+# Sextant::<name> targets, install rules and the package files.
+include(toolchain/cmake/packaging.cmake)

@@ -27,7 +27,9 @@ set(SEXTANT_INFOSPACE_SOURCES
 )
 
 add_library(sextant_core STATIC ${SEXTANT_CORE_SOURCES} ${SEXTANT_CORE_BEACON_SOURCES})
-target_include_directories(sextant_core PUBLIC include)
+target_include_directories(sextant_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sextant_core PRIVATE sextant_warnings sextant_embedded_flags)
 
 add_library(sextant_infospace STATIC ${SEXTANT_INFOSPACE_SOURCES})

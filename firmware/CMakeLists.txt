@@ -10,7 +10,9 @@ set(SEXTANT_FIRMWARE_SOURCES
   src/mission/reading_gate.cpp
 )
 add_library(sextant_firmware STATIC ${SEXTANT_FIRMWARE_SOURCES})
-target_include_directories(sextant_firmware PUBLIC include)
+target_include_directories(sextant_firmware PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sextant_firmware PUBLIC sextant_hal sextant_core PRIVATE sextant_warnings sextant_embedded_flags)
 
 if(SEXTANT_TARGET STREQUAL "cortex-m7")

@@ -1,0 +1,188 @@
+// A program outside Sextant that plans with it: the corridor door model
+// (model/corridor_model.hpp) checked by the conformance kit, one decision
+// planned with the adaptive and the full sparse-sampling planners, and a
+// closed loop of K steps. The same source is built for the host and as a
+// bare-metal Cortex-M7 image (no heap, no exceptions); both print the same
+// lines. Exit status: 0 when every step worked, 1 when the model fails the
+// conformance kit, 2 when a planner returns an error.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <span>
+
+#include "console.hpp"
+#include "corridor_model.hpp"
+#include "sextant/base/panic.hpp"
+#include "sextant/base/random.hpp"
+#include "sextant/model/conformance.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/particle_filter.hpp"
+
+using consumer::Line;
+using corridor::CorridorModel;
+
+namespace {
+
+// The planners' capacities for this problem: depth 3, C = 8 observation
+// samples, N = 16 particles, and the tree stored down to depth 2
+// (1 + 3 * 8 + 3 * 8 * 3 * 8 = 601 posterior nodes), so every propagated
+// node above the deepest level can be refined.
+struct CorridorProfile {
+  static constexpr int kMaxDepth = 3;
+  static constexpr int kMaxActions = corridor::kNumActions;
+  static constexpr int kMaxObsSamples = 8;
+  static constexpr std::size_t kMaxParticles = 16;
+  static constexpr int kMaxStoredDepth = 2;
+  static constexpr std::size_t kPoolNodes = 640;
+  static constexpr int kMaxIterations = 200;
+  static constexpr const char* kName = "corridor";
+};
+static_assert(sextant::sparse::fits_sparse_engine<CorridorProfile>());
+
+using Adaptive = sextant::sparse::AdaptiveSparsePlanner<CorridorModel, CorridorProfile>;
+using Full = sextant::sparse::FullSparsePlanner<CorridorModel, CorridorProfile>;
+using Belief = sextant::sparse::ParticleBelief<int, CorridorProfile::kMaxParticles>;
+
+// The planners' workspaces are large and fixed: static storage, never the
+// stack or a heap.
+Adaptive g_adaptive;
+Full g_full;
+
+constexpr int kLoopSteps = 12;
+constexpr std::uint64_t kWorldSeed = 2024;
+constexpr std::uint64_t kFilterSeed = 77;
+
+sextant::sparse::SparseParams plan_params(std::uint64_t seed) {
+  sextant::sparse::SparseParams p;
+  p.depth = 3;
+  p.obs_samples = 8;
+  p.particles = 16;
+  p.seed = seed;
+  return p;
+}
+
+// b0: the robot knows it is in the left half of the corridor (cells 0 .. 3),
+// N particles spread evenly over those cells.
+void initial_belief(Belief& b) {
+  const std::size_t n = CorridorProfile::kMaxParticles;
+  b.set_size(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    b.state(i) = static_cast<int>(i % 4);
+    b.set_log_weight(i, 0.0);
+  }
+  (void)b.normalise();
+}
+
+double probability_at_door(const Belief& b) {
+  double p = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.state(i) == corridor::kDoorCell) p += b.weight(i);
+  }
+  return p;
+}
+
+// A plan the robot can act on: complete, or stopped by the iteration budget
+// before the bounds separated (then the action is the best so far, not a
+// certified one). Anything else is an error.
+bool usable(sextant::Status s) { return s == sextant::Status::ok || s == sextant::Status::budget_exhausted; }
+
+template <typename Result>
+void print_bounds(Line& line, const Result& r) {
+  for (int a = 0; a < r.num_actions; ++a) {
+    line.text(" ").text(corridor::action_name(a)).text(" [").fixed(r.lb[a]).text(", ").fixed(r.ub[a]).text("]");
+  }
+}
+
+void on_panic(const char* message, const char* file, int line) {
+  Line().text("panic: ").text(message).text(" at ").text(file).text(":").integer(line).end();
+  std::_Exit(70);
+}
+
+// (1) The conformance kit on every state of the model.
+bool check_model(const CorridorModel& model) {
+  int states[corridor::kCells];
+  for (int i = 0; i < corridor::kCells; ++i) states[i] = i;
+  const sextant::model::ConformanceReport r = sextant::model::check_conformance(model, std::span<const int>(states));
+  Line line;
+  line.text("conformance: ").text(r.message).text(" (").integer(static_cast<long long>(r.comparisons));
+  line.text(" comparisons)").end();
+  return r.ok();
+}
+
+// (2) One decision from b0 with both planners.
+bool plan_once(const CorridorModel& model, const Belief& b0) {
+  const sextant::sparse::SparseParams p = plan_params(1);
+  const Adaptive::Result adaptive = g_adaptive.plan(model, b0, p);
+  const Full::Result full = g_full.plan(model, b0, p);
+  if (!usable(adaptive.status) || !usable(full.status)) {
+    Line().text("plan: adaptive ").text(to_string(adaptive.status)).text(", full ").text(to_string(full.status)).end();
+    return false;
+  }
+  Line line;
+  line.text("adaptive: action ").text(corridor::action_name(adaptive.action)).text(", certified ");
+  line.yes_no(adaptive.certified).text(" (").text(to_string(adaptive.outcome)).text("), iterations ");
+  line.integer(adaptive.iterations).text(", bounds");
+  print_bounds(line, adaptive);
+  line.end();
+  line.text("full: action ").text(corridor::action_name(full.action)).text(", q");
+  for (int a = 0; a < full.num_actions; ++a) line.text(" ").text(corridor::action_name(a)).text(" ").fixed(full.q[a]);
+  line.end();
+  line.text("planners agree: ").yes_no(adaptive.action == full.action).end();
+  return true;
+}
+
+// (3) The closed loop.
+//
+// ---------------------------------------------------------------------------
+// CLOSED LOOP. Written here by hand as a plain host-style loop: the truth,
+// the sensor reading, the particle filter, planning and acting, for
+// kLoopSteps steps. This is the place for Sextant's generic mission loop
+// (firmware::MissionLoop) driven by a model-driven world board once they
+// exist: the truth and the sensor below become the world board, and the
+// filter / plan / act steps become the mission loop's.
+// ---------------------------------------------------------------------------
+bool closed_loop(const CorridorModel& model, Belief& belief) {
+  int truth = 1;  // the robot's real cell, unknown to the planner
+  double total = 0.0;
+  for (int t = 0; t < kLoopSteps; ++t) {
+    const auto step = static_cast<std::uint32_t>(t);
+    const Adaptive::Result r = g_adaptive.plan(model, belief, plan_params(100u + step));
+    if (!usable(r.status)) {
+      Line().text("step ").integer(t).text(": the planner failed: ").text(to_string(r.status)).end();
+      return false;
+    }
+    const int action = r.action;
+    const double reward = model.reward(truth, action);
+    total += reward;
+    // The world: the true transition and the sensor reading, from streams
+    // of their own (Purpose::world), never shared with the planner's.
+    const sextant::RandomStream motion(kWorldSeed, sextant::child_key(0xC0441D0Full, step, 0), sextant::Purpose::world);
+    const sextant::RandomStream sensor(kWorldSeed, sextant::child_key(0xC0441D0Full, step, 1), sextant::Purpose::world);
+    const int next = model.step(truth, action, motion, 0);
+    const int reading = model.sample_observation(next, action, sensor, 0);
+    const sextant::sparse::FilterReport f =
+        sextant::sparse::filter_update(model, belief, action, reading, kFilterSeed, step);
+    Line line;
+    line.text("step ").integer(t).text(": cell ").integer(truth).text(", action ").text(corridor::action_name(action));
+    line.text(r.certified ? " (certified)" : " (not certified)").text(", reward ").fixed(reward);
+    line.text(", reads ").text(reading == corridor::kSeeDoor ? "door" : "wall").text(", P(door) ");
+    line.fixed(probability_at_door(belief)).text(f.resampled ? ", resampled" : "").end();
+    truth = next;
+  }
+  Line().text("total reward: ").fixed(total).text(" over ").integer(kLoopSteps).text(" steps").end();
+  return true;
+}
+
+}  // namespace
+
+int main() {
+  sextant::set_panic_handler(on_panic);
+  const CorridorModel model;
+  if (!check_model(model)) return 1;
+  Belief belief;
+  initial_belief(belief);
+  if (!plan_once(model, belief)) return 2;
+  if (!closed_loop(model, belief)) return 2;
+  return 0;
+}

@@ -22,3 +22,12 @@ run_preset host-asan
 # Cortex-M7, run under qemu-aarch64 and qemu-system-arm -M mps2-an500.
 run_preset aarch64
 run_preset cortex-m7
+
+# Sextant as another project uses it: examples/consumer against the installed
+# host-debug and cortex-m7 builds, and with add_subdirectory
+# (docs/packaging.md). 77 means skipped (it says why).
+echo "== consumer ==" >&2
+rc=0
+bash toolchain/consumer-check.sh || rc=$?
+if [ "$rc" -ne 0 ] && [ "$rc" -ne 77 ]; then exit "$rc"; fi
+echo "== consumer: done at ${SECONDS} s since the start ==" >&2

@@ -18,12 +18,15 @@ set(SEXTANT_TARGET "host" CACHE STRING "Target the build is for")
 set(SEXTANT_FIRMWARE_APP "beacon" CACHE STRING "Application the firmware images run")
 set(SEXTANT_FIRMWARE_PROFILE "mcu" CACHE STRING "Firmware profile of that application the images run")
 option(SEXTANT_SANITIZE "Build with AddressSanitizer and UBSan (host only)" OFF)
+# Another project may add Sextant with add_subdirectory (docs/packaging.md):
+# then only the libraries are built, and nothing is installed unless asked.
+option(SEXTANT_BUILD_TOOLS_AND_TESTS "Build sim_host, the sextant command line and the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SEXTANT_INSTALL "Install the libraries, headers and package files (cmake --install)" ${PROJECT_IS_TOP_LEVEL})
 
+include(GNUInstallDirs)
 include(toolchain/cmake/flags.cmake)
 include(toolchain/cmake/eigen.cmake)
 include(toolchain/cmake/firmware_apps.cmake)
-
-enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(hal)
@@ -34,7 +37,13 @@ if(SEXTANT_TARGET STREQUAL "host")
 endif()
 add_subdirectory(apps)
 include(firmware/images.cmake)
-if(SEXTANT_TARGET STREQUAL "host")
-  add_subdirectory(sim_host)
+if(SEXTANT_BUILD_TOOLS_AND_TESTS)
+  enable_testing()
+  if(SEXTANT_TARGET STREQUAL "host")
+    add_subdirectory(sim_host)
+  endif()
+  add_subdirectory(tests)
 endif()
-add_subdirectory(tests)
+
+# Sextant::<name> targets, install rules and the package files.
+include(toolchain/cmake/packaging.cmake)

@@ -29,7 +29,7 @@ add_library(sextant_host STATIC
   planning/sparse_planners.cpp
   planning/tabular_setup.cpp)
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(sextant_host PUBLIC sextant_core sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
+target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
                       sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)

@@ -6,7 +6,7 @@ add_library(sextant_app_beacon STATIC
   src/reading.cpp
   src/reading_gate.cpp
   src/scenario.cpp)
-target_include_directories(sextant_app_beacon PUBLIC include)
+target_include_directories(sextant_app_beacon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sextant_app_beacon PUBLIC sextant_core sextant_firmware
                       PRIVATE sextant_warnings sextant_embedded_flags)
 sextant_register_firmware_app(beacon

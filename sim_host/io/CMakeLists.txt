@@ -18,4 +18,4 @@ add_library(sextant_host_io STATIC
   ../report/svg_bounds.cpp
   ../report/svg_common.cpp)
 target_include_directories(sextant_host_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sextant_host_io PUBLIC sextant_core nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
+target_link_libraries(sextant_host_io PUBLIC sextant_core sextant_infospace nlohmann_json::nlohmann_json PRIVATE sextant_warnings)

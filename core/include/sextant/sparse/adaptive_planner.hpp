@@ -16,9 +16,12 @@
 // unstored node is the initial rule (a hash of its key), so only stored nodes
 // can be switched. Because every draw is keyed by the node, the planner at
 // tau_Z (initial fraction 1) reproduces the full planner number for number.
-#include <algorithm>
-#include <array>
-#include <cmath>
+//
+// This file builds the tree, evaluates it and switches its nodes; which nodes
+// to switch (the candidate scores, the scan, the gap and random choices) is
+// adaptive_candidates.hpp's, which only reads the bounds stored here.
+// Evaluation and switching stay together: a switch is an evaluation of one
+// subtree followed by the walk up its path, on the same pool and engine.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -26,6 +29,7 @@
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/fixed_vector.hpp"
 #include "sextant/base/pool.hpp"
+#include "sextant/sparse/adaptive_candidates.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
@@ -131,7 +135,7 @@ class AdaptiveSparsePlanner {
         result.status = Status::deadline_reached;
         break;
       }
-      if (!collect_candidates()) {
+      if (!candidates_.collect(params, pool_[Handle{0}], leader(), num_actions, last_switchable_depth_)) {
         if (separated()) {
           result.outcome = Outcome::separated;
         } else if (pool_exhausted_) {
@@ -145,7 +149,7 @@ class AdaptiveSparsePlanner {
         }
         break;
       }
-      const std::size_t chosen = choose(iteration);
+      const std::size_t chosen = candidates_.choose(params, iteration);
       // A switch recomputes a whole subtree (at d = 4 a depth-1 one holds
       // millions of nodes), so the deadline is also polled inside it.
       poll_deadline_ = true;
@@ -207,38 +211,6 @@ class AdaptiveSparsePlanner {
     double repeat = 0.0;
     double g[kA] = {};
   };
-  struct Candidate {
-    std::uint32_t node = 0;
-    std::uint32_t action = 0;
-    double score = 0.0;
-    int depth = 0;
-  };
-  // gap's order: highest score, then shallowest, then first stored (a total
-  // order, so the choice never depends on how the candidates were sorted).
-  static bool ranks_before(const Candidate& c, const Candidate& b) {
-    if (c.score > b.score) return true;
-    if (c.score < b.score) return false;
-    if (c.depth != b.depth) return c.depth < b.depth;
-    return c.node != b.node ? c.node < b.node : c.action < b.action;
-  }
-  // Up to this many switches per iteration, gap keeps only the best
-  // candidates during the scan (insertion into a short sorted list) instead
-  // of listing every switchable node and sorting: the scan is then the whole
-  // cost of choosing, which matters when the tree holds 10^4 stored nodes
-  // (Experiment 2) and the planner runs 1000 iterations.
-  // (A profile may set kTopKLimit: 0 makes gap list and sort every candidate,
-  // the reference the tests compare the scan with.)
-  static constexpr std::size_t kTopKLimit = [] {
-    if constexpr (requires { Profile::kTopKLimit; }) {
-      return static_cast<std::size_t>(Profile::kTopKLimit);
-    } else {
-      return std::size_t{32};
-    }
-  }();
-  bool scan_keeps_best() const {
-    return engine_.params().strategy == Strategy::gap &&
-           static_cast<std::size_t>(engine_.params().switch_per_iteration) <= kTopKLimit;
-  }
 
   // --- topology -------------------------------------------------------------
 
@@ -305,23 +277,17 @@ class AdaptiveSparsePlanner {
       }
     }
     stored_count_ = allocated;
-    // No scores yet (iteration 0 computes them) in the blocks the tree uses.
-    const std::size_t blocks = (allocated + kScoreBlockNodes - 1) / kScoreBlockNodes;
-    std::fill(score_.begin(), score_.begin() + static_cast<std::ptrdiff_t>(blocks * kScoreBlockNodes * kA), kNotCandidate);
-    std::fill(block_dirty_.begin(), block_dirty_.begin() + static_cast<std::ptrdiff_t>(blocks), true);
-    // Stored breadth first, so each depth is one run of indices.
-    level_start_.fill(allocated);
-    for (std::uint32_t idx = allocated; idx-- > 0;) {
-      const TreeNode& n = pool_[Handle{idx}];
-      level_start_[n.depth] = idx;
-      scan_root_action_[idx] = n.root_action;
+    candidates_.reset(pool_, allocated, engine_.inv_c() * engine_.discount());
+  }
+
+  // The candidate scores of stored node idx, after its bounds or topology changed.
+  void refresh_scores(std::uint32_t idx) {
+    const TreeNode& n = pool_[Handle{idx}];
+    unsigned switchable_actions = 0;
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      if (switchable(n, a)) switchable_actions |= 1u << a;
     }
-    const double weight_per_level = engine_.inv_c() * engine_.discount();
-    double reach = 1.0;
-    for (int k = 0; k <= Profile::kMaxDepth; ++k) {
-      reach_[static_cast<std::size_t>(k)] = reach;
-      reach *= weight_per_level;
-    }
+    candidates_.rescore(idx, n, switchable_actions, engine_.num_actions());
   }
 
   // --- evaluation -----------------------------------------------------------
@@ -477,136 +443,6 @@ class AdaptiveSparsePlanner {
     return true;
   }
 
-  // Fills candidates_ with the switchable stored nodes (gap: only in the
-  // subtrees of the leader and of the actions overlapping it). False if none.
-  bool collect_candidates() {
-    candidates_.clear();
-    const bool gap = engine_.params().strategy == Strategy::gap;
-    const std::size_t wanted = static_cast<std::size_t>(engine_.params().switch_per_iteration);
-    const bool top_k = scan_keeps_best();
-    const TreeNode& root = pool_[Handle{0}];
-    const int l = leader();
-    bool in_play[kA] = {};
-    for (int a = 0; a < engine_.num_actions(); ++a) in_play[a] = (a == l) || !(root.lb[l] > root.ub[a]);
-    const int num_actions = engine_.num_actions();
-    for (int pass = 0; pass < 2 && candidates_.empty(); ++pass) {
-      const bool filter = gap && pass == 0;
-      // Past the last switchable level there is nothing left to look at.
-      for (int k = 0; k < last_switchable_depth_; ++k) {
-        const std::uint32_t end = level_start_[static_cast<std::size_t>(k + 1)];
-        for (std::uint32_t idx = level_start_[static_cast<std::size_t>(k)]; idx < end; ++idx) {
-          // A block none of whose scores reaches the worst kept one holds
-          // no candidate that ranks among the best: skip it.
-          const std::uint32_t block = idx / kScoreBlockNodes;
-          if (top_k && candidates_.size() == wanted && block_max(block) < candidates_[wanted - 1].score) {
-            idx = (block + 1) * kScoreBlockNodes - 1;  // the loop's ++ moves to the next block
-            continue;
-          }
-          const double* score = &score_[static_cast<std::size_t>(idx) * kA];
-          for (int a = 0; a < num_actions; ++a) {
-            if (score[a] < 0.0) continue;  // kNotCandidate: not switchable
-            const int root_action = k == 0 ? a : scan_root_action_[idx];
-            if (filter && !in_play[root_action]) continue;
-            const Candidate c{idx, static_cast<std::uint32_t>(a), score[a], k};
-            if (top_k) {
-              keep_if_among_best(c, wanted);
-            } else {
-              SEXTANT_CHECK(candidates_.push_back(c));
-            }
-          }
-        }
-      }
-      if (!gap) break;
-    }
-    return !candidates_.empty();
-  }
-
-  // The part of action a's interval [lb(a), ub(a)] inside its node's value
-  // interval [v_lb, v_ub]. Were the bounds monotone under refinement (they
-  // are in exact computation; the estimates are so only in expectation),
-  // switching (u, a) could lower v_ub only if a attains it and raise a max
-  // node's v_lb only above the current one, so this ranks the candidates (a
-  // zero score still stays a candidate: every iteration switches something).
-  // At an informed (min) node every action's lb counts and this is ub - lb.
-  static double relevant_width(const TreeNode& n, int a) {
-    const double top = n.ub[a] < n.v_ub ? n.ub[a] : n.v_ub;
-    const double bottom = n.lb[a] > n.v_lb ? n.lb[a] : n.v_lb;
-    return top > bottom ? top - bottom : 0.0;
-  }
-
-  // Recomputes the candidate scores of stored node idx after its bounds or
-  // topology changed: relevant_width times (gamma / C)^depth, the weight of
-  // the node's value in the root's.
-  void refresh_scores(std::uint32_t idx) {
-    const TreeNode& n = pool_[Handle{idx}];
-    double* score = &score_[static_cast<std::size_t>(idx) * kA];
-    for (int a = 0; a < engine_.num_actions(); ++a) {
-      score[a] = switchable(n, a) ? reach_[n.depth] * relevant_width(n, a) : kNotCandidate;
-    }
-    block_dirty_[idx / kScoreBlockNodes] = true;
-  }
-
-  // The highest score in a block of kScoreBlockNodes nodes, recomputed when
-  // one of them changed since. +infinity when one is NaN: a NaN score still
-  // ranks by depth and index (ranks_before), so its block is never skipped.
-  double block_max(std::uint32_t block) {
-    if (block_dirty_[block]) {
-      const std::size_t first = static_cast<std::size_t>(block) * kScoreBlockNodes * kA;
-      double m = kNotCandidate;
-      for (std::size_t i = first; i < first + kScoreBlockNodes * kA; ++i) {
-        const double v = score_[i];
-        if (std::isnan(v)) {
-          m = std::numeric_limits<double>::infinity();
-          break;
-        }
-        m = v > m ? v : m;
-      }
-      block_max_[block] = m;
-      block_dirty_[block] = false;
-    }
-    return block_max_[block];
-  }
-
-  // Inserts c into candidates_ (sorted by ranks_before, at most `wanted` long) if it ranks among them.
-  void keep_if_among_best(const Candidate& c, std::size_t wanted) {
-    std::size_t size = candidates_.size();
-    if (size == wanted) {
-      if (!ranks_before(c, candidates_[size - 1])) return;
-      candidates_.pop_back();
-      --size;
-    }
-    SEXTANT_CHECK(candidates_.push_back(c));
-    for (std::size_t i = size; i > 0 && ranks_before(candidates_[i], candidates_[i - 1]); --i) {
-      const Candidate tmp = candidates_[i - 1];
-      candidates_[i - 1] = candidates_[i];
-      candidates_[i] = tmp;
-    }
-  }
-
-  // Moves the nodes to switch this iteration to the front; returns how many.
-  std::size_t choose(int iteration) {
-    const std::size_t m = candidates_.size();
-    const std::size_t k = static_cast<std::size_t>(engine_.params().switch_per_iteration) < m
-                              ? static_cast<std::size_t>(engine_.params().switch_per_iteration)
-                              : m;
-    if (engine_.params().strategy == Strategy::random) {
-      const RandomStream s(engine_.params().seed, child_key(kRootKey, static_cast<std::uint32_t>(iteration), 0),
-                           Purpose::topology);
-      for (std::size_t t = 0; t < k; ++t) {
-        const std::size_t pick = t + s.below(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(m - t));
-        const Candidate tmp = candidates_[t];
-        candidates_[t] = candidates_[pick];
-        candidates_[pick] = tmp;
-      }
-    } else if (!scan_keeps_best()) {
-      // The scan kept every candidate (a large switch count): sort the best k
-      // to the front. Otherwise it kept only the best k, already in order.
-      std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(k), candidates_.end(),
-                        ranks_before);
-    }
-    return k;
-  }
-
   // Regenerates the particle sets along the path root -> h into the engine's levels.
   void regenerate_path(Handle h) {
     Handle path[Profile::kMaxDepth + 1];
@@ -710,22 +546,7 @@ class AdaptiveSparsePlanner {
 
   SparseEngine<Model, Profile> engine_;
   Pool<TreeNode, Profile::kPoolNodes> pool_;
-  FixedVector<Candidate, Profile::kPoolNodes * static_cast<std::size_t>(kA)> candidates_;
-  // The candidate scores of every stored (node, action), kept up to date
-  // wherever a node's bounds change (refresh_scores), so that the scan reads
-  // 8 bytes per (node, action) in one array instead of two cache lines of
-  // every node: in Experiment 2 it visits 10^4 stored nodes per iteration.
-  // Blocks of nodes carry the maximum of their scores, so that once gap has
-  // its k best the scan skips the blocks that cannot beat them.
-  static constexpr double kNotCandidate = -1.0;  // scores are >= 0 otherwise
-  static constexpr std::uint32_t kScoreBlockNodes = 16;
-  static constexpr std::size_t kScoreBlocks = (Profile::kPoolNodes + kScoreBlockNodes - 1) / kScoreBlockNodes;
-  std::array<double, kScoreBlocks * kScoreBlockNodes * static_cast<std::size_t>(kA)> score_{};
-  std::array<double, kScoreBlocks> block_max_{};
-  std::array<bool, kScoreBlocks> block_dirty_{};
-  std::array<std::uint8_t, Profile::kPoolNodes> scan_root_action_{};
-  std::array<std::uint32_t, Profile::kMaxDepth + 2> level_start_{};  // first stored index of each depth
-  std::array<double, Profile::kMaxDepth + 1> reach_{};               // (gamma / C)^depth
+  AdaptiveCandidates<Profile> candidates_;  // which nodes to switch next
   FixedVector<Record, static_cast<std::size_t>(Profile::kMaxIterations) + 1> records_;
   std::uint32_t stored_count_ = 0;
   int stored_depth_ = 1;

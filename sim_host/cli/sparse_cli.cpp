@@ -79,10 +79,7 @@ SteadyDeadline::SteadyDeadline(double ms)
 
 bool SteadyDeadline::expired() const { return !never_ && std::chrono::steady_clock::now() >= end_; }
 
-void IterationClock::on_iteration(void* self, int) {
-  auto* c = static_cast<IterationClock*>(self);
-  c->times.push_back(c->elapsed());
-}
+void IterationClock::on_iteration(const IterationReport&) { times.push_back(elapsed()); }
 
 double IterationClock::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

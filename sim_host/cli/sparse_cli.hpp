@@ -53,12 +53,12 @@ class SteadyDeadline final : public Deadline {
   bool never_;
 };
 
-// Seconds since construction, per adaptive iteration (IterationObserver target).
-struct IterationClock {
+// Seconds since construction, per adaptive iteration.
+struct IterationClock final : IterationObserver {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::vector<double> times;
-  static void on_iteration(void* self, int iteration);
-  sparse::IterationObserver observer() { return {&IterationClock::on_iteration, this}; }
+  void on_iteration(const IterationReport& report) override;
+  IterationObserver* observer() { return this; }
   double elapsed() const;
 };
 

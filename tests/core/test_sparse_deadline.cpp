@@ -107,14 +107,13 @@ struct Fixture {
 };
 
 // The work counter at the end of every iteration of an adaptive session.
-struct WorkLog {
+struct WorkLog final : IterationObserver {
   const std::uint64_t* work = nullptr;
   std::uint64_t at[RingProfile::kMaxIterations + 1] = {};
   int count = 0;
-  static void on_iteration(void* context, int iteration) {
-    auto* log = static_cast<WorkLog*>(context);
-    log->at[iteration] = *log->work;
-    log->count = iteration + 1;
+  void on_iteration(const IterationReport& report) override {
+    at[report.iteration] = *work;
+    count = report.iteration + 1;
   }
 };
 
@@ -184,7 +183,7 @@ TEST_CASE("the adaptive planner's deadline: in iteration 0 and inside a refineme
   log.work = &f.work;
   const NoDeadline none;
   const Adaptive::Result undisturbed =
-      g_adaptive.plan(f.model, f.root, f.params, none, IterationObserver{&WorkLog::on_iteration, &log});
+      g_adaptive.plan(f.model, f.root, f.params, none, &log);
   REQUIRE(log.count >= 3);
   REQUIRE(undisturbed.iterations >= 2);
   const std::uint64_t iteration0 = log.at[0];

@@ -36,7 +36,7 @@ void plan_all(const Model& model, const sparse::ParticleBelief<typename Model::S
   (void)full.plan(model, root, params, deadline);
   (void)full.weight_failures();
   (void)adaptive.plan(model, root, params);
-  (void)adaptive.plan(model, root, params, deadline, sparse::IterationObserver{});
+  (void)adaptive.plan(model, root, params, deadline, nullptr);
   (void)adaptive.iterations();
   (void)adaptive.weight_failures();
   (void)adaptive.pool_high_water();

@@ -1,16 +1,19 @@
 #pragma once
-// Options, results and observer of the adaptive exact planner
+// Options and results of the adaptive exact planner
 // (docs/algorithm.md sections 2-5 and 7).
 #include <cstddef>
 #include <cstdint>
-#include <span>
 
 #include "sextant/base/bound_rules.hpp"
+#include "sextant/base/iteration_observer.hpp"
 #include "sextant/base/status.hpp"
 
 namespace sextant::exact {
 
-// The shared choices (base/bound_rules.hpp), under their names in this namespace.
+// The shared choices (base/bound_rules.hpp) and the iteration observer
+// (base/iteration_observer.hpp), under their names in this namespace.
+using sextant::IterationObserver;
+using sextant::IterationReport;
 using sextant::LbRule;
 using sextant::Strategy;
 using sextant::to_string;
@@ -66,24 +69,6 @@ struct AdaptiveResult {
   std::size_t stored_propagated_nodes = 0;
   // True when some switch was not made because the pool was full.
   bool capacity_limited = false;
-};
-
-// One iteration's root bounds (iteration 0: the initial topology).
-struct IterationReport {
-  int iteration = 0;
-  std::span<const double> ub;
-  std::span<const double> lb;
-  std::size_t original_nodes = 0;
-  std::size_t switched = 0;  // nodes switched in this iteration
-};
-
-// Called after every iteration. Core knows no clock: the host observer adds
-// timestamps. Runs inside the planning call, so an observer used on a target
-// must not allocate.
-class IterationObserver {
- public:
-  virtual ~IterationObserver() = default;
-  virtual void on_iteration(const IterationReport& report) = 0;
 };
 
 // Where a propagated node sits, for choosing its initial beta.

@@ -70,10 +70,11 @@ class AdaptiveSparsePlanner {
 
   // One planning session from `root`. The deadline is read only during the
   // call, and must be a named object: a temporary deadline does not bind (the
-  // overload without one runs to completion).
+  // overload without one runs to completion). The observer (may be null) sees
+  // every iteration, iteration 0 being the initial topology.
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline& deadline, IterationObserver observer = {}) {
+              const Deadline& deadline, IterationObserver* observer = nullptr) {
     const typename SparseEngine<Model, Profile>::Session session(engine_);
     Result result;
     records_.clear();
@@ -115,7 +116,7 @@ class AdaptiveSparsePlanner {
     }
     total_original_ = root_bounds.original;
     record();
-    observer.notify(0);
+    notify(observer, 0, 0);
 
     const int max_iterations =
         params.max_iterations < Profile::kMaxIterations ? params.max_iterations : Profile::kMaxIterations;
@@ -161,7 +162,7 @@ class AdaptiveSparsePlanner {
       if (committed > 0) {
         ++iteration;
         record();
-        observer.notify(iteration);
+        notify(observer, iteration, committed);
       }
       if (engine_.aborted()) {
         result.outcome = Outcome::deadline;
@@ -194,7 +195,7 @@ class AdaptiveSparsePlanner {
   }
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline&& deadline, IterationObserver observer = {}) = delete;
+              const Deadline&& deadline, IterationObserver* observer = nullptr) = delete;
 
   // Root bounds of iteration 0, 1, ... of the last session.
   std::span<const Record> iterations() const { return records_.span(); }
@@ -542,6 +543,13 @@ class AdaptiveSparsePlanner {
     }
     rec.original_nodes = total_original_;
     (void)records_.push_back(rec);  // full only past kMaxIterations, where the loop stops
+  }
+
+  void notify(IterationObserver* observer, int iteration, std::size_t switched) const {
+    if (observer == nullptr) return;
+    const TreeNode& r = pool_[Handle{0}];
+    const auto n = static_cast<std::size_t>(engine_.num_actions());
+    observer->on_iteration({iteration, {r.ub, n}, {r.lb, n}, total_original_, switched});
   }
 
   SparseEngine<Model, Profile> engine_;

@@ -5,12 +5,16 @@
 #include <cstdint>
 
 #include "sextant/base/bound_rules.hpp"
+#include "sextant/base/iteration_observer.hpp"
 #include "sextant/base/status.hpp"
 #include "sextant/sparse/theorem3.hpp"
 
 namespace sextant::sparse {
 
-// The shared choices (base/bound_rules.hpp), under their names in this namespace.
+// The shared choices (base/bound_rules.hpp) and the iteration observer
+// (base/iteration_observer.hpp), under their names in this namespace.
+using sextant::IterationObserver;
+using sextant::IterationReport;
 using sextant::LbRule;
 using sextant::Strategy;
 using sextant::to_string;
@@ -84,15 +88,6 @@ struct IterationRecord {
   double ub[MaxActions] = {};
   double lb[MaxActions] = {};
   std::uint64_t original_nodes = 0;
-};
-
-// Called after each iteration (the host timestamps iterations with it; core has no clock).
-struct IterationObserver {
-  void (*callback)(void* context, int iteration) = nullptr;
-  void* context = nullptr;
-  void notify(int iteration) const {
-    if (callback != nullptr) callback(context, iteration);
-  }
 };
 
 template <int MaxActions>

@@ -101,7 +101,7 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
   j["action"] = r.action;
   j["time_s"] = time_s;
   j["status"] = to_string(r.status);
-  j["outcome"] = to_string(r.outcome);
+  j["outcome"] = sparse::to_string(r.outcome);
   j["bounds_valid"] = r.bounds_valid;
   j["total_nodes"] = r.total_nodes;
   j["original_nodes"] = r.original_nodes;
@@ -156,7 +156,7 @@ std::string result_text(const std::string& planner, const SparseResult& r,
       s << "\n";
     }
   }
-  s << "action " << r.action << "; outcome: " << to_string(r.outcome);
+  s << "action " << r.action << "; outcome: " << sparse::to_string(r.outcome);
   if (planner == "adaptive") {
     s << "; " << (r.certified ? "certified" : "not certified") << ", regret bound " << r.regret_bound;
     if (params.lb_rule == sparse::LbRule::paper) s << " (paper lb rule: not a certified bound)";

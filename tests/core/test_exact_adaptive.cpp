@@ -151,7 +151,7 @@ TEST_CASE("Tiger: the adaptive planner certifies listening and converges to Q*")
       CHECK(checker.non_monotone_ == 0);
       // Listening and the two doors: at depth 1 opening blind is clearly worse.
       CHECK(r.certified);
-      CHECK(r.outcome == Outcome::certified);
+      CHECK(r.outcome == Outcome::separated);
       CHECK(r.action == argmax(q, 3));
       CHECK(r.regret_bound < 0.0);
     }
@@ -195,7 +195,7 @@ TEST_CASE("property: bounds hold, tighten and meet Q* at tau_Z on 500 random pro
       CAPTURE(variant);
       CHECK(checker.violations_ == 0);
       CHECK(checker.non_monotone_ == 0);
-      CHECK((r.outcome == Outcome::certified || r.outcome == Outcome::tie));
+      CHECK((r.outcome == Outcome::separated || r.outcome == Outcome::tie));
       if (r.certified) {
         CHECK(r.action == best);
         if (variant == 0) ++certified_count;
@@ -255,7 +255,7 @@ TEST_CASE("budgets end in reported outcomes with the best action so far") {
   options.switch_per_iteration = 1;
   const exact::AdaptiveResult r = g_planner.plan(m, options, NoDeadline{}, nullptr);
   if (!r.certified) {
-    CHECK(r.outcome == Outcome::iterations);
+    CHECK(r.outcome == Outcome::iteration_budget);
     CHECK(r.regret_bound >= 0.0);
   }
 
@@ -265,7 +265,7 @@ TEST_CASE("budgets end in reported outcomes with the best action so far") {
   };
   options.max_iterations = 1000;
   const exact::AdaptiveResult d = g_planner.plan(m, options, Expired{}, nullptr);
-  CHECK((d.outcome == Outcome::deadline || d.outcome == Outcome::certified));
+  CHECK((d.outcome == Outcome::deadline || d.outcome == Outcome::separated));
   CHECK(d.iterations == 0);
 
   options.depth = 99;  // beyond the compiled maximum depth
@@ -287,7 +287,7 @@ TEST_CASE("a full pool is an outcome, not a crash") {
   test::AllocationGuard guard;
   const exact::AdaptiveResult r = g_planner.plan(m, options, NoDeadline{}, &checker);
   CHECK(guard.allocations() == 0);
-  CHECK(r.outcome == Outcome::capacity);
+  CHECK(r.outcome == Outcome::pool_exhausted);
   CHECK(r.capacity_limited);
   CHECK(checker.violations_ == 0);
   CHECK(r.stored_posterior_nodes <= exact::TestProfile::posterior_nodes);

@@ -71,15 +71,15 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   for (;;) {
     const bool is_separated = separated(leader());
     if (is_separated && options.stop_when_certified) {
-      result.outcome = Outcome::certified;
+      result.outcome = Outcome::separated;
       break;
     }
     if (L_ == 0) {
-      result.outcome = is_separated ? Outcome::certified : Outcome::tie;
+      result.outcome = is_separated ? Outcome::separated : Outcome::tie;
       break;
     }
     if (iteration >= options.max_iterations) {
-      result.outcome = Outcome::iterations;
+      result.outcome = Outcome::iteration_budget;
       break;
     }
     if (deadline.expired()) {
@@ -89,7 +89,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
     const std::size_t n = options.strategy == Strategy::gap ? select_gap(chosen, k) : select_random(chosen, k, iteration);
     if (n == 0) {
       // No simplified node left that could move a bound: the bounds are exact.
-      result.outcome = is_separated ? Outcome::certified : Outcome::tie;
+      result.outcome = is_separated ? Outcome::separated : Outcome::tie;
       break;
     }
     std::size_t switched = 0;
@@ -101,7 +101,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
       }
     }
     if (switched == 0) {
-      result.outcome = Outcome::capacity;
+      result.outcome = Outcome::pool_exhausted;
       break;
     }
     ++iteration;

@@ -6,15 +6,18 @@
 
 #include "sextant/base/bound_rules.hpp"
 #include "sextant/base/iteration_observer.hpp"
+#include "sextant/base/outcome.hpp"
 #include "sextant/base/status.hpp"
 
 namespace sextant::exact {
 
-// The shared choices (base/bound_rules.hpp) and the iteration observer
-// (base/iteration_observer.hpp), under their names in this namespace.
+// The shared choices (base/bound_rules.hpp), outcomes (base/outcome.hpp) and
+// iteration observer (base/iteration_observer.hpp), under their names in this
+// namespace.
 using sextant::IterationObserver;
 using sextant::IterationReport;
 using sextant::LbRule;
+using sextant::Outcome;
 using sextant::Strategy;
 using sextant::to_string;
 
@@ -36,23 +39,19 @@ struct AdaptiveOptions {
   bool stop_when_certified = true;
 };
 
-// Why planning stopped.
-enum class Outcome : std::uint8_t {
-  certified,  // one root action provably optimal
-  tie,        // bounds exact and two actions share the best value
-  iterations, // iteration budget used up first
-  deadline,   // deadline reached first
-  capacity,   // the node pool is full
-  invalid,    // the options or model did not fit this planner
-};
-
+// The exact planner's words for why planning stopped, as `sextant exact`
+// prints them (docs/cli.md). It ends with separated (called "certified" here:
+// one root action provably optimal), tie, iteration_budget, deadline,
+// pool_exhausted or invalid; never complete or stored_depth_limit.
 constexpr const char* to_string(Outcome o) {
   switch (o) {
-    case Outcome::certified: return "certified";
+    case Outcome::complete: return "complete";
+    case Outcome::separated: return "certified";
     case Outcome::tie: return "tie";
-    case Outcome::iterations: return "iteration budget exhausted";
+    case Outcome::iteration_budget: return "iteration budget exhausted";
     case Outcome::deadline: return "deadline reached";
-    case Outcome::capacity: return "node pool exhausted";
+    case Outcome::pool_exhausted: return "node pool exhausted";
+    case Outcome::stored_depth_limit: return "stored depth limit";
     case Outcome::invalid: return "invalid options";
   }
   return "unknown";

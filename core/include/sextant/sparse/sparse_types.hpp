@@ -6,30 +6,27 @@
 
 #include "sextant/base/bound_rules.hpp"
 #include "sextant/base/iteration_observer.hpp"
+#include "sextant/base/outcome.hpp"
 #include "sextant/base/status.hpp"
 #include "sextant/sparse/theorem3.hpp"
 
 namespace sextant::sparse {
 
-// The shared choices (base/bound_rules.hpp) and the iteration observer
-// (base/iteration_observer.hpp), under their names in this namespace.
+// The shared choices (base/bound_rules.hpp), outcomes (base/outcome.hpp) and
+// iteration observer (base/iteration_observer.hpp), under their names in this
+// namespace.
 using sextant::IterationObserver;
 using sextant::IterationReport;
 using sextant::LbRule;
+using sextant::Outcome;
 using sextant::Strategy;
 using sextant::to_string;
 
-// How a planning session ended.
-enum class Outcome : std::uint8_t {
-  complete,            // the full planner evaluated the whole tree
-  separated,           // the adaptive planner separated the actions (certified under LbRule::certified)
-  tie,                 // tau_Z reached and two actions have equal estimates
-  iteration_budget,    // max_iterations used up first
-  deadline,            // the deadline expired first
-  pool_exhausted,      // no switchable node left because the tree pool was full
-  stored_depth_limit,  // no switchable node left above the stored depth
-};
-
+// The sparse planners' words for how a session ended, as `sextant plan`,
+// `run` and `bench sparse` print them (docs/cli.md). The full planner ends
+// with complete or deadline; the adaptive one with separated, tie,
+// iteration_budget, deadline, pool_exhausted or stored_depth_limit; neither
+// with invalid (invalid parameters are a Status).
 constexpr const char* to_string(Outcome o) {
   switch (o) {
     case Outcome::complete: return "complete";
@@ -39,6 +36,7 @@ constexpr const char* to_string(Outcome o) {
     case Outcome::deadline: return "deadline";
     case Outcome::pool_exhausted: return "pool exhausted";
     case Outcome::stored_depth_limit: return "stored depth limit";
+    case Outcome::invalid: return "invalid options";
   }
   return "unknown";
 }

@@ -71,6 +71,16 @@ constexpr std::uint64_t child_key(std::uint64_t parent, std::uint32_t action, st
   return mix64(parent ^ mix64(edge + 0x632BE59BD9B4E019ull));
 }
 
+// The keys of the belief trees' roots, one per planner family. Every other
+// node's key is derived from its root's (child_key) and every draw at a node
+// from the node's key, so a root key fixes every seeded result of its
+// planners: the sparse planners' every draw, the exact planner's random
+// initial topologies. The two families were given different values, and
+// one value for both would change the results of one family for every seed,
+// so they stay two constants, defined here together.
+inline constexpr std::uint64_t kSparseRootKey = 0x5EA7A17ull;
+inline constexpr std::uint64_t kExactRootKey = 0x5E97A7700D5EEDull;
+
 // One stream: fixed (seed, key, purpose); draws are indexed.
 class RandomStream {
  public:

@@ -91,7 +91,6 @@ class AdaptiveExactPlanner {
   }
 
  private:
-  static constexpr std::uint64_t kRootKey = 0x5E97A7700D5EEDull;
   static constexpr std::size_t kBeliefLevels = static_cast<std::size_t>(kMaxDepth) + 2;
 
   struct PosteriorNode {

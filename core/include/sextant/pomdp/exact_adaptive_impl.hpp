@@ -47,7 +47,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   root_ = posteriors_.allocate();
   {
     PosteriorNode& root = posteriors_[root_];
-    root.key = kRootKey;
+    root.key = kExactRootKey;
     root.reach = 1.0;
   }
   std::span<double> b0 = belief_at(0);

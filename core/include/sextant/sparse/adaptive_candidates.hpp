@@ -124,7 +124,8 @@ class AdaptiveCandidates {
     const std::size_t k =
         static_cast<std::size_t>(p.switch_per_iteration) < m ? static_cast<std::size_t>(p.switch_per_iteration) : m;
     if (p.strategy == Strategy::random) {
-      const RandomStream s(p.seed, child_key(kRootKey, static_cast<std::uint32_t>(iteration), 0), Purpose::topology);
+      const RandomStream s(p.seed, child_key(kSparseRootKey, static_cast<std::uint32_t>(iteration), 0),
+                           Purpose::topology);
       for (std::size_t t = 0; t < k; ++t) {
         const std::size_t pick = t + s.below(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(m - t));
         const Candidate tmp = list_[t];

@@ -106,7 +106,7 @@ class AdaptiveSparsePlanner {
 
     // Iteration 0: the initial topology.
     poll_deadline_ = true;
-    const Bounds root_bounds = posterior(0, kRootKey, false, Handle{0});
+    const Bounds root_bounds = posterior(0, kSparseRootKey, false, Handle{0});
     poll_deadline_ = false;
     if (engine_.aborted()) {
       result.status = Status::deadline_reached;
@@ -250,8 +250,8 @@ class AdaptiveSparsePlanner {
     const Handle root = pool_.allocate();
     SEXTANT_CHECK(root.index == 0);
     TreeNode& rn = pool_[root];
-    rn.key = kRootKey;
-    rn.beta_mask = initial_mask(kRootKey, 0);
+    rn.key = kSparseRootKey;
+    rn.beta_mask = initial_mask(kSparseRootKey, 0);
     std::uint32_t allocated = 1;
     for (std::uint32_t idx = 0; idx < allocated; ++idx) {
       if (pool_[Handle{idx}].depth + 1 >= stored_depth_) continue;

@@ -48,12 +48,12 @@ class FullSparsePlanner {
     engine_.set_root(root);
     const int num_actions = engine_.num_actions();
     result.num_actions = num_actions;
-    engine_.prepare(0, kRootKey);
+    engine_.prepare(0, kSparseRootKey);
     double r[Profile::kMaxActions] = {};
     engine_.rewards(0, r);
     int finished = 0;
     for (int a = 0; a < num_actions; ++a) {
-      const double q = q_value(0, a, kRootKey, r[a]);
+      const double q = q_value(0, a, kSparseRootKey, r[a]);
       if (engine_.aborted()) break;
       result.q[a] = result.ub[a] = result.lb[a] = q;
       ++finished;

@@ -33,7 +33,6 @@
 
 namespace sextant::sparse {
 
-inline constexpr std::uint64_t kRootKey = 0x5EA7A17ull;
 inline constexpr std::uint32_t kPropagatedTag = 0xFFFFFFFFu;
 
 // The key of propagated node (u, a): names it for the topology draws.
@@ -146,7 +145,7 @@ class SparseEngine {
         l.post.set_log_weight(i, root.log_weight(i));
       }
     } else {
-      const RandomStream stream(params_.seed, kRootKey, Purpose::resample);
+      const RandomStream stream(params_.seed, kSparseRootKey, Purpose::resample);
       const double offset = stream.uniform(0) / static_cast<double>(n);
       double total = 0.0;
       for (std::size_t i = 0; i < root.size(); ++i) total += root.weight(i);

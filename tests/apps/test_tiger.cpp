@@ -61,7 +61,7 @@ using Full = FullSparsePlanner<TigerModel, ConvergenceProfile>;
 using SmallFull = FullSparsePlanner<TigerModel, BracketProfile>;
 using Adaptive = AdaptiveSparsePlanner<TigerModel, BracketProfile>;
 
-test::ModelStorage<2, 3, 2> g_table;
+TabularPomdpArrays<2, 3, 2> g_table;
 double g_workspace[exact::full_workspace_doubles(2, 4)];
 
 // Q*(b0, a) of the table at depth L.

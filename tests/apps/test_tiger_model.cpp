@@ -15,7 +15,7 @@ using namespace sextant;
 using namespace sextant::tiger;
 
 namespace {
-test::ModelStorage<2, 3, 2> g_table;
+TabularPomdpArrays<2, 3, 2> g_table;
 
 // |x - y| within one ulp (the constants against this target's libm).
 bool within_one_ulp(double x, double y) {
@@ -30,7 +30,7 @@ bool same(double x, double y) { return !(x < y) && !(x > y); }
 TEST_CASE("TigerModel has the table's rewards, discount and sizes") {
   test::make_tiger(g_table);
   const TigerModel m;
-  CHECK(m.num_actions() == g_table.A);
+  CHECK(m.num_actions() == g_table.num_actions);
   CHECK(same(m.discount(), 0.95));
   CHECK(same(TigerModel(0.5).discount(), 0.5));
   for (int x = 0; x < 2; ++x) {

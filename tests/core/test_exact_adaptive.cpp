@@ -21,7 +21,7 @@ namespace {
 
 using Planner = exact::AdaptiveExactPlanner<exact::TestProfile>;
 Planner g_planner;
-test::ModelStorage<8, 4, 6> g_model;
+TabularPomdpArrays<8, 4, 6> g_model;
 double g_workspace[exact::full_workspace_doubles(8, 8)];
 
 constexpr double kRelTol = 1e-9;

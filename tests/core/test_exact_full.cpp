@@ -9,7 +9,7 @@
 using namespace sextant;
 
 namespace {
-test::ModelStorage<8, 4, 4> g_model;
+TabularPomdpArrays<8, 4, 4> g_model;
 double g_workspace[exact::full_workspace_doubles(8, 6)];
 }  // namespace
 

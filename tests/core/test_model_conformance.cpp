@@ -26,7 +26,7 @@ namespace {
 // 3 actions, 6 observations).
 constexpr int kS = 6, kA = 3, kZ = 6;
 struct Tables {
-  test::ModelStorage<kS, kA, kZ> storage;
+  TabularPomdpArrays<kS, kA, kZ> storage;
   AliasEntry alias[kA * kS * kS + kA * kS * kZ];
   double log_obs[kA * kS * kZ];
   std::uint32_t scratch_i[kS];

@@ -26,7 +26,7 @@ using namespace sextant::sparse;
 
 namespace {
 
-using Storage = test::ModelStorage<4, 2, 3>;
+using Storage = TabularPomdpArrays<4, 2, 3>;
 using Full = FullSparsePlanner<TabularGenerative, DefaultProfile>;
 using Adaptive = AdaptiveSparsePlanner<TabularGenerative, DefaultProfile>;
 

@@ -15,7 +15,7 @@ template <int S, int A, int Z>
 struct TabularProblem {
   static constexpr int kScratch = S > Z ? S : Z;
 
-  ModelStorage<S, A, Z> storage;
+  TabularPomdpArrays<S, A, Z> storage;
   AliasEntry alias[A * S * S + A * S * Z];
   double log_obs[A * S * Z];
   std::uint32_t scratch_i[kScratch];

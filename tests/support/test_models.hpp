@@ -1,7 +1,8 @@
 #pragma once
-// Small POMDPs for the core tests, in static storage (no heap, so the same
-// tests run on the cross targets): Tiger, the counterexample of
-// docs/algorithm.md section 3, and seeded random problems.
+// Small POMDPs for the core tests, written into the library's static storage
+// (TabularPomdpArrays: no heap, so the same tests run on the cross targets):
+// Tiger, the counterexample of docs/algorithm.md section 3, and seeded random
+// problems.
 #include <cmath>
 #include <cstdint>
 
@@ -9,42 +10,6 @@
 #include "sextant/pomdp/tabular_pomdp.hpp"
 
 namespace sextant::test {
-
-// Flat storage for a model of at most MaxS states, MaxA actions, MaxZ observations.
-template <int MaxS, int MaxA, int MaxZ>
-struct ModelStorage {
-  int S = 0, A = 0, Z = 0;
-  double discount = 1.0;
-  double transition[MaxA * MaxS * MaxS] = {};
-  double observation[MaxA * MaxS * MaxZ] = {};
-  double reward[MaxS * MaxA] = {};
-  double initial_belief[MaxS] = {};
-
-  void resize(int s, int a, int z) {
-    S = s;
-    A = a;
-    Z = z;
-    for (double& v : transition) v = 0.0;
-    for (double& v : observation) v = 0.0;
-    for (double& v : reward) v = 0.0;
-    for (double& v : initial_belief) v = 0.0;
-  }
-  double& T(int a, int s, int s2) { return transition[(a * S + s) * S + s2]; }
-  double& O(int a, int s2, int z) { return observation[(a * S + s2) * Z + z]; }
-  double& R(int s, int a) { return reward[s * A + a]; }
-
-  TabularPomdp view() const {
-    const auto n = [](int k) { return static_cast<std::size_t>(k); };
-    return TabularPomdp{S,
-                        A,
-                        Z,
-                        discount,
-                        {transition, n(A * S * S)},
-                        {observation, n(A * S * Z)},
-                        {reward, n(S * A)},
-                        {initial_belief, n(S)}};
-  }
-};
 
 // The classic Tiger problem: states (tiger-left, tiger-right), actions
 // (listen, open-left, open-right), listening is 85% accurate.

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <span>
 
+#include "sextant/base/panic.hpp"
 #include "sextant/base/status.hpp"
 
 namespace sextant {
@@ -55,17 +56,48 @@ struct TabularPomdp {
 // discount lies in (0, 1]. Returns invalid_argument on the first violation.
 Status validate(const TabularPomdp& model, double tolerance = 1e-6);
 
-// Static storage for a model known at compile time (firmware, tests).
-template <int S, int A, int Z>
+// Static storage for a model of at most MaxS states, MaxA actions and MaxZ
+// observations (firmware, tests), in the layout of TabularPomdp. The sizes
+// start at the capacities; resize() sets smaller ones and zeroes the tables,
+// which are then packed for the new sizes, so view() is a TabularPomdp of
+// exactly num_states x num_actions x num_observations.
+template <int MaxS, int MaxA, int MaxZ>
 struct TabularPomdpArrays {
-  double transition[A * S * S] = {};
-  double observation[A * S * Z] = {};
-  double reward[S * A] = {};
-  double initial_belief[S] = {};
+  int num_states = MaxS;
+  int num_actions = MaxA;
+  int num_observations = MaxZ;
   double discount = 1.0;
+  double transition[MaxA * MaxS * MaxS] = {};
+  double observation[MaxA * MaxS * MaxZ] = {};
+  double reward[MaxS * MaxA] = {};
+  double initial_belief[MaxS] = {};
+
+  void resize(int s, int a, int z) {
+    SEXTANT_CHECK(s >= 1 && s <= MaxS && a >= 1 && a <= MaxA && z >= 1 && z <= MaxZ);
+    num_states = s;
+    num_actions = a;
+    num_observations = z;
+    for (double& v : transition) v = 0.0;
+    for (double& v : observation) v = 0.0;
+    for (double& v : reward) v = 0.0;
+    for (double& v : initial_belief) v = 0.0;
+  }
+  // The entries, indexed as TabularPomdp's T, O and R read them.
+  double& T(int a, int s, int s_next) { return transition[(a * num_states + s) * num_states + s_next]; }
+  double& O(int a, int s_next, int z) { return observation[(a * num_states + s_next) * num_observations + z]; }
+  double& R(int s, int a) { return reward[s * num_actions + a]; }
 
   TabularPomdp view() const {
-    return TabularPomdp{S, A, Z, discount, transition, observation, reward, initial_belief};
+    const auto n = [](int k) { return static_cast<std::size_t>(k); };
+    const int s = num_states, a = num_actions, z = num_observations;
+    return TabularPomdp{s,
+                        a,
+                        z,
+                        discount,
+                        {transition, n(a * s * s)},
+                        {observation, n(a * s * z)},
+                        {reward, n(s * a)},
+                        {initial_belief, n(s)}};
   }
 };
 

@@ -46,20 +46,20 @@ std::string full_planner_limits(const TabularPomdp& model, int depth) {
 
 std::string adaptive_planner_limits(const TabularPomdp& model, const exact::AdaptiveOptions& options) {
   using P = exact::HostProfile;
-  if (model.num_states > P::max_states) {
-    return "states: the adaptive exact planner is compiled for at most " + std::to_string(P::max_states) +
+  if (model.num_states > P::kMaxStates) {
+    return "states: the adaptive exact planner is compiled for at most " + std::to_string(P::kMaxStates) +
            " states, the file has " + std::to_string(model.num_states);
   }
-  if (model.num_actions > P::max_actions) {
-    return "actions: the adaptive exact planner is compiled for at most " + std::to_string(P::max_actions) +
+  if (model.num_actions > P::kMaxActions) {
+    return "actions: the adaptive exact planner is compiled for at most " + std::to_string(P::kMaxActions) +
            " actions, the file has " + std::to_string(model.num_actions);
   }
-  if (options.depth < 0 || options.depth > P::max_depth) {
-    return "depth: expected an integer in [0, " + std::to_string(P::max_depth) + "], got " +
+  if (options.depth < 0 || options.depth > P::kMaxDepth) {
+    return "depth: expected an integer in [0, " + std::to_string(P::kMaxDepth) + "], got " +
            std::to_string(options.depth);
   }
-  if (options.switch_per_iteration < 1 || options.switch_per_iteration > P::max_switch_per_iteration) {
-    return "switch-per-iteration: expected an integer in [1, " + std::to_string(P::max_switch_per_iteration) +
+  if (options.switch_per_iteration < 1 || options.switch_per_iteration > P::kMaxSwitchPerIteration) {
+    return "switch-per-iteration: expected an integer in [1, " + std::to_string(P::kMaxSwitchPerIteration) +
            "], got " + std::to_string(options.switch_per_iteration);
   }
   return {};

@@ -38,7 +38,7 @@ struct ConvergenceProfile {
   static constexpr int kMaxObsSamples = 160;
   static constexpr std::size_t kMaxParticles = 160;
   static constexpr int kMaxStoredDepth = 2;
-  static constexpr std::size_t kPoolNodes = 1;
+  static constexpr std::size_t kMaxPoolNodes = 1;
   static constexpr int kMaxIterations = 1;
   static constexpr const char* kName = "tiger-convergence";
 };
@@ -52,7 +52,7 @@ struct BracketProfile {
   static constexpr int kMaxObsSamples = 8;
   static constexpr std::size_t kMaxParticles = 8;
   static constexpr int kMaxStoredDepth = 2;
-  static constexpr std::size_t kPoolNodes = 1 + 3 * 8;
+  static constexpr std::size_t kMaxPoolNodes = 1 + 3 * 8;
   static constexpr int kMaxIterations = 200;
   static constexpr const char* kName = "tiger-bracket";
 };

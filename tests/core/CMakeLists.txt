@@ -24,8 +24,8 @@ if(SEXTANT_TARGET STREQUAL "host")
     "actions|-DSPARSE_ACTIONS=9|kMaxActions: AdaptiveSparsePlanner's beta_mask holds 8 actions"
     "depth|-DSPARSE_DEPTH=256|kMaxDepth: TreeNode::depth is 8-bit"
     "stored_depth|-DSPARSE_STORED_DEPTH=4|kMaxStoredDepth: at most kMaxDepth"
-    "exact_actions|-DEXACT_ACTIONS=32768|max_actions: PropagatedNode::action is 16-bit"
-    "exact_depth|-DEXACT_DEPTH=256|max_depth: PosteriorNode::depth is 8-bit"
+    "exact_actions|-DEXACT_ACTIONS=32768|kMaxActions: PropagatedNode::action is 16-bit"
+    "exact_depth|-DEXACT_DEPTH=256|kMaxDepth: PosteriorNode::depth is 8-bit"
     "beacon_actions|-DFIRMWARE_ACTIONS=3|kMaxActions: the beacon model's actions"
     "filter_particles|-DFIRMWARE_FILTER_PARTICLES=33|filter_particles: at most kFilterCapacity")
   foreach(case IN LISTS limit_cases)

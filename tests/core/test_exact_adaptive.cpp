@@ -290,7 +290,7 @@ TEST_CASE("a full pool is an outcome, not a crash") {
   CHECK(r.outcome == Outcome::pool_exhausted);
   CHECK(r.capacity_limited);
   CHECK(checker.violations_ == 0);
-  CHECK(r.stored_posterior_nodes <= exact::TestProfile::posterior_nodes);
+  CHECK(r.stored_posterior_nodes <= exact::TestProfile::kMaxPosteriorNodes);
 }
 
 TEST_CASE("the same seed gives the same bounds") {

@@ -62,7 +62,7 @@ struct RingProfile {
   static constexpr int kMaxObsSamples = 6;
   static constexpr std::size_t kMaxParticles = 6;
   static constexpr int kMaxStoredDepth = 4;
-  static constexpr std::size_t kPoolNodes = 1 + 12 + 144 + 1728;
+  static constexpr std::size_t kMaxPoolNodes = 1 + 12 + 144 + 1728;
   static constexpr int kMaxIterations = 400;
   static constexpr const char* kName = "ring";
 };

@@ -25,7 +25,7 @@ struct ScanProfile {
   static constexpr int kMaxObsSamples = 8;
   static constexpr std::size_t kMaxParticles = 8;
   static constexpr int kMaxStoredDepth = 3;
-  static constexpr std::size_t kPoolNodes = 1 + 16 + 256;
+  static constexpr std::size_t kMaxPoolNodes = 1 + 16 + 256;
   static constexpr int kMaxIterations = 300;
   static constexpr const char* kName = "scan";
 };

@@ -37,7 +37,7 @@ TEST_CASE("workspace sizes of the default and the MCU profile") {
   CHECK(sizeof(McuAdaptive) < 256 * 1024);
   CHECK(sizeof(McuFull) < 32 * 1024);
   // The default profile stores the whole d = 3, C = 50, |A| = 4 tree above the leaves.
-  CHECK(DefaultProfile::kPoolNodes >= 1 + 200 + 40000);
+  CHECK(DefaultProfile::kMaxPoolNodes >= 1 + 200 + 40000);
   CHECK(sizeof(DefaultAdaptive) < 32u * 1024 * 1024);
 }
 

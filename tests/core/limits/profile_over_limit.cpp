@@ -34,17 +34,17 @@ struct SparseProfile {
   static constexpr int kMaxObsSamples = 4;
   static constexpr std::size_t kMaxParticles = SPARSE_PARTICLES;
   static constexpr int kMaxStoredDepth = SPARSE_STORED_DEPTH;
-  static constexpr std::size_t kPoolNodes = 64;
+  static constexpr std::size_t kMaxPoolNodes = 64;
   static constexpr int kMaxIterations = 10;
 };
 
 struct ExactProfile {
-  static constexpr int max_states = 4;
-  static constexpr int max_actions = EXACT_ACTIONS;
-  static constexpr int max_depth = EXACT_DEPTH;
-  static constexpr std::size_t posterior_nodes = 64;
-  static constexpr std::size_t propagated_nodes = 64;
-  static constexpr int max_switch_per_iteration = 4;
+  static constexpr int kMaxStates = 4;
+  static constexpr int kMaxActions = EXACT_ACTIONS;
+  static constexpr int kMaxDepth = EXACT_DEPTH;
+  static constexpr std::size_t kMaxPosteriorNodes = 64;
+  static constexpr std::size_t kMaxPropagatedNodes = 64;
+  static constexpr int kMaxSwitchPerIteration = 4;
 };
 
 template class sextant::sparse::AdaptiveSparsePlanner<sextant::TabularGenerative, SparseProfile>;

@@ -59,9 +59,9 @@ class AdaptiveExactPlanner {
   static_assert(fits_exact_planner<Profile>());
 
  public:
-  static constexpr int kMaxStates = Profile::max_states;
-  static constexpr int kMaxActions = Profile::max_actions;
-  static constexpr int kMaxDepth = Profile::max_depth;
+  static constexpr int kMaxStates = Profile::kMaxStates;
+  static constexpr int kMaxActions = Profile::kMaxActions;
+  static constexpr int kMaxDepth = Profile::kMaxDepth;
 
   // Plans from the model's initial belief. The observer (may be null) sees
   // every iteration, iteration 0 being the initial topology.
@@ -84,7 +84,7 @@ class AdaptiveExactPlanner {
   static bool fits(const TabularPomdp& model, const AdaptiveOptions& options) {
     return model.num_states >= 1 && model.num_states <= kMaxStates && model.num_actions >= 1 &&
            model.num_actions <= kMaxActions && options.depth >= 0 && options.depth <= kMaxDepth &&
-           options.switch_per_iteration >= 1 && options.switch_per_iteration <= Profile::max_switch_per_iteration &&
+           options.switch_per_iteration >= 1 && options.switch_per_iteration <= Profile::kMaxSwitchPerIteration &&
            options.max_iterations >= 0 && options.initial_original_fraction >= 0.0 &&
            options.initial_original_fraction <= 1.0 &&
            model.initial_belief.size() == static_cast<std::size_t>(model.num_states);
@@ -201,8 +201,8 @@ class AdaptiveExactPlanner {
   Strategy strategy_ = Strategy::gap;
   int num_actions_ = 0;
 
-  Pool<PosteriorNode, Profile::posterior_nodes> posteriors_;
-  Pool<PropagatedNode, Profile::propagated_nodes> propagated_;
+  Pool<PosteriorNode, Profile::kMaxPosteriorNodes> posteriors_;
+  Pool<PropagatedNode, Profile::kMaxPropagatedNodes> propagated_;
   Handle root_;
   std::size_t original_nodes_ = 0;
   bool capacity_limited_ = false;
@@ -218,7 +218,7 @@ class AdaptiveExactPlanner {
   double root_lb_[kMaxActions] = {};
   Handle path_[kMaxDepth + 2] = {};
   double discount_powers_[kMaxDepth + 1] = {};
-  Candidate candidates_[Profile::propagated_nodes];  // written before read
+  Candidate candidates_[Profile::kMaxPropagatedNodes];  // written before read
   std::size_t candidate_count_ = 0;
 };
 

@@ -65,7 +65,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   if (observer != nullptr) observer->on_iteration({0, root_ub(), root_lb(), original_nodes_, 0});
 
   AdaptiveResult result;
-  Candidate chosen[Profile::max_switch_per_iteration];
+  Candidate chosen[Profile::kMaxSwitchPerIteration];
   const auto k = static_cast<std::size_t>(options.switch_per_iteration);
   int iteration = 0;
   for (;;) {
@@ -474,7 +474,7 @@ void AdaptiveExactPlanner<Profile>::push_candidate(Handle h) {
   const PosteriorNode& u = posteriors_[p.parent];
   // The score never changes: a collapsed node's bounds depend on its belief only.
   Candidate c{h.index, u.reach * discount_powers_[u.depth] * (p.ub - p.lb), u.depth};
-  SEXTANT_CHECK(candidate_count_ < Profile::propagated_nodes);  // one entry per propagated node at most
+  SEXTANT_CHECK(candidate_count_ < Profile::kMaxPropagatedNodes);  // one entry per propagated node at most
   if (strategy_ == Strategy::random) {
     candidates_[candidate_count_++] = c;
     return;

@@ -222,7 +222,7 @@ class AdaptiveCandidates {
     }
   }
 
-  FixedVector<Candidate, Profile::kPoolNodes * static_cast<std::size_t>(kA)> list_;
+  FixedVector<Candidate, Profile::kMaxPoolNodes * static_cast<std::size_t>(kA)> list_;
   // The scores of every stored (node, action), kept up to date wherever a
   // node's bounds change (rescore), so that the scan reads 8 bytes per (node,
   // action) in one array instead of two cache lines of every node: in
@@ -231,11 +231,11 @@ class AdaptiveCandidates {
   // scan skips the blocks that cannot beat them.
   static constexpr double kNotCandidate = -1.0;  // scores are >= 0 otherwise
   static constexpr std::uint32_t kScoreBlockNodes = 16;
-  static constexpr std::size_t kScoreBlocks = (Profile::kPoolNodes + kScoreBlockNodes - 1) / kScoreBlockNodes;
+  static constexpr std::size_t kScoreBlocks = (Profile::kMaxPoolNodes + kScoreBlockNodes - 1) / kScoreBlockNodes;
   std::array<double, kScoreBlocks * kScoreBlockNodes * static_cast<std::size_t>(kA)> score_{};
   std::array<double, kScoreBlocks> block_max_{};
   std::array<bool, kScoreBlocks> block_dirty_{};
-  std::array<std::uint8_t, Profile::kPoolNodes> scan_root_action_{};
+  std::array<std::uint8_t, Profile::kMaxPoolNodes> scan_root_action_{};
   std::array<std::uint32_t, Profile::kMaxDepth + 2> level_start_{};  // first stored index of each depth
   std::array<double, Profile::kMaxDepth + 1> reach_{};               // (gamma / C)^depth
 };

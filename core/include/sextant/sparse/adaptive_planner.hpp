@@ -256,7 +256,7 @@ class AdaptiveSparsePlanner {
     for (std::uint32_t idx = 0; idx < allocated; ++idx) {
       if (pool_[Handle{idx}].depth + 1 >= stored_depth_) continue;
       for (int a = 0; a < engine_.num_actions() && !pool_exhausted_; ++a) {
-        if (pool_.size() + static_cast<std::size_t>(p.obs_samples) > Profile::kPoolNodes) {
+        if (pool_.size() + static_cast<std::size_t>(p.obs_samples) > Profile::kMaxPoolNodes) {
           pool_exhausted_ = true;
           break;
         }
@@ -553,7 +553,7 @@ class AdaptiveSparsePlanner {
   }
 
   SparseEngine<Model, Profile> engine_;
-  Pool<TreeNode, Profile::kPoolNodes> pool_;
+  Pool<TreeNode, Profile::kMaxPoolNodes> pool_;
   AdaptiveCandidates<Profile> candidates_;  // which nodes to switch next
   FixedVector<Record, static_cast<std::size_t>(Profile::kMaxIterations) + 1> records_;
   std::uint32_t stored_count_ = 0;

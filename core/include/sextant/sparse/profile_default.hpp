@@ -14,7 +14,7 @@ struct DefaultProfile {
   static constexpr int kMaxObsSamples = 100;
   static constexpr std::size_t kMaxParticles = 100;
   static constexpr int kMaxStoredDepth = 3;
-  static constexpr std::size_t kPoolNodes = 50000;  // 1 + 200 + 40000 for d = 3, C = 50, |A| = 4
+  static constexpr std::size_t kMaxPoolNodes = 50000;  // 1 + 200 + 40000 for d = 3, C = 50, |A| = 4
   static constexpr int kMaxIterations = 2000;
   static constexpr const char* kName = "default";
 };

@@ -36,8 +36,8 @@ constexpr bool fits_sparse_engine() {
   static_assert(Profile::kMaxStoredDepth >= 0 && Profile::kMaxStoredDepth <= Profile::kMaxDepth,
                 "kMaxStoredDepth: at most kMaxDepth (the stored tree is part of the tree)");
   static_assert(Profile::kMaxObsSamples >= 1, "kMaxObsSamples: a propagated node needs one child");
-  static_assert(Profile::kPoolNodes >= 1 && Profile::kPoolNodes < kPoolHandleLimit,
-                "kPoolNodes: the root needs a slot, and handles are 32-bit");
+  static_assert(Profile::kMaxPoolNodes >= 1 && Profile::kMaxPoolNodes < kPoolHandleLimit,
+                "kMaxPoolNodes: the root needs a slot, and handles are 32-bit");
   static_assert(Profile::kMaxIterations >= 0, "kMaxIterations: the iteration records hold kMaxIterations + 1 entries");
   return true;
 }

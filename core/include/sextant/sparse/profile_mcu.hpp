@@ -15,7 +15,7 @@ struct McuProfile {
   static constexpr int kMaxObsSamples = 16;
   static constexpr std::size_t kMaxParticles = 32;
   static constexpr int kMaxStoredDepth = 2;
-  static constexpr std::size_t kPoolNodes = 600;  // 1 + 4 * 16 = 65 at stored depth 2; room for 8 actions' worth
+  static constexpr std::size_t kMaxPoolNodes = 600;  // 1 + 4 * 16 = 65 at stored depth 2; room for 8 actions' worth
   static constexpr int kMaxIterations = 200;
   static constexpr const char* kName = "mcu";
 };

@@ -137,10 +137,10 @@ class AdaptiveExactPlanner {
 
   // --- beliefs ------------------------------------------------------------
   std::span<double> belief_at(int level) {
-    return {beliefs_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(S_)};
+    return {beliefs_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(num_states_)};
   }
   std::span<double> predicted_at(int level) {
-    return {predicted_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(S_)};
+    return {predicted_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(num_states_)};
   }
   // Writes the belief of posterior node u into belief_at(depth(u)).
   void regenerate_belief(Handle u);
@@ -190,16 +190,15 @@ class AdaptiveExactPlanner {
 
   // The model and options of the current plan call.
   const TabularPomdp* model_ = nullptr;
-  int S_ = 0;
-  int A_ = 0;
-  int L_ = 0;
+  int num_states_ = 0;
+  int num_actions_ = 0;
+  int depth_ = 0;  // L: observation levels below the root
   int stored_depth_ = 0;
   double gamma_ = 1.0;
   LbRule lb_rule_ = LbRule::certified;
   std::uint64_t seed_ = 1;
   bool prune_dominated_ = true;
   Strategy strategy_ = Strategy::gap;
-  int num_actions_ = 0;
 
   Pool<PosteriorNode, Profile::kMaxPosteriorNodes> posteriors_;
   Pool<PropagatedNode, Profile::kMaxPropagatedNodes> propagated_;

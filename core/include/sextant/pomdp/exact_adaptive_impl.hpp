@@ -23,10 +23,9 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
                                                         IterationObserver* observer) {
   if (!fits(model, options)) return invalid_result();
   model_ = &model;
-  S_ = model.num_states;
-  A_ = model.num_actions;
-  L_ = options.depth;
-  num_actions_ = A_;
+  num_states_ = model.num_states;
+  num_actions_ = model.num_actions;
+  depth_ = options.depth;
   gamma_ = model.discount;
   lb_rule_ = options.lb_rule;
   seed_ = options.seed;
@@ -37,7 +36,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   // Pruning dominated actions is right for deciding; refining to tau_Z
   // (stop_when_certified = false) must reach every subtree.
   prune_dominated_ = options.stop_when_certified;
-  stored_depth_ = options.stored_depth < 0 ? (L_ > 0 ? L_ - 1 : 0) : (options.stored_depth > L_ ? L_ : options.stored_depth);
+  stored_depth_ = options.stored_depth < 0 ? (depth_ > 0 ? depth_ - 1 : 0) : (options.stored_depth > depth_ ? depth_ : options.stored_depth);
   posteriors_.clear();
   propagated_.clear();
   original_nodes_ = 0;
@@ -51,11 +50,11 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
     root.reach = 1.0;
   }
   std::span<double> b0 = belief_at(0);
-  for (int x = 0; x < S_; ++x) b0[static_cast<std::size_t>(x)] = model.initial_belief[static_cast<std::size_t>(x)];
+  for (int x = 0; x < num_states_; ++x) b0[static_cast<std::size_t>(x)] = model.initial_belief[static_cast<std::size_t>(x)];
 
-  if (L_ == 0) {
+  if (depth_ == 0) {
     // The root is the last decision: Q(b0, a) = r(b0, a), nothing to refine.
-    for (int a = 0; a < A_; ++a) root_ub_[a] = root_lb_[a] = expected_reward(model, b0, a);
+    for (int a = 0; a < num_actions_; ++a) root_ub_[a] = root_lb_[a] = expected_reward(model, b0, a);
   } else {
     bool any_original = false;
     if (!expand_posterior(root_, init, any_original)) capacity_limited_ = true;
@@ -74,7 +73,7 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
       result.outcome = Outcome::separated;
       break;
     }
-    if (L_ == 0) {
+    if (depth_ == 0) {
       result.outcome = is_separated ? Outcome::separated : Outcome::tie;
       break;
     }
@@ -115,19 +114,19 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
 template <class Profile>
 void AdaptiveExactPlanner<Profile>::build_value_tables() {
   const TabularPomdp& m = *model_;
-  for (int t = L_; t >= 1; --t) {
+  for (int t = depth_; t >= 1; --t) {
     double* vmax = v_max_ + static_cast<std::size_t>(t) * kMaxStates;
     double* vmin = v_min_ + static_cast<std::size_t>(t) * kMaxStates;
     const double* next_max = v_max_ + static_cast<std::size_t>(t + 1) * kMaxStates;
     const double* next_min = v_min_ + static_cast<std::size_t>(t + 1) * kMaxStates;
-    for (int x = 0; x < S_; ++x) {
+    for (int x = 0; x < num_states_; ++x) {
       double best = -std::numeric_limits<double>::infinity();
       double worst = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < A_; ++a) {
+      for (int a = 0; a < num_actions_; ++a) {
         double future_max = 0.0, future_min = 0.0;
-        if (t < L_) {
+        if (t < depth_) {
           const std::span<const double> row = m.transition_row(a, x);
-          for (int y = 0; y < S_; ++y) {
+          for (int y = 0; y < num_states_; ++y) {
             future_max += row[static_cast<std::size_t>(y)] * next_max[y];
             future_min += row[static_cast<std::size_t>(y)] * next_min[y];
           }
@@ -143,15 +142,15 @@ void AdaptiveExactPlanner<Profile>::build_value_tables() {
   }
   if (lb_rule_ != LbRule::blind) return;
   // W_a(t, x): the value of repeating action a from state x at depth t.
-  for (int a = 0; a < A_; ++a) {
-    for (int t = L_; t >= 1; --t) {
+  for (int a = 0; a < num_actions_; ++a) {
+    for (int t = depth_; t >= 1; --t) {
       double* w = v_fixed_ + (static_cast<std::size_t>(a) * (kMaxDepth + 1) + static_cast<std::size_t>(t)) * kMaxStates;
       const double* next = w + kMaxStates;
-      for (int x = 0; x < S_; ++x) {
+      for (int x = 0; x < num_states_; ++x) {
         double future = 0.0;
-        if (t < L_) {
+        if (t < depth_) {
           const std::span<const double> row = m.transition_row(a, x);
-          for (int y = 0; y < S_; ++y) future += row[static_cast<std::size_t>(y)] * next[y];
+          for (int y = 0; y < num_states_; ++y) future += row[static_cast<std::size_t>(y)] * next[y];
         }
         w[x] = m.R(x, a) + gamma_ * future;
       }
@@ -170,7 +169,7 @@ void AdaptiveExactPlanner<Profile>::regenerate_belief(Handle u) {
   }
   const TabularPomdp& m = *model_;
   std::span<double> b0 = belief_at(0);
-  for (int x = 0; x < S_; ++x) b0[static_cast<std::size_t>(x)] = m.initial_belief[static_cast<std::size_t>(x)];
+  for (int x = 0; x < num_states_; ++x) b0[static_cast<std::size_t>(x)] = m.initial_belief[static_cast<std::size_t>(x)];
   for (int i = n - 2; i >= 0; --i) {
     const PosteriorNode& child = posteriors_[path_[i]];
     const int t = child.depth - 1;
@@ -191,16 +190,16 @@ template <class Profile>
 bool AdaptiveExactPlanner<Profile>::expand_posterior(Handle u, const TopologyInit& init, bool& any_original) {
   const int t = posteriors_[u].depth;
   const std::span<double> belief = belief_at(t);
-  if (t == L_) {
+  if (t == depth_) {
     PosteriorNode& leaf = posteriors_[u];
     leaf.v_ub = last_decision_value(*model_, belief, Op::max);
     leaf.v_lb = last_decision_value(*model_, belief, leaf.lb_min ? Op::min : Op::max);
     return true;
   }
-  if (propagated_.capacity() - propagated_.size() < static_cast<std::size_t>(A_)) return false;
+  if (propagated_.capacity() - propagated_.size() < static_cast<std::size_t>(num_actions_)) return false;
   Handle previous;
   bool ok = true;
-  for (int a = 0; a < A_; ++a) {
+  for (int a = 0; a < num_actions_; ++a) {
     const Handle p = propagated_.allocate();
     PosteriorNode& un = posteriors_[u];
     if (previous.valid()) {
@@ -278,8 +277,8 @@ bool AdaptiveExactPlanner<Profile>::materialize_children(Handle p, const Topolog
   const bool lb_min = children_lb_min(u, node);
   const std::uint64_t key = detail::propagated_key(u.key, node.action);
   const int a = node.action;
-  const int labels = delta ? S_ : model_->num_observations;
-  const std::size_t props_per_child = t + 1 < L_ ? static_cast<std::size_t>(A_) : 0;
+  const int labels = delta ? num_states_ : model_->num_observations;
+  const std::size_t props_per_child = t + 1 < depth_ ? static_cast<std::size_t>(num_actions_) : 0;
   for (int label = 0; label < labels; ++label) {
     double prob = 0.0;
     std::span<double> child_belief = belief_at(t + 1);
@@ -323,7 +322,7 @@ void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int de
   const double* vmax = v_max_ + static_cast<std::size_t>(depth + 1) * kMaxStates;
   const double* vmin = v_min_ + static_cast<std::size_t>(depth + 1) * kMaxStates;
   double future_max = 0.0, future_min = 0.0;
-  for (int y = 0; y < S_; ++y) {
+  for (int y = 0; y < num_states_; ++y) {
     future_max += pred[static_cast<std::size_t>(y)] * vmax[y];
     future_min += pred[static_cast<std::size_t>(y)] * vmin[y];
   }
@@ -333,10 +332,10 @@ void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int de
     // The POMDP policy "act a now, then repeat a' whatever is observed" is
     // worth r + gamma sum_x' b^-(x') W_a'(x'): a lower bound on Q*(b, a), and
     // one at least as high as the worst policy's.
-    for (int b = 0; b < A_; ++b) {
+    for (int b = 0; b < num_actions_; ++b) {
       const double* fixed = v_fixed_ + (static_cast<std::size_t>(b) * (kMaxDepth + 1) + static_cast<std::size_t>(depth + 1)) * kMaxStates;
       double future = 0.0;
-      for (int y = 0; y < S_; ++y) future += pred[static_cast<std::size_t>(y)] * fixed[y];
+      for (int y = 0; y < num_states_; ++y) future += pred[static_cast<std::size_t>(y)] * fixed[y];
       const double lb = node.reward + gamma_ * future;
       if (lb > node.lb) node.lb = lb;
     }
@@ -347,8 +346,8 @@ template <class Profile>
 void AdaptiveExactPlanner<Profile>::on_demand_original_values(PropagatedNode& node, int depth, bool children_min) {
   const std::span<double> work{recursion_, sizeof(recursion_) / sizeof(double)};
   const std::span<const double> belief = belief_at(depth);
-  node.ub = original_action_value(*model_, belief, node.action, depth, L_, Op::max, work);
-  node.lb = children_min ? original_action_value(*model_, belief, node.action, depth, L_, Op::min, work) : node.ub;
+  node.ub = original_action_value(*model_, belief, node.action, depth, depth_, Op::max, work);
+  node.lb = children_min ? original_action_value(*model_, belief, node.action, depth, depth_, Op::min, work) : node.ub;
 }
 
 template <class Profile>
@@ -405,7 +404,7 @@ std::size_t AdaptiveExactPlanner<Profile>::children_needed(const PropagatedNode&
   // p is about to become original: count the observations it can produce.
   std::size_t n = 0;
   for (int z = 0; z < model_->num_observations; ++z) {
-    if (observation_joint(*model_, p.action, z, predicted_at(depth), {joint_, static_cast<std::size_t>(S_)}) > 0.0) ++n;
+    if (observation_joint(*model_, p.action, z, predicted_at(depth), {joint_, static_cast<std::size_t>(num_states_)}) > 0.0) ++n;
   }
   return n;
 }
@@ -420,7 +419,7 @@ bool AdaptiveExactPlanner<Profile>::switch_to_original(Handle p) {
   const bool store_children = t + 1 <= stored_depth_;
   if (store_children) {
     const std::size_t n = children_needed(propagated_[p], t);
-    const std::size_t props_per_child = t + 1 < L_ ? static_cast<std::size_t>(A_) : 0;
+    const std::size_t props_per_child = t + 1 < depth_ ? static_cast<std::size_t>(num_actions_) : 0;
     if (posteriors_.capacity() - posteriors_.size() < n || propagated_.capacity() - propagated_.size() < n * props_per_child) {
       capacity_limited_ = true;
       return false;
@@ -560,7 +559,7 @@ std::size_t AdaptiveExactPlanner<Profile>::select_random(Candidate* out, std::si
 
 template <class Profile>
 void AdaptiveExactPlanner<Profile>::read_root() {
-  if (L_ == 0) return;
+  if (depth_ == 0) return;
   int a = 0;
   for (Handle h = posteriors_[root_].first_prop; h.valid(); h = propagated_[h].next_prop, ++a) {
     root_ub_[a] = propagated_[h].ub;
@@ -571,7 +570,7 @@ void AdaptiveExactPlanner<Profile>::read_root() {
 template <class Profile>
 int AdaptiveExactPlanner<Profile>::leader() const {
   int best = 0;
-  for (int a = 1; a < A_; ++a) {
+  for (int a = 1; a < num_actions_; ++a) {
     if (root_lb_[a] > root_lb_[best]) best = a;
   }
   return best;
@@ -579,7 +578,7 @@ int AdaptiveExactPlanner<Profile>::leader() const {
 
 template <class Profile>
 bool AdaptiveExactPlanner<Profile>::separated(int a_bar) const {
-  for (int a = 0; a < A_; ++a) {
+  for (int a = 0; a < num_actions_; ++a) {
     if (a != a_bar && !(root_lb_[a_bar] > root_ub_[a])) return false;
   }
   return true;
@@ -590,10 +589,10 @@ void AdaptiveExactPlanner<Profile>::fill_result(AdaptiveResult& r) const {
   r.action = leader();
   r.certified = separated(r.action);
   double regret = -std::numeric_limits<double>::infinity();
-  for (int a = 0; a < A_; ++a) {
+  for (int a = 0; a < num_actions_; ++a) {
     if (a != r.action && root_ub_[a] - root_lb_[r.action] > regret) regret = root_ub_[a] - root_lb_[r.action];
   }
-  r.regret_bound = A_ > 1 ? regret : 0.0;
+  r.regret_bound = num_actions_ > 1 ? regret : 0.0;
   r.original_nodes = original_nodes_;
   r.stored_posterior_nodes = posteriors_.size();
   r.stored_propagated_nodes = propagated_.size();

@@ -169,7 +169,7 @@ class SparseEngine {
     Level& l = levels_[k];
     l.key = key;
     const RandomStream motion(params_.seed, motion_key(key), Purpose::transition);
-    const std::size_t n = l.delta ? kNoiseCount(params_) : l.post.size();
+    const std::size_t n = l.delta ? noise_count(params_) : l.post.size();
     model::transition_noises(*model_, motion, n, l.noise.data());
     if (l.delta) return;
     double c = 0.0;
@@ -380,8 +380,9 @@ class SparseEngine {
   std::uint64_t weight_failures() const { return weight_failures_; }
 
  private:
-  // The particle child j of (k, a) starts from: by weight, or uniformly under a delta.
-  static std::size_t kNoiseCount(const SparseParams& p) {
+  // Transition noises drawn under a delta: max(N, C), enough for its N
+  // propagated particles and for its C simplified children.
+  static std::size_t noise_count(const SparseParams& p) {
     return static_cast<std::size_t>(p.particles > p.obs_samples ? p.particles : p.obs_samples);
   }
 
@@ -394,6 +395,7 @@ class SparseEngine {
     }
   }
 
+  // The particle child j of (k, a) starts from: by weight, or uniformly under a delta.
   std::size_t pick(int k, int j) {
     Level& l = levels_[k];
     if (l.delta) return draw_pick(k, j);

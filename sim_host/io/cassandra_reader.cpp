@@ -82,6 +82,22 @@ struct Target {
   bool star = false;
 };
 
+// What a T: and an O: statement fill, and what tells them apart. Both write
+// rows of probabilities, one per (action, state), over the columns of `cols`:
+// next states for T, observations for O. Their forms are the same; they
+// differ in a row's extra word ('reset': T only), in what 'identity' needs
+// and in the words of their messages, which the bad-file corpus pins.
+struct RowStatement {
+  const char* keyword;        // "T", "O"
+  std::vector<double>& table;  // [(a * S + s) * cols + c]
+  std::vector<int>& lines;    // per (a, s) row: the last line that wrote it, 0 = never
+  const NameSpace& cols;
+  const char* col_role;       // a column in messages: "next state", "observation"
+  const char* cols_plural;    // "next states", "observations"
+  const char* matrix_note;    // after "a S x C matrix"
+  bool reset_row;             // a row may be 'reset' (the start distribution)
+};
+
 struct Numbers {
   std::vector<double> values;  // the first `expected` numbers
   std::size_t count = 0;       // how many numbers there were in all
@@ -118,13 +134,20 @@ class Parser {
   void parse_values(const Token& keyword);
   void parse_declaration(const Token& keyword, NameSpace& space);
   void parse_start(const Token& keyword);
-  void parse_transition(const Token& keyword);
-  void parse_observation(const Token& keyword);
+  // T: and O: statements (RowStatement says which).
+  void parse_rows(const Token& keyword, const RowStatement& st);
+  RowStatement transitions() {
+    return {"T", transition_, transition_line_, states_, "next state", "next states", "", true};
+  }
+  RowStatement observations() {
+    return {"O", observation_, observation_line_, observations_, "observation", "observations",
+            ", states by observations", false};
+  }
   void parse_reward(const Token& keyword);
   void require_declarations(const Token& keyword);
   void allocate_tables(int line, const std::string& field);
-  void check_rows(const std::vector<double>& table, const std::vector<int>& lines, int cols, char kind,
-                  const char* row_role, const NameSpace& col_space) const;
+  // That every row of a T: or O: table sums to 1.
+  void check_rows(const RowStatement& st) const;
   // Counts the table cells a statement writes. Wildcard statements can each
   // cover a whole table; a file repeating them would take hours, so the total
   // is capped (kCellBudgetFactor times the tables plus kCellBudgetExtra: far
@@ -419,25 +442,32 @@ void Parser::parse_start(const Token& keyword) {
   start_ = numbers.values;
 }
 
-void Parser::parse_transition(const Token& keyword) {
+void Parser::parse_rows(const Token& keyword, const RowStatement& st) {
   require_declarations(keyword);
-  expect_colon("T");
-  const Target a = read_target(actions_, "T: action");
-  std::string field = "T: " + target_text(actions_, a);
+  const std::string keyword_text = st.keyword;
+  expect_colon(keyword_text);
+  const Target a = read_target(actions_, keyword_text + ": action");
+  std::string field = keyword_text + ": " + target_text(actions_, a);
+  const std::size_t C = static_cast<std::size_t>(st.cols.count);
   const auto write_row = [&](int act, int s, const std::vector<double>& row, int line) {
-    charge(line, field, S());
-    std::copy(row.begin(), row.end(), transition_.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(s)) * S()));
-    transition_line_[static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(s)] = line;
+    charge(line, field, C);
+    const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(s);
+    std::copy(row.begin(), row.end(), st.table.begin() + static_cast<std::ptrdiff_t>(r * C));
+    st.lines[r] = line;
   };
   if (lex_.peek().kind != TokenKind::colon) {
-    // T: a  followed by a matrix, 'uniform' or 'identity'.
+    // T: a  or  O: a  followed by a matrix (rows: states, reached for O), 'uniform' or 'identity'.
     const Token t = lex_.peek();
-    std::vector<double> row(S());
+    std::vector<double> row(C);
     if (t.kind == TokenKind::word && (t.text == "uniform" || t.text == "identity")) {
       lex_.next();
+      if (t.text == "identity" && C != S()) {  // only O can have other columns than states
+        fail(t.line, field, "expected as many " + std::string(st.cols.keyword) + " as states for 'identity', got " +
+                                std::to_string(C) + " " + st.cols.keyword + " and " + std::to_string(S()) + " states");
+      }
       for (int act = a.first; act < a.last; ++act) {
         for (std::size_t s = 0; s < S(); ++s) {
-          if (t.text == "uniform") std::fill(row.begin(), row.end(), 1.0 / static_cast<double>(S()));
+          if (t.text == "uniform") std::fill(row.begin(), row.end(), 1.0 / static_cast<double>(C));
           else {
             std::fill(row.begin(), row.end(), 0.0);
             row[s] = 1.0;
@@ -447,16 +477,16 @@ void Parser::parse_transition(const Token& keyword) {
       }
       return;
     }
-    const Numbers m = read_numbers(S() * S(), true, [&](std::size_t i) {
-      return field + ", " + states_.label(static_cast<int>(i / S())) + ", " + states_.label(static_cast<int>(i % S()), "next state");
+    const Numbers m = read_numbers(S() * C, true, [&](std::size_t i) {
+      return field + ", " + states_.label(static_cast<int>(i / C)) + ", " + st.cols.label(static_cast<int>(i % C), st.col_role);
     });
-    if (m.count != S() * S()) {
-      fail_count(t.line, field, std::to_string(S() * S()) + " numbers (a " + std::to_string(S()) + " x " + std::to_string(S()) +
-                                    " matrix), 'uniform' or 'identity'", m.count);
+    if (m.count != S() * C) {
+      fail_count(t.line, field, std::to_string(S() * C) + " numbers (a " + std::to_string(S()) + " x " + std::to_string(C) +
+                                    " matrix" + st.matrix_note + "), 'uniform' or 'identity'", m.count);
     }
     for (int act = a.first; act < a.last; ++act) {
       for (std::size_t s = 0; s < S(); ++s) {
-        std::copy(m.values.begin() + static_cast<std::ptrdiff_t>(s * S()), m.values.begin() + static_cast<std::ptrdiff_t>((s + 1) * S()), row.begin());
+        std::copy(m.values.begin() + static_cast<std::ptrdiff_t>(s * C), m.values.begin() + static_cast<std::ptrdiff_t>((s + 1) * C), row.begin());
         write_row(act, static_cast<int>(s), row, t.line);
       }
     }
@@ -466,121 +496,38 @@ void Parser::parse_transition(const Token& keyword) {
   const Target s = read_target(states_, field + ": state");
   field += ", " + target_text(states_, s);
   if (lex_.peek().kind == TokenKind::colon) {
-    // T: a : s : s' p
+    // T: a : s : s' p  or  O: a : s' : z p
     lex_.next();
-    const Target sn = read_target(states_, field + ": next state", "next state");
-    field += ", " + target_text(states_, sn, "next state");
+    const Target c = read_target(st.cols, field + ": " + st.col_role, st.col_role);
+    field += ", " + target_text(st.cols, c, st.col_role);
     const int line = lex_.peek().line;
     const double p = read_probability(field);
-    charge(line, field, span(a) * span(s) * span(sn));
+    charge(line, field, span(a) * span(s) * span(c));
     for (int act = a.first; act < a.last; ++act) {
-      for (int st = s.first; st < s.last; ++st) {
-        const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(st);
-        for (int n = sn.first; n < sn.last; ++n) transition_[r * S() + static_cast<std::size_t>(n)] = p;
-        transition_line_[r] = line;
+      for (int st_index = s.first; st_index < s.last; ++st_index) {
+        const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(st_index);
+        for (int col = c.first; col < c.last; ++col) st.table[r * C + static_cast<std::size_t>(col)] = p;
+        st.lines[r] = line;
       }
     }
     return;
   }
-  // T: a : s  followed by a row, 'uniform' or 'reset'.
+  // T: a : s  or  O: a : s'  followed by a row, 'uniform' or (T only) 'reset'.
   const Token t = lex_.peek();
   std::vector<double> row;
-  if (t.kind == TokenKind::word && (t.text == "uniform" || t.text == "reset")) {
+  if (t.kind == TokenKind::word && (t.text == "uniform" || (st.reset_row && t.text == "reset"))) {
     lex_.next();
-    row = t.text == "uniform" ? std::vector<double>(S(), 1.0 / static_cast<double>(S())) : start_;
+    row = t.text == "uniform" ? std::vector<double>(C, 1.0 / static_cast<double>(C)) : start_;
   } else {
-    Numbers r = read_numbers(S(), true, [&](std::size_t i) { return field + ", " + states_.label(static_cast<int>(i), "next state"); });
-    if (r.count != S()) {
-      fail_count(t.line, field, std::to_string(S()) + " probabilities (one per next state), 'uniform' or 'reset'", r.count);
+    Numbers r = read_numbers(C, true, [&](std::size_t i) { return field + ", " + st.cols.label(static_cast<int>(i), st.col_role); });
+    if (r.count != C) {
+      fail_count(t.line, field, std::to_string(C) + " probabilities (one per " + st.col_role + ")" +
+                                    (st.reset_row ? ", 'uniform' or 'reset'" : " or 'uniform'"), r.count);
     }
     row = std::move(r.values);
   }
   for (int act = a.first; act < a.last; ++act) {
-    for (int st = s.first; st < s.last; ++st) write_row(act, st, row, t.line);
-  }
-}
-
-void Parser::parse_observation(const Token& keyword) {
-  require_declarations(keyword);
-  expect_colon("O");
-  const Target a = read_target(actions_, "O: action");
-  std::string field = "O: " + target_text(actions_, a);
-  const auto write_row = [&](int act, int sn, const std::vector<double>& row, int line) {
-    charge(line, field, Z());
-    const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(sn);
-    std::copy(row.begin(), row.end(), observation_.begin() + static_cast<std::ptrdiff_t>(r * Z()));
-    observation_line_[r] = line;
-  };
-  if (lex_.peek().kind != TokenKind::colon) {
-    // O: a  followed by a matrix (rows: states reached), 'uniform' or 'identity'.
-    const Token t = lex_.peek();
-    std::vector<double> row(Z());
-    if (t.kind == TokenKind::word && (t.text == "uniform" || t.text == "identity")) {
-      lex_.next();
-      if (t.text == "identity" && Z() != S()) {
-        fail(t.line, field, "expected as many observations as states for 'identity', got " + std::to_string(Z()) +
-                                " observations and " + std::to_string(S()) + " states");
-      }
-      for (int act = a.first; act < a.last; ++act) {
-        for (std::size_t sn = 0; sn < S(); ++sn) {
-          if (t.text == "uniform") std::fill(row.begin(), row.end(), 1.0 / static_cast<double>(Z()));
-          else {
-            std::fill(row.begin(), row.end(), 0.0);
-            row[sn] = 1.0;
-          }
-          write_row(act, static_cast<int>(sn), row, t.line);
-        }
-      }
-      return;
-    }
-    const Numbers m = read_numbers(S() * Z(), true, [&](std::size_t i) {
-      return field + ", " + states_.label(static_cast<int>(i / Z())) + ", " + observations_.label(static_cast<int>(i % Z()));
-    });
-    if (m.count != S() * Z()) {
-      fail_count(t.line, field, std::to_string(S() * Z()) + " numbers (a " + std::to_string(S()) + " x " + std::to_string(Z()) +
-                                    " matrix, states by observations), 'uniform' or 'identity'", m.count);
-    }
-    for (int act = a.first; act < a.last; ++act) {
-      for (std::size_t sn = 0; sn < S(); ++sn) {
-        std::copy(m.values.begin() + static_cast<std::ptrdiff_t>(sn * Z()), m.values.begin() + static_cast<std::ptrdiff_t>((sn + 1) * Z()), row.begin());
-        write_row(act, static_cast<int>(sn), row, t.line);
-      }
-    }
-    return;
-  }
-  lex_.next();
-  const Target sn = read_target(states_, field + ": state");
-  field += ", " + target_text(states_, sn);
-  if (lex_.peek().kind == TokenKind::colon) {
-    // O: a : s' : z p
-    lex_.next();
-    const Target z = read_target(observations_, field + ": observation");
-    field += ", " + target_text(observations_, z);
-    const int line = lex_.peek().line;
-    const double p = read_probability(field);
-    charge(line, field, span(a) * span(sn) * span(z));
-    for (int act = a.first; act < a.last; ++act) {
-      for (int st = sn.first; st < sn.last; ++st) {
-        const std::size_t r = static_cast<std::size_t>(act) * S() + static_cast<std::size_t>(st);
-        for (int o = z.first; o < z.last; ++o) observation_[r * Z() + static_cast<std::size_t>(o)] = p;
-        observation_line_[r] = line;
-      }
-    }
-    return;
-  }
-  // O: a : s'  followed by a row or 'uniform'.
-  const Token t = lex_.peek();
-  std::vector<double> row;
-  if (t.kind == TokenKind::word && t.text == "uniform") {
-    lex_.next();
-    row.assign(Z(), 1.0 / static_cast<double>(Z()));
-  } else {
-    Numbers r = read_numbers(Z(), true, [&](std::size_t i) { return field + ", " + observations_.label(static_cast<int>(i)); });
-    if (r.count != Z()) fail_count(t.line, field, std::to_string(Z()) + " probabilities (one per observation) or 'uniform'", r.count);
-    row = std::move(r.values);
-  }
-  for (int act = a.first; act < a.last; ++act) {
-    for (int st = sn.first; st < sn.last; ++st) write_row(act, st, row, t.line);
+    for (int st_index = s.first; st_index < s.last; ++st_index) write_row(act, st_index, row, t.line);
   }
 }
 
@@ -656,22 +603,21 @@ void Parser::parse_reward(const Token& keyword) {
   set_rewards(line, field, a, s, sn_index, z.star ? -1 : z.first, value);
 }
 
-void Parser::check_rows(const std::vector<double>& table, const std::vector<int>& lines, int cols, char kind,
-                        const char* row_role, const NameSpace& col_space) const {
-  const auto C = static_cast<std::size_t>(cols);
+void Parser::check_rows(const RowStatement& st) const {
+  const auto C = static_cast<std::size_t>(st.cols.count);
   for (int a = 0; a < actions_.count; ++a) {
     for (int s = 0; s < states_.count; ++s) {
       const std::size_t r = static_cast<std::size_t>(a) * S() + static_cast<std::size_t>(s);
       double sum = 0.0;
-      for (std::size_t c = 0; c < C; ++c) sum += table[r * C + c];
+      for (std::size_t c = 0; c < C; ++c) sum += st.table[r * C + c];
       if (std::fabs(sum - 1.0) <= kRowTolerance) continue;
-      const std::string field = std::string(1, kind) + ": " + actions_.label(a) + ", " + states_.label(s, row_role);
-      if (lines[r] == 0) {
+      const std::string field = std::string(st.keyword) + ": " + actions_.label(a) + ", " + states_.label(s);
+      if (st.lines[r] == 0) {
         fail(lex_.last_line(), field,
-             "expected a row of probabilities over the " + std::string(kind == 'T' ? "next states" : col_space.keyword) +
+             "expected a row of probabilities over the " + std::string(st.cols_plural) +
                  " summing to 1, got no entries for this row");
       }
-      fail(lines[r], field, "row sums to " + format_number(sum) + ", expected 1 within 1e-6");
+      fail(st.lines[r], field, "row sums to " + format_number(sum) + ", expected 1 within 1e-6");
     }
   }
 }
@@ -696,8 +642,8 @@ PomdpTables Parser::run() {
     else if (t.text == "actions") parse_declaration(t, actions_);
     else if (t.text == "observations") parse_declaration(t, observations_);
     else if (t.text == "start") parse_start(t);
-    else if (t.text == "T") parse_transition(t);
-    else if (t.text == "O") parse_observation(t);
+    else if (t.text == "T") parse_rows(t, transitions());
+    else if (t.text == "O") parse_rows(t, observations());
     else parse_reward(t);
   }
   for (const NameSpace* space : {&states_, &actions_, &observations_}) {
@@ -710,8 +656,8 @@ PomdpTables Parser::run() {
   none.text = "T";
   none.line = lex_.last_line();
   require_declarations(none);  // a file without any T: still gets its tables (and fails below)
-  check_rows(transition_, transition_line_, states_.count, 'T', "state", states_);
-  check_rows(observation_, observation_line_, observations_.count, 'O', "state", observations_);
+  check_rows(transitions());
+  check_rows(observations());
 
   PomdpTables out;
   out.num_states = states_.count;

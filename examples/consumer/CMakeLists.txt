@@ -1,6 +1,6 @@
 # A project that uses Sextant as an installed package: a model of its own
-# (model/), planned with Sextant's sparse-sampling planners, for the host or
-# as a bare-metal Cortex-M7 image. Not part of Sextant's build.
+# (model/), planned with Sextant's sparse-sampling planners and flown on its
+# mission loop, for the host or as a bare-metal Cortex-M7 image. Not part of Sextant's build.
 #
 # Host, against a package installed to PREFIX:
 #   cmake -S examples/consumer -B build/consumer -DCMAKE_PREFIX_PATH=PREFIX
@@ -38,7 +38,8 @@ message(STATUS "Sextant for ${Sextant_TARGET}")
 add_subdirectory(model)
 
 add_executable(corridor_door src/main.cpp)
-target_link_libraries(corridor_door PRIVATE corridor_model Sextant::core Sextant::embedded_flags Sextant::warnings)
+target_link_libraries(corridor_door PRIVATE corridor_model Sextant::firmware Sextant::core Sextant::embedded_flags
+                      Sextant::warnings)
 if(Sextant_TARGET STREQUAL "cortex-m7")
   # The board's start-up code, linker script and failing _sbrk; the console
   # is semihosting. The image must fit the RAM budget Sextant's own firmware

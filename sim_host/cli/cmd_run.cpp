@@ -62,8 +62,8 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
     config.filter_particles = o.particles;
   }
   if (o.deadline_ms > 0.0) config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
-  if (config.filter_particles > static_cast<int>(beacon::DefaultFirmware::kFilterCapacity)) {
-    throw std::runtime_error("--particles: at most " + std::to_string(beacon::DefaultFirmware::kFilterCapacity));
+  if (config.filter_particles > static_cast<int>(beacon::DefaultFirmware::kMaxFilterParticles)) {
+    throw std::runtime_error("--particles: at most " + std::to_string(beacon::DefaultFirmware::kMaxFilterParticles));
   }
   auto fw = beacon::host::make_in_process_firmware(sc.scenario, choice.profile, kind, config, o.deadline_ms > 0.0);
 

@@ -36,7 +36,7 @@ void plan_all(const Model& model, const sparse::ParticleBelief<typename Model::S
   (void)full.plan(model, root, params, deadline);
   (void)full.weight_failures();
   (void)adaptive.plan(model, root, params);
-  (void)adaptive.plan(model, root, params, deadline, sparse::IterationObserver{});
+  (void)adaptive.plan(model, root, params, deadline, nullptr);
   (void)adaptive.iterations();
   (void)adaptive.weight_failures();
   (void)adaptive.pool_high_water();
@@ -81,24 +81,24 @@ template void embedded_check::plan_all<TabularGenerative, sparse::McuProfile, sp
 // The replanning loop and the firmware's mission loop, on the beacon
 // application, with either planner of either firmware profile.
 template class sparse::ReplanningLoop<beacon::BeaconModel, beacon::McuFirmware::Planner,
-                                      beacon::McuFirmware::kFilterCapacity>;
+                                      beacon::McuFirmware::kMaxFilterParticles>;
 template class sparse::ReplanningLoop<beacon::BeaconModel, beacon::DefaultFirmware::Planner,
-                                      beacon::DefaultFirmware::kFilterCapacity>;
+                                      beacon::DefaultFirmware::kMaxFilterParticles>;
 template class sparse::ReplanningLoop<beacon::BeaconModel, sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
-                                      beacon::McuFirmware::kFilterCapacity>;
+                                      beacon::McuFirmware::kMaxFilterParticles>;
 template class sparse::ReplanningLoop<beacon::BeaconModel,
                                       sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
-                                      beacon::DefaultFirmware::kFilterCapacity>;
+                                      beacon::DefaultFirmware::kMaxFilterParticles>;
 template class firmware::MissionLoop<beacon::MissionAdapter, beacon::McuFirmware::Planner,
-                                     beacon::McuFirmware::kFilterCapacity>;
+                                     beacon::McuFirmware::kMaxFilterParticles>;
 template class firmware::MissionLoop<beacon::MissionAdapter, beacon::DefaultFirmware::Planner,
-                                     beacon::DefaultFirmware::kFilterCapacity>;
+                                     beacon::DefaultFirmware::kMaxFilterParticles>;
 template class firmware::MissionLoop<beacon::MissionAdapter,
                                      sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
-                                     beacon::McuFirmware::kFilterCapacity>;
+                                     beacon::McuFirmware::kMaxFilterParticles>;
 template class firmware::MissionLoop<beacon::MissionAdapter,
                                      sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
-                                     beacon::DefaultFirmware::kFilterCapacity>;
+                                     beacon::DefaultFirmware::kMaxFilterParticles>;
 template class firmware::LinkRunner<beacon::McuFirmware>;
 template class firmware::LinkRunner<beacon::DefaultFirmware>;
 

@@ -177,8 +177,8 @@ TEST_CASE("closed loop on the empty board reaches the default mission's goal") {
 }
 
 TEST_CASE("the footprint of each firmware profile (the table of docs/targets.md)") {
-  using McuApp = AppOf<beacon::McuFirmware::Planner, beacon::McuFirmware::kFilterCapacity>;
-  using DefaultApp = AppOf<beacon::DefaultFirmware::Planner, beacon::DefaultFirmware::kFilterCapacity>;
+  using McuApp = AppOf<beacon::McuFirmware::Planner, beacon::McuFirmware::kMaxFilterParticles>;
+  using DefaultApp = AppOf<beacon::DefaultFirmware::Planner, beacon::DefaultFirmware::kMaxFilterParticles>;
   MESSAGE("mcu: planner " << sizeof(beacon::McuFirmware::Planner) << " bytes, app " << sizeof(McuApp)
                           << " bytes; default: planner " << sizeof(beacon::DefaultFirmware::Planner) << " bytes, app "
                           << sizeof(DefaultApp) << " bytes");

@@ -1,7 +1,8 @@
 // A program outside Sextant that plans with it: the corridor door model
 // (model/corridor_model.hpp) checked by the conformance kit, one decision
 // planned with the adaptive and the full sparse-sampling planners, and a
-// closed loop of K steps. The same source is built for the host and as a
+// closed loop of K steps on Sextant's mission loop and a board whose world is
+// the model. The same source is built for the host and as a
 // bare-metal Cortex-M7 image (no heap, no exceptions); both print the same
 // lines. Exit status: 0 when every step worked, 1 when the model fails the
 // conformance kit, 2 when a planner returns an error.
@@ -17,7 +18,9 @@
 #include "sextant/model/conformance.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
-#include "sextant/sparse/particle_filter.hpp"
+#include "sextant/firmware/mission_loop.hpp"
+#include "sextant/firmware/model_adapter.hpp"
+#include "sextant/firmware/model_world.hpp"
 
 using consumer::Line;
 using corridor::CorridorModel;
@@ -34,7 +37,7 @@ struct CorridorProfile {
   static constexpr int kMaxObsSamples = 8;
   static constexpr std::size_t kMaxParticles = 16;
   static constexpr int kMaxStoredDepth = 2;
-  static constexpr std::size_t kPoolNodes = 640;
+  static constexpr std::size_t kMaxPoolNodes = 640;
   static constexpr int kMaxIterations = 200;
   static constexpr const char* kName = "corridor";
 };
@@ -132,43 +135,45 @@ bool plan_once(const CorridorModel& model, const Belief& b0) {
   return true;
 }
 
-// (3) The closed loop.
-//
-// ---------------------------------------------------------------------------
-// CLOSED LOOP. Written here by hand as a plain host-style loop: the truth,
-// the sensor reading, the particle filter, planning and acting, for
-// kLoopSteps steps. This is the place for Sextant's generic mission loop
-// (firmware::MissionLoop) driven by a model-driven world board once they
-// exist: the truth and the sensor below become the world board, and the
-// filter / plan / act steps become the mission loop's.
-// ---------------------------------------------------------------------------
-bool closed_loop(const CorridorModel& model, Belief& belief) {
-  int truth = 1;  // the robot's real cell, unknown to the planner
+// (3) The closed loop, with Sextant's own pieces: the firmware's mission
+// loop (filter, plan, act, report: the code a firmware image runs), the plain
+// model adapter (the reading is the model's observation), and a board whose
+// world is the model itself (the truth moves by the model's transition, the
+// sensor reads its observation, the reward is its reward). None of them was
+// written for this model.
+struct LeftHalf {
+  // b0 as the adapter draws it: particle i in one of cells 0 .. 3.
+  int operator()(const sextant::RandomStream&, std::uint32_t i) const { return static_cast<int>(i % 4); }
+};
+using Adapter = sextant::firmware::ModelAdapter<CorridorModel, LeftHalf>;
+using Loop = sextant::firmware::MissionLoop<Adapter, Adaptive, CorridorProfile::kMaxParticles>;
+using World = sextant::firmware::ModelWorldBoard<CorridorModel>;
+
+bool closed_loop(const CorridorModel& model) {
+  static Adapter adapter(model, LeftHalf{});
+  static World world(model, /*truth=*/1, kWorldSeed);
+  sextant::firmware::MissionConfig config;
+  config.planner = plan_params(0);  // the loop reseeds each cycle from the mission's seed
+  config.filter_particles = static_cast<int>(CorridorProfile::kMaxParticles);
+  static Loop loop(adapter, config, g_adaptive, world.hal());
+  if (loop.start(kFilterSeed) != sextant::Status::ok) {
+    Line().text("closed loop: the mission loop refused its settings").end();
+    return false;
+  }
   double total = 0.0;
   for (int t = 0; t < kLoopSteps; ++t) {
-    const auto step = static_cast<std::uint32_t>(t);
-    const Adaptive::Result r = g_adaptive.plan(model, belief, plan_params(100u + step));
-    if (!usable(r.status)) {
-      Line().text("step ").integer(t).text(": the planner failed: ").text(to_string(r.status)).end();
+    const int cell = world.truth();
+    const sextant::firmware::CycleReport r = loop.cycle();
+    if (!r.planned || !usable(r.plan_status)) {
+      Line().text("step ").integer(t).text(": no plan (").text(to_string(r.plan_status)).text(")").end();
       return false;
     }
-    const int action = r.action;
-    const double reward = model.reward(truth, action);
-    total += reward;
-    // The world: the true transition and the sensor reading, from streams
-    // of their own (Purpose::world), never shared with the planner's.
-    const sextant::RandomStream motion(kWorldSeed, sextant::child_key(0xC0441D0Full, step, 0), sextant::Purpose::world);
-    const sextant::RandomStream sensor(kWorldSeed, sextant::child_key(0xC0441D0Full, step, 1), sextant::Purpose::world);
-    const int next = model.step(truth, action, motion, 0);
-    const int reading = model.sample_observation(next, action, sensor, 0);
-    const sextant::sparse::FilterReport f =
-        sextant::sparse::filter_update(model, belief, action, reading, kFilterSeed, step);
+    const World::WorldStep w = world.advance();
+    total += w.reward;
     Line line;
-    line.text("step ").integer(t).text(": cell ").integer(truth).text(", action ").text(corridor::action_name(action));
-    line.text(r.certified ? " (certified)" : " (not certified)").text(", reward ").fixed(reward);
-    line.text(", reads ").text(reading == corridor::kSeeDoor ? "door" : "wall").text(", P(door) ");
-    line.fixed(probability_at_door(belief)).text(f.resampled ? ", resampled" : "").end();
-    truth = next;
+    line.text("step ").integer(t).text(": cell ").integer(cell).text(", action ").text(corridor::action_name(w.action));
+    line.text(loop.last_plan().certified ? " (certified)" : " (not certified)").text(", reward ").fixed(w.reward);
+    line.text(", P(door) ").fixed(probability_at_door(loop.belief())).end();
   }
   Line().text("total reward: ").fixed(total).text(" over ").integer(kLoopSteps).text(" steps").end();
   return true;
@@ -183,6 +188,6 @@ int main() {
   Belief belief;
   initial_belief(belief);
   if (!plan_once(model, belief)) return 2;
-  if (!closed_loop(model, belief)) return 2;
+  if (!closed_loop(model)) return 2;
   return 0;
 }

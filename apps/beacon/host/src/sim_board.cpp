@@ -76,7 +76,7 @@ namespace {
 template <typename Firmware, typename Planner>
 class InProcessFirmware final : public FirmwareEndpoint {
  public:
-  using App = firmware::MissionLoop<MissionAdapter, Planner, Firmware::kFilterCapacity>;
+  using App = firmware::MissionLoop<MissionAdapter, Planner, Firmware::kMaxFilterParticles>;
 
   InProcessFirmware(const beacon::Scenario& mission, const firmware::MissionConfig& config, bool realtime)
       : config_(config), adapter_(mission), board_(realtime), planner_(std::make_unique<Planner>()) {

@@ -59,9 +59,9 @@ class AdaptiveExactPlanner {
   static_assert(fits_exact_planner<Profile>());
 
  public:
-  static constexpr int kMaxStates = Profile::max_states;
-  static constexpr int kMaxActions = Profile::max_actions;
-  static constexpr int kMaxDepth = Profile::max_depth;
+  static constexpr int kMaxStates = Profile::kMaxStates;
+  static constexpr int kMaxActions = Profile::kMaxActions;
+  static constexpr int kMaxDepth = Profile::kMaxDepth;
 
   // Plans from the model's initial belief. The observer (may be null) sees
   // every iteration, iteration 0 being the initial topology.
@@ -84,14 +84,13 @@ class AdaptiveExactPlanner {
   static bool fits(const TabularPomdp& model, const AdaptiveOptions& options) {
     return model.num_states >= 1 && model.num_states <= kMaxStates && model.num_actions >= 1 &&
            model.num_actions <= kMaxActions && options.depth >= 0 && options.depth <= kMaxDepth &&
-           options.switch_per_iteration >= 1 && options.switch_per_iteration <= Profile::max_switch_per_iteration &&
+           options.switch_per_iteration >= 1 && options.switch_per_iteration <= Profile::kMaxSwitchPerIteration &&
            options.max_iterations >= 0 && options.initial_original_fraction >= 0.0 &&
            options.initial_original_fraction <= 1.0 &&
            model.initial_belief.size() == static_cast<std::size_t>(model.num_states);
   }
 
  private:
-  static constexpr std::uint64_t kRootKey = 0x5E97A7700D5EEDull;
   static constexpr std::size_t kBeliefLevels = static_cast<std::size_t>(kMaxDepth) + 2;
 
   struct PosteriorNode {
@@ -138,10 +137,10 @@ class AdaptiveExactPlanner {
 
   // --- beliefs ------------------------------------------------------------
   std::span<double> belief_at(int level) {
-    return {beliefs_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(S_)};
+    return {beliefs_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(num_states_)};
   }
   std::span<double> predicted_at(int level) {
-    return {predicted_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(S_)};
+    return {predicted_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(num_states_)};
   }
   // Writes the belief of posterior node u into belief_at(depth(u)).
   void regenerate_belief(Handle u);
@@ -191,19 +190,18 @@ class AdaptiveExactPlanner {
 
   // The model and options of the current plan call.
   const TabularPomdp* model_ = nullptr;
-  int S_ = 0;
-  int A_ = 0;
-  int L_ = 0;
+  int num_states_ = 0;
+  int num_actions_ = 0;
+  int depth_ = 0;  // L: observation levels below the root
   int stored_depth_ = 0;
   double gamma_ = 1.0;
   LbRule lb_rule_ = LbRule::certified;
   std::uint64_t seed_ = 1;
   bool prune_dominated_ = true;
   Strategy strategy_ = Strategy::gap;
-  int num_actions_ = 0;
 
-  Pool<PosteriorNode, Profile::posterior_nodes> posteriors_;
-  Pool<PropagatedNode, Profile::propagated_nodes> propagated_;
+  Pool<PosteriorNode, Profile::kMaxPosteriorNodes> posteriors_;
+  Pool<PropagatedNode, Profile::kMaxPropagatedNodes> propagated_;
   Handle root_;
   std::size_t original_nodes_ = 0;
   bool capacity_limited_ = false;
@@ -219,7 +217,7 @@ class AdaptiveExactPlanner {
   double root_lb_[kMaxActions] = {};
   Handle path_[kMaxDepth + 2] = {};
   double discount_powers_[kMaxDepth + 1] = {};
-  Candidate candidates_[Profile::propagated_nodes];  // written before read
+  Candidate candidates_[Profile::kMaxPropagatedNodes];  // written before read
   std::size_t candidate_count_ = 0;
 };
 

@@ -18,7 +18,7 @@ template <FirmwareProfile Firmware>
 class LinkRunner {
  public:
   using Adapter = typename Firmware::Adapter;
-  using Loop = MissionLoop<Adapter, typename Firmware::Planner, Firmware::kFilterCapacity>;
+  using Loop = MissionLoop<Adapter, typename Firmware::Planner, Firmware::kMaxFilterParticles>;
 
   LinkRunner(Adapter& adapter, ByteStream& stream)
       : board_(stream), sensor_(board_), config_(Firmware::config()),

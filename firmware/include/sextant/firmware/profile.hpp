@@ -26,12 +26,12 @@ concept FirmwareProfile = requires {
   requires MissionAdapter<typename F::Adapter>;
   { F::kName } -> std::convertible_to<const char*>;
   { F::config() } -> std::same_as<MissionConfig>;
-  { F::kFilterCapacity } -> std::convertible_to<std::size_t>;
+  { F::kMaxFilterParticles } -> std::convertible_to<std::size_t>;
 };
 
 // The filter's capacity of a firmware profile over capacities `Profile`.
 template <typename Profile>
-inline constexpr std::size_t kFilterCapacity = Profile::kMaxParticles;
+inline constexpr std::size_t kMaxFilterParticles = Profile::kMaxParticles;
 
 template <FirmwareProfile Firmware>
 constexpr bool settings_fit() {
@@ -41,10 +41,10 @@ constexpr bool settings_fit() {
     static_assert(Firmware::Adapter::kMaxActions <= Profile::kMaxActions,
                   "kMaxActions: the application's actions must fit the profile");
   }
-  static_assert(Firmware::kFilterCapacity == kFilterCapacity<Profile>,
-                "kFilterCapacity: the filter holds the profile's kMaxParticles");
-  static_assert(c.filter_particles >= 1 && static_cast<std::size_t>(c.filter_particles) <= Firmware::kFilterCapacity,
-                "filter_particles: at most kFilterCapacity");
+  static_assert(Firmware::kMaxFilterParticles == kMaxFilterParticles<Profile>,
+                "kMaxFilterParticles: the filter holds the profile's kMaxParticles");
+  static_assert(c.filter_particles >= 1 && static_cast<std::size_t>(c.filter_particles) <= Firmware::kMaxFilterParticles,
+                "filter_particles: at most kMaxFilterParticles");
   static_assert(c.planner.particles >= 1 && static_cast<std::size_t>(c.planner.particles) <= Profile::kMaxParticles,
                 "planner.particles: at most the profile's kMaxParticles");
   static_assert(c.planner.obs_samples >= 1 && c.planner.obs_samples <= Profile::kMaxObsSamples,

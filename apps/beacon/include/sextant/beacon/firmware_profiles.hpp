@@ -31,7 +31,7 @@ struct McuFirmware {
   using Image = BeaconImage;
   using Profile = sparse::McuProfile;
   using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
-  static constexpr std::size_t kFilterCapacity = firmware::kFilterCapacity<Profile>;
+  static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
   static constexpr const char* kName = "mcu";
 
   static constexpr firmware::MissionConfig config() {
@@ -52,7 +52,7 @@ struct DefaultFirmware {
   using Image = BeaconImage;
   using Profile = sparse::DefaultProfile;
   using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
-  static constexpr std::size_t kFilterCapacity = firmware::kFilterCapacity<Profile>;
+  static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
   static constexpr const char* kName = "default";
 
   static constexpr firmware::MissionConfig config() {

@@ -6,7 +6,8 @@
 #   toolchain/bootstrap.sh            host build: compiler, CMake, Eigen, doctest, CLI11, JSON
 #   toolchain/bootstrap.sh --cross    also the aarch64 and Cortex-M7 cross toolchains and qemu
 #   toolchain/bootstrap.sh --fuzz     also clang with libFuzzer
-#   toolchain/bootstrap.sh --test     also what the test scripts use (python3 reads their JSON)
+#   toolchain/bootstrap.sh --test     also what the test scripts use (python3 reads their JSON;
+#                                     clang-format and clang-tidy for toolchain/lint.sh)
 set -euo pipefail
 
 packages=(g++ make cmake libeigen3-dev doctest-dev libcli11-dev nlohmann-json3-dev)
@@ -15,7 +16,7 @@ for arg in "$@"; do
     --cross) packages+=(g++-aarch64-linux-gnu gcc-arm-none-eabi binutils-arm-none-eabi
                         libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-user qemu-system-arm) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
-    --test) packages+=(python3) ;;
+    --test) packages+=(python3 clang-format clang-tidy) ;;
     *) echo "bootstrap.sh: unknown option '$arg' (accepted: --cross, --fuzz, --test)" >&2; exit 2 ;;
   esac
 done

@@ -17,6 +17,11 @@ run_preset() {
 }
 
 run_preset host-debug
+# The lint checks (.clang-format everywhere; .clang-tidy on core/, firmware/
+# and apps/ through host-debug's compile commands): any finding fails.
+echo "== lint ==" >&2
+bash toolchain/lint.sh --scope embedded
+echo "== lint: done at ${SECONDS} s since the start ==" >&2
 run_preset host-asan
 # The cross targets: the same suites built for aarch64 Linux and the
 # Cortex-M7, run under qemu-aarch64 and qemu-system-arm -M mps2-an500.

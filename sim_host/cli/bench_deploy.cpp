@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "io/deploy_prior.hpp"
 #include "io/cpu_clock.hpp"
+#include "io/deploy_prior.hpp"
 #include "io/deploy_session.hpp"
 
 namespace sextant::cli {
@@ -76,8 +76,8 @@ int bench_deploy(int argc, char** argv) {
   }
   for (const int g : grids) {
     if (sensors > g * g) {
-      std::cerr << "bench deploy: --sensors: expected at most n = " << g * g << " for grid " << g << ", got "
-                << sensors << "\n";
+      std::cerr << "bench deploy: --sensors: expected at most n = " << g * g << " for grid " << g << ", got " << sensors
+                << "\n";
       return kExitUsage;
     }
   }
@@ -147,8 +147,9 @@ int bench_deploy(int argc, char** argv) {
                 sensors, noise_var, static_cast<unsigned long long>(seed));
     const auto table = [&](const char* clock, bool cpu) {
       std::printf("%s\n\n", clock);
-      std::printf("| grid | n | prior (s) | factorise (s) | diag(Sigma) (s) | naive (s) | conservative (s) | exact (s) "
-                  "| naive / conservative | naive / exact | identical decisions |\n");
+      std::printf(
+          "| grid | n | prior (s) | factorise (s) | diag(Sigma) (s) | naive (s) | conservative (s) | exact (s) "
+          "| naive / conservative | naive / exact | identical decisions |\n");
       std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
       for (const BenchRow& r : rows) {
         const double* t = cpu ? r.cpu_s : r.time_s;

@@ -89,7 +89,9 @@ int bench_exact(int argc, char** argv) {
   app.add_option("--depths", args.depths, "depths L to run, each in [1, 6]")->check(CLI::Range(1, 6))->delimiter(',');
   app.add_option("--states", args.states, "|X|, in [1, 64]")->check(CLI::Range(1, 64))->capture_default_str();
   app.add_option("--actions", args.actions, "|A|, in [1, 16]")->check(CLI::Range(1, 16))->capture_default_str();
-  app.add_option("--observations", args.observations, "|Z|, in [1, 256]")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("--observations", args.observations, "|Z|, in [1, 256]")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   app.add_option("--min-time-ms", args.min_time_ms, "repeat each timed run for at least this long, in [0, 10000]")
       ->check(finite_range(0.0, 10000.0))
       ->capture_default_str();
@@ -108,7 +110,8 @@ int bench_exact(int argc, char** argv) {
     nlohmann::json rows = nlohmann::json::array();
     std::ostringstream table;
     table << "| L | configuration | full median CPU ms | adaptive median CPU ms | speed-up (ratio of medians) "
-             "| median per-seed speed-up | full median wall ms | adaptive median wall ms | median iterations | certified "
+             "| median per-seed speed-up | full median wall ms | adaptive median wall ms | median iterations | "
+             "certified "
              "| certified = argmax Q* |\n"
              "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const int depth : args.depths) {
@@ -149,8 +152,9 @@ int bench_exact(int argc, char** argv) {
       for (std::size_t c = 0; c < n_configs; ++c) {
         const double full_ms = median(full_cpu) * 1e3, adaptive_ms = median(cpu[c]) * 1e3;
         char line[512];
-        std::snprintf(line, sizeof line, "| %d | %s | %.3f | %.3f | %.1fx | %.1fx | %.3f | %.3f | %.0f | %d/%d | %d/%d |\n",
-                      depth, configs[c].name, full_ms, adaptive_ms, full_ms / adaptive_ms, median(ratios[c]),
+        std::snprintf(line, sizeof line,
+                      "| %d | %s | %.3f | %.3f | %.1fx | %.1fx | %.3f | %.3f | %.0f | %d/%d | %d/%d |\n", depth,
+                      configs[c].name, full_ms, adaptive_ms, full_ms / adaptive_ms, median(ratios[c]),
                       median(full_wall) * 1e3, median(wall[c]) * 1e3, median(iterations[c]), certified[c], args.seeds,
                       agree[c], certified[c]);
         table << line;

@@ -20,13 +20,13 @@
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
-#include "sextant/beacon/host/scenario_file.hpp"
 #include "planning/tabular_setup.hpp"
-#include "sextant/sparse/replanning_loop.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
+#include "sextant/beacon/host/world.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
+#include "sextant/sparse/replanning_loop.hpp"
 #include "sparse_cli.hpp"
-#include "sextant/beacon/host/world.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -66,7 +66,8 @@ void print_row(const nlohmann::json& r) {
                r["median_adaptive_s"].get<double>(), r["ratio"].get<double>(), r["same_action"].get<int>(),
                r["sessions"].get<int>(), r["certified"].get<int>());
   std::string ends;
-  for (const auto& [outcome, count] : r["outcomes"].items()) ends += " " + outcome + ": " + std::to_string(count.get<int>());
+  for (const auto& [outcome, count] : r["outcomes"].items())
+    ends += " " + outcome + ": " + std::to_string(count.get<int>());
   std::fprintf(stderr, "    adaptive outcomes:%s; median regret bound %.4g\n", ends.c_str(),
                r["median_regret_bound"].get<double>());
 }
@@ -81,9 +82,9 @@ struct AdaptiveConfig {
   sparse::LbRule lb_rule;
 };
 constexpr AdaptiveConfig kPaperConfig{"paper: random, 15% original", sparse::Strategy::random,
-                                      kPaperInitialOriginalFraction, 0,
-                                      sparse::LbRule::certified};
-constexpr AdaptiveConfig kOurConfig{"ours: gap, root original", sparse::Strategy::gap, 0.0, 1, sparse::LbRule::certified};
+                                      kPaperInitialOriginalFraction, 0, sparse::LbRule::certified};
+constexpr AdaptiveConfig kOurConfig{"ours: gap, root original", sparse::Strategy::gap, 0.0, 1,
+                                    sparse::LbRule::certified};
 constexpr AdaptiveConfig kOurBlindConfig{"ours, lb rule blind", sparse::Strategy::gap, 0.0, 1, sparse::LbRule::blind};
 
 sparse::SparseParams with_config(sparse::SparseParams p, const AdaptiveConfig& c) {
@@ -139,33 +140,41 @@ nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
     }
     return best;
   };
-  const double philox = best_ns([&] {
-    for (int i = 0; i < kCalls; ++i) sink += stream.block(static_cast<std::uint32_t>(i))[0];
-  }, kCalls);
-  const double pair = best_ns([&] {
-    for (int i = 0; i < kCalls; ++i) sink += model.draw_noise(stream, static_cast<std::uint32_t>(i)).first;
-  }, kCalls);
+  const double philox = best_ns(
+      [&] {
+        for (int i = 0; i < kCalls; ++i) sink += stream.block(static_cast<std::uint32_t>(i))[0];
+      },
+      kCalls);
+  const double pair = best_ns(
+      [&] {
+        for (int i = 0; i < kCalls; ++i) sink += model.draw_noise(stream, static_cast<std::uint32_t>(i)).first;
+      },
+      kCalls);
   // As a node draws them: 50 steps per batch (sparse::normal_pairs).
   std::array<sparse::NormalPair, 50> noises{};
-  const double batched_pair = best_ns([&] {
-    for (int i = 0; i < kCalls / 50; ++i) {
-      model.draw_noises(RandomStream(1, 2 + static_cast<std::uint64_t>(i), Purpose::transition), noises.size(),
-                        noises.data());
-      sink += noises[0].first;
-    }
-  }, kCalls);
+  const double batched_pair = best_ns(
+      [&] {
+        for (int i = 0; i < kCalls / 50; ++i) {
+          model.draw_noises(RandomStream(1, 2 + static_cast<std::uint64_t>(i), Purpose::transition), noises.size(),
+                            noises.data());
+          sink += noises[0].first;
+        }
+      },
+      kCalls);
   std::array<beacon::Point2, 50> states{};
   std::array<double, 50> rewards{};
   for (std::size_t i = 0; i < states.size(); ++i) {
     states[i] = {0.1 * static_cast<double>(i), 0.1 * static_cast<double>(i % 7)};
   }
-  const double reward = best_ns([&] {
-    for (int i = 0; i < kCalls / 50; ++i) {
-      states[static_cast<std::size_t>(i) % 50].x += 1e-9;  // new inputs each call
-      model.rewards(states.data(), states.size(), rewards.data());
-      sink += rewards[0];
-    }
-  }, kCalls);
+  const double reward = best_ns(
+      [&] {
+        for (int i = 0; i < kCalls / 50; ++i) {
+          states[static_cast<std::size_t>(i) % 50].x += 1e-9;  // new inputs each call
+          model.rewards(states.data(), states.size(), rewards.data());
+          sink += rewards[0];
+        }
+      },
+      kCalls);
   std::fprintf(stderr,
                "Kernels (ns per call, best of %d): Philox4x32-10 block %.2f, Gaussian step (block + 2 ziggurat draws) "
                "%.2f one at a time, %.2f in batches of 50; beacon reward (batches of 50) %.2f  [checksum %g]\n",
@@ -194,7 +203,9 @@ int bench_sparse(int argc, char** argv) {
   return run_guarded("sextant bench sparse", [&]() -> int {
     nlohmann::json rows = nlohmann::json::array();
     nlohmann::json kernels;
-    const auto label = [](const char* what, const AdaptiveConfig& c) { return std::string(what) + " (" + c.name + ")"; };
+    const auto label = [](const char* what, const AdaptiveConfig& c) {
+      return std::string(what) + " (" + c.name + ")";
+    };
 
     // --- Experiment 3: first planning session -----------------------------
     {
@@ -248,7 +259,8 @@ int bench_sparse(int argc, char** argv) {
           sparse::SparseParams improved = p;
           improved.leaf_expectation = true;
           using Adaptive = sparse::AdaptiveSparsePlanner<beacon::BeaconModel, Profile>;
-          sparse::ReplanningLoop<beacon::BeaconModel, Adaptive, Profile::kMaxParticles> mission(model, *adaptive, p, static_cast<std::uint64_t>(s));
+          sparse::ReplanningLoop<beacon::BeaconModel, Adaptive, Profile::kMaxParticles> mission(
+              model, *adaptive, p, static_cast<std::uint64_t>(s));
           (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
           mission.start(*root);
           beacon::host::BeaconWorld world(sc.scenario, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
@@ -291,8 +303,9 @@ int bench_sparse(int argc, char** argv) {
         r["median_mission_adaptive_s"] = median(mission_adaptive);
         rows.push_back(r);
         print_row(r);
-        std::fprintf(stderr, "  missions: %d/%d reached the goal, %d collisions; median mission planning time full %.3f s, "
-                             "adaptive %.3f s\n",
+        std::fprintf(stderr,
+                     "  missions: %d/%d reached the goal, %d collisions; median mission planning time full %.3f s, "
+                     "adaptive %.3f s\n",
                      reached, mission_seeds, collisions, median(mission_full), median(mission_adaptive));
       }
     }
@@ -301,7 +314,8 @@ int bench_sparse(int argc, char** argv) {
     if (!skip_exp2 && exp2_seeds > 0) {
       for (int size : {50, 90}) {
         Series paper_series, our_series, blind_series;
-        std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size, exp2_seeds);
+        std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size,
+                     exp2_seeds);
         for (int s = 1; s <= exp2_seeds; ++s) {
           const io::PomdpTables tables = io::make_random_pomdp(1000, 2, 2000, static_cast<std::uint64_t>(s), 0.95);
           const TabularPomdp view = tables.view();

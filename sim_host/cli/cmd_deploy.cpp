@@ -81,7 +81,9 @@ int cmd_deploy(int argc, char** argv) {
   app.add_option("--grid", grid, "grid side N, in [1, " + std::to_string(kMaxGrid) + "]; n = N*N cells")
       ->required()
       ->check(CLI::Range(1, kMaxGrid));
-  app.add_option("--sensors", sensors, "number of sensors k, in [1, n]")->required()->check(CLI::Range(1, kMaxGrid * kMaxGrid));
+  app.add_option("--sensors", sensors, "number of sensors k, in [1, n]")
+      ->required()
+      ->check(CLI::Range(1, kMaxGrid * kMaxGrid));
   app.add_option("--method", method_name, "naive | conservative | exact")
       ->required()
       ->check(CLI::IsMember({"naive", "conservative", "exact"}));
@@ -147,7 +149,7 @@ int cmd_deploy(int argc, char** argv) {
     // Read every input file before any work, so that a bad file costs nothing.
     const nlohmann::json base = scenario_base.empty() ? nlohmann::json::object() : io::read_json_object(scenario_base);
     const auto prior_start = std::chrono::steady_clock::now();
-    const io::DeployPrior prior = !prior_cov.empty()      ? io::read_prior_csv(prior_cov, grid)
+    const io::DeployPrior prior = !prior_cov.empty()       ? io::read_prior_csv(prior_cov, grid)
                                   : prior_kind == "smooth" ? io::make_smooth_prior(grid, length_scale, nugget, seed)
                                                            : io::make_random_prior(grid, seed);
     const double prior_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - prior_start).count();

@@ -46,8 +46,8 @@ void print_full_text(const io::PomdpTables& tables, const ExactArgs& args, const
 
 void print_adaptive_text(const io::PomdpTables& tables, const ExactArgs& args, const planning::AdaptiveRun& run) {
   const exact::AdaptiveResult& r = run.result;
-  std::cout << "adaptive exact planner, depth " << args.depth << ", strategy " << args.strategy << ", "
-            << args.lb_rule << " lower bound\n";
+  std::cout << "adaptive exact planner, depth " << args.depth << ", strategy " << args.strategy << ", " << args.lb_rule
+            << " lower bound\n";
   if (args.lb_rule == "paper") {
     std::cout << "WARNING: the paper's lower-bound rule is not a guaranteed bound (docs/algorithm.md section 3);\n"
                  "         'certified' below means separated under that rule only.\n";
@@ -64,7 +64,8 @@ void print_adaptive_text(const io::PomdpTables& tables, const ExactArgs& args, c
     char head[64];
     std::snprintf(head, sizeof head, "  %4zu  %14zu  %8.3f", i, it.original_nodes, it.time_s * 1e3);
     std::cout << head;
-    for (std::size_t a = 0; a < it.ub.size(); ++a) std::cout << "   [" << fixed(it.lb[a]) << ", " << fixed(it.ub[a]) << "]";
+    for (std::size_t a = 0; a < it.ub.size(); ++a)
+      std::cout << "   [" << fixed(it.lb[a]) << ", " << fixed(it.ub[a]) << "]";
     std::cout << "\n";
   }
   std::cout << "\n";

@@ -26,12 +26,12 @@
 
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
-#include "sextant/beacon/host/scenario_file.hpp"
 #include "problems.hpp"
+#include "sextant/beacon/host/faults.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
 #include "sextant/link/frame.hpp"
 #include "sextant/link/messages.hpp"
-#include "sextant/beacon/host/faults.hpp"
-#include "sextant/beacon/host/sim_board.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -93,16 +93,16 @@ class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
   }
 
   nlohmann::json describe() const override {
-    return {{"profile", "mcu"},
-            {"planner", "adaptive"},
-            {"particles", ack_.particles},
-            {"obs_samples", ack_.obs_samples},
-            {"depth", ack_.depth},
-            {"workspace_bytes", ack_.workspace_bytes},
-            {"where", target_},
-            {"link", {{"frames", stats_.frames},
-                      {"crc_errors", stats_.crc_errors},
-                      {"bytes_discarded", stats_.bytes_discarded}}}};
+    return {
+        {"profile", "mcu"},
+        {"planner", "adaptive"},
+        {"particles", ack_.particles},
+        {"obs_samples", ack_.obs_samples},
+        {"depth", ack_.depth},
+        {"workspace_bytes", ack_.workspace_bytes},
+        {"where", target_},
+        {"link",
+         {{"frames", stats_.frames}, {"crc_errors", stats_.crc_errors}, {"bytes_discarded", stats_.bytes_discarded}}}};
   }
 
  private:
@@ -188,8 +188,8 @@ class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
         if (errno == EINTR) continue;
         throw std::runtime_error("pil: poll failed");
       }
-      const ssize_t n = ::read(from_child_, chunk.data(), std::min(chunk.size(), link::FrameDecoder::kBufferSize -
-                                                                                    decoder_.buffered()));
+      const ssize_t n = ::read(from_child_, chunk.data(),
+                               std::min(chunk.size(), link::FrameDecoder::kBufferSize - decoder_.buffered()));
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) throw std::runtime_error(std::string("pil: the firmware exited before sending its ") + what);
       (void)decoder_.write(std::span<const std::uint8_t>(chunk.data(), static_cast<std::size_t>(n)));
@@ -223,9 +223,23 @@ fs::path default_firmware(const std::string& target) {
 std::vector<std::string> emulator_command(const std::string& target, const fs::path& firmware) {
   if (target == "mps2-an500") {
     // UART0 is the link on stdio; semihosting (panic messages, exit code) on stderr.
-    return {"qemu-system-arm", "-M", "mps2-an500", "-cpu", "cortex-m7", "-display", "none", "-monitor", "none",
-            "-serial", "stdio", "-chardev", "file,id=semihosting,path=/dev/stderr",
-            "-semihosting-config", "enable=on,target=native,chardev=semihosting", "-kernel", firmware.string()};
+    return {"qemu-system-arm",
+            "-M",
+            "mps2-an500",
+            "-cpu",
+            "cortex-m7",
+            "-display",
+            "none",
+            "-monitor",
+            "none",
+            "-serial",
+            "stdio",
+            "-chardev",
+            "file,id=semihosting,path=/dev/stderr",
+            "-semihosting-config",
+            "enable=on,target=native,chardev=semihosting",
+            "-kernel",
+            firmware.string()};
   }
   if (target == "aarch64") return {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu", firmware.string()};
   return {firmware.string()};
@@ -278,13 +292,14 @@ int cmd_pil(int argc, char** argv) {
     beacon::host::LoopOptions options;
     options.seed = seed;
     options.steps = steps > 0 ? steps : file.scenario.steps;
-    options.faults = beacon::host::apply_fault_flags(beacon::host::faults_from_json(file.faults, file.source),
-                                              fault_flags);
+    options.faults =
+        beacon::host::apply_fault_flags(beacon::host::faults_from_json(file.faults, file.source), fault_flags);
     const fs::path firmware = firmware_path.empty() ? default_firmware(target) : fs::path(firmware_path);
     if (!fs::is_regular_file(firmware)) {
-      throw InputError(firmware.string() + ": firmware: expected the " + target +
-                       " image (build it: cmake --preset " +
-                       (target == "mps2-an500" ? "cortex-m7" : target == "aarch64" ? "aarch64" : "host-debug") +
+      throw InputError(firmware.string() + ": firmware: expected the " + target + " image (build it: cmake --preset " +
+                       (target == "mps2-an500" ? "cortex-m7"
+                        : target == "aarch64"  ? "aarch64"
+                                               : "host-debug") +
                        " && cmake --build --preset ...)");
     }
     RemoteFirmware remote(emulator_command(target, firmware), target, timeout_s);
@@ -295,8 +310,8 @@ int cmd_pil(int argc, char** argv) {
       print_json(out);
     } else {
       std::printf("target %s: %s in %d steps, %d collisions, total reward %.3f, %d holds\n", target.c_str(),
-                  result.reached_goal ? "reached the goal" : "did not reach the goal", result.steps,
-                  result.collisions, result.total_reward, result.holds);
+                  result.reached_goal ? "reached the goal" : "did not reach the goal", result.steps, result.collisions,
+                  result.total_reward, result.holds);
     }
     return kExitOk;
   });

@@ -14,8 +14,9 @@ int cmd_plan(int argc, char** argv) {
   SparseCliOptions o;
   std::string problem;
   ProblemInput input;
-  app.add_option("--problem", problem, "the problem to plan on (`sextant problems` lists them; default: beacon, "
-                                       "or tabular with --pomdp)")
+  app.add_option("--problem", problem,
+                 "the problem to plan on (`sextant problems` lists them; default: beacon, "
+                 "or tabular with --pomdp)")
       ->check(CLI::IsMember(problem_names()));
   auto* scen = app.add_option("--scenario", input.scenario, "beacon scenario file (JSON); default: the built-in one");
   auto* pomdp = app.add_option("--pomdp", input.pomdp, "plan on a discrete POMDP (Cassandra .POMDP file) instead");

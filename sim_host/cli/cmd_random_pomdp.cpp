@@ -61,16 +61,16 @@ int cmd_random_pomdp(int argc, char** argv) {
     return usage_error("--reward-max: expected a number in [-1e12, 1e12], got " + shortest_text(spec.reward_max));
   }
   if (!(spec.reward_min <= spec.reward_max)) {
-    return usage_error("--reward-max: expected a number >= --reward-min (" + shortest_text(spec.reward_min) + "), got " +
-                       shortest_text(spec.reward_max));
+    return usage_error("--reward-max: expected a number >= --reward-min (" + shortest_text(spec.reward_min) +
+                       "), got " + shortest_text(spec.reward_max));
   }
   const auto S = static_cast<std::uint64_t>(spec.states), A = static_cast<std::uint64_t>(spec.actions),
              Z = static_cast<std::uint64_t>(spec.observations);
   const std::uint64_t entries = A * S * S + A * S * Z + S * A;
   if (entries > kMaxWrittenEntries) {
-    return usage_error("--states/--actions/--observations: expected at most 2^24 = " +
-                       std::to_string(kMaxWrittenEntries) + " table entries (A*S*S + A*S*Z + S*A), got " +
-                       std::to_string(entries));
+    return usage_error(
+        "--states/--actions/--observations: expected at most 2^24 = " + std::to_string(kMaxWrittenEntries) +
+        " table entries (A*S*S + A*S*Z + S*A), got " + std::to_string(entries));
   }
 
   return run_guarded("random-pomdp", [&] {
@@ -78,7 +78,8 @@ int cmd_random_pomdp(int argc, char** argv) {
     std::ostringstream header;
     header << "sextant random-pomdp --states " << spec.states << " --actions " << spec.actions << " --observations "
            << spec.observations << " --seed " << spec.seed << " --discount " << shortest_text(spec.discount)
-           << " --reward-min " << shortest_text(spec.reward_min) << " --reward-max " << shortest_text(spec.reward_max) << "\n"
+           << " --reward-min " << shortest_text(spec.reward_min) << " --reward-max " << shortest_text(spec.reward_max)
+           << "\n"
            << "T(.|s,a) and O(.|s',a): each row uniform on the probability simplex (normalised exponentials)\n"
            << "R(s,a): uniform in [" << shortest_text(spec.reward_min) << ", " << shortest_text(spec.reward_max)
            << "]; start: uniform; indices are 0-based";

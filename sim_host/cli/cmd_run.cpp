@@ -15,18 +15,17 @@
 
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
-#include "sextant/beacon/host/scenario_file.hpp"
 #include "problems.hpp"
 #include "report/svg_bounds.hpp"
-#include "sextant/beacon/host/trajectory_svg.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
-#include "sparse_cli.hpp"
 #include "sextant/beacon/host/faults.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
 #include "sextant/beacon/host/sim_board.hpp"
+#include "sextant/beacon/host/trajectory_svg.hpp"
+#include "sparse_cli.hpp"
 
 namespace sextant::cli {
 namespace {
-
 
 struct StepRecord {
   int action = 0;
@@ -51,7 +50,8 @@ struct RunChoice {
 
 int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
              const RunChoice& choice) {
-  const beacon::host::PlannerKind kind = o.planner == "full" ? beacon::host::PlannerKind::full : beacon::host::PlannerKind::adaptive;
+  const beacon::host::PlannerKind kind =
+      o.planner == "full" ? beacon::host::PlannerKind::full : beacon::host::PlannerKind::adaptive;
   // --profile mcu runs exactly what the firmware images run (their settings);
   // the default profile takes the planner flags.
   firmware::MissionConfig config = beacon::DefaultFirmware::config();
@@ -81,15 +81,17 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
     rec.action = out.command.acted ? static_cast<int>(out.command.action) : -1;
     rec.truth_before = c.truth_before;
     rec.truth_after = c.truth_after;
-    if (!out.records.empty()) rec.mean = {out.records.back().summary[0], out.records.back().summary[1]};  // the beacon summary: mean x, mean y, spread
+    if (!out.records.empty())
+      rec.mean = {out.records.back().summary[0],
+                  out.records.back().summary[1]};  // the beacon summary: mean x, mean y, spread
     rec.reward = c.reward;
     rec.collided = c.collided;
     rec.at_goal = c.at_goal;
     rec.planning_s = c.wall_s;
     const bool planned = !out.records.empty() && out.records.back().mode == hal::LoopMode::acting;
-    rec.outcome = planned ? out.plan_outcome : std::string(hal::to_string(out.records.empty()
-                                                                              ? hal::LoopMode::holding
-                                                                              : out.records.back().mode));
+    rec.outcome =
+        planned ? out.plan_outcome
+                : std::string(hal::to_string(out.records.empty() ? hal::LoopMode::holding : out.records.back().mode));
     rec.iterations = planned ? out.plan_iterations : 0;
     for (const std::string& line : out.logs) {
       if (line.find("filter:") == 0) filter_failures = true;
@@ -107,9 +109,9 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
     std::fprintf(stderr,
                  "step %d/%d: action %d, cycle %.3f s (%s, %d iterations); true (%.2f, %.2f) -> (%.2f, %.2f), "
                  "belief mean (%.2f, %.2f), reward %.2f%s%s\n",
-                 c.step + 1, steps, rec.action, rec.planning_s, rec.outcome.c_str(), rec.iterations,
-                 rec.truth_before.x, rec.truth_before.y, rec.truth_after.x, rec.truth_after.y, rec.mean.x, rec.mean.y,
-                 rec.reward, c.collided ? ", COLLISION" : "", c.at_goal ? ", goal reached" : "");
+                 c.step + 1, steps, rec.action, rec.planning_s, rec.outcome.c_str(), rec.iterations, rec.truth_before.x,
+                 rec.truth_before.y, rec.truth_after.x, rec.truth_after.y, rec.mean.x, rec.mean.y, rec.reward,
+                 c.collided ? ", COLLISION" : "", c.at_goal ? ", goal reached" : "");
   };
   const beacon::host::LoopResult result = beacon::host::run_closed_loop(sc.scenario, lo, *fw);
   const nlohmann::json firmware_json = fw->describe();
@@ -133,11 +135,11 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
     }
     write_file(dir / "trajectory.csv", csv.str());
     const beacon::Point2 last = records.empty() ? sc.scenario.true_start : records.back().truth_after;
-    write_file(dir / "trajectory.svg",
-               beacon::host::trajectory_svg(sc.scenario, plot_steps, last,
-                                      "beacon mission, " + o.planner + " planner, seed " + std::to_string(o.seed)));
-    write_file(dir / "bounds.svg", report::bounds_svg(first_bounds, "root bounds of the first planning session (" +
-                                                                        o.planner + ")"));
+    write_file(dir / "trajectory.svg", beacon::host::trajectory_svg(sc.scenario, plot_steps, last,
+                                                                    "beacon mission, " + o.planner + " planner, seed " +
+                                                                        std::to_string(o.seed)));
+    write_file(dir / "bounds.svg",
+               report::bounds_svg(first_bounds, "root bounds of the first planning session (" + o.planner + ")"));
   }
 
   if (o.json) {
@@ -188,13 +190,14 @@ int cmd_run(int argc, char** argv) {
   add_fault_flags(app, fault_flags);
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant run", [&]() -> int {
-    const Problem& chosen = closed_loop_problem(problem.empty() && !pomdp_path.empty() ? "tabular" : problem, "run",
-                                                true);
+    const Problem& chosen =
+        closed_loop_problem(problem.empty() && !pomdp_path.empty() ? "tabular" : problem, "run", true);
     if (!chosen.closed_loop) {
       // The problem flies on a board whose world is its model: the beacon
       // world's options do not apply.
       if (!out_dir.empty()) throw UsageError("--out: the " + std::string(chosen.name) + " mission writes no plots");
-      if (profile != "default") throw UsageError("--profile: the " + std::string(chosen.name) + " mission takes the planner flags");
+      if (profile != "default")
+        throw UsageError("--profile: the " + std::string(chosen.name) + " mission takes the planner flags");
       const beacon::host::FaultFlags& f = fault_flags;
       if (f.dropout || f.outlier || f.nan || f.stuck || f.delay || f.delay_steps) {
         throw UsageError("--dropout/--outliers/--nan/--stuck/--delay: the beacon sensor's faults; the " +
@@ -204,7 +207,8 @@ int cmd_run(int argc, char** argv) {
       return chosen.run_model(input, o, steps > 0 ? steps : 10);
     }
     if (!pomdp_path.empty()) throw UsageError("--pomdp: the beacon mission reads a --scenario, not a .POMDP file");
-    const beacon::host::ScenarioFile sc = scenario_path.empty() ? beacon::host::ScenarioFile{} : beacon::host::read_scenario(scenario_path);
+    const beacon::host::ScenarioFile sc =
+        scenario_path.empty() ? beacon::host::ScenarioFile{} : beacon::host::read_scenario(scenario_path);
     const int n = steps > 0 ? steps : sc.scenario.steps;
     RunChoice choice;
     choice.profile = profile == "mcu" ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile;

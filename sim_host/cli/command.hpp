@@ -9,9 +9,9 @@ namespace sextant::cli {
 // Exit codes of the contract.
 enum ExitCode : int {
   kExitOk = 0,
-  kExitFailure = 1,    // anything else
-  kExitUsage = 2,      // unknown flag, value out of range
-  kExitBadInput = 3,   // bad input file (the message names file, line and field)
+  kExitFailure = 1,   // anything else
+  kExitUsage = 2,     // unknown flag, value out of range
+  kExitBadInput = 3,  // bad input file (the message names file, line and field)
 };
 
 // argv[0] is the subcommand's name.

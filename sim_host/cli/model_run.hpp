@@ -24,7 +24,8 @@ template <model::GenerativeModel Model, typename InitialState>
 int run_model_mission(const std::string& problem, const Model& model, InitialState initial,
                       const typename Model::State& truth, const SparseCliOptions& o, int steps) {
   if (o.deadline_ms > 0.0) {
-    throw UsageError("--deadline-ms: the " + problem + " mission runs on simulated time (its board's clock stands "
+    throw UsageError("--deadline-ms: the " + problem +
+                     " mission runs on simulated time (its board's clock stands "
                      "still while planning); the iteration budget bounds each cycle");
   }
   const auto kind = planning::find_sparse_planner(o.planner);

@@ -16,8 +16,7 @@
 namespace sextant::cli {
 
 template <typename Model>
-int plan_session(const Model& model,
-                 const sparse::ParticleBelief<typename Model::State, Profile::kMaxParticles>& root,
+int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, Profile::kMaxParticles>& root,
                  const SparseCliOptions& o) {
   const sparse::SparseParams params = to_params(o);
   const auto kind = planning::find_sparse_planner(o.planner);

@@ -66,7 +66,9 @@ int run_tabular(const ProblemInput& input, const SparseCliOptions& o, int steps)
   auto loaded = std::make_unique<LoadedTabular>();
   load(input, *loaded);
   const TabularPomdp* view = &loaded->view;
-  const auto from_b0 = [view](const RandomStream& stream, std::uint32_t i) { return state_of(*view, stream.uniform(i)); };
+  const auto from_b0 = [view](const RandomStream& stream, std::uint32_t i) {
+    return state_of(*view, stream.uniform(i));
+  };
   const RandomStream world(o.seed, 0xB0ull, Purpose::world);
   return run_model_mission("tabular", loaded->storage.model(), from_b0, state_of(*view, world.uniform(0)), o, steps);
 }

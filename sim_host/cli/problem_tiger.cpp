@@ -34,9 +34,7 @@ int run_tiger(const ProblemInput& input, const SparseCliOptions& o, int steps) {
     throw UsageError("--problem tiger: takes no --scenario or --pomdp (the model is fixed; see apps/tiger)");
   }
   static const tiger::TigerModel model;
-  const auto uniform = [](const RandomStream& stream, std::uint32_t i) {
-    return static_cast<int>(stream.below(i, 2));
-  };
+  const auto uniform = [](const RandomStream& stream, std::uint32_t i) { return static_cast<int>(stream.below(i, 2)); };
   return run_model_mission("tiger", model, uniform, tiger::kTigerLeft, o, steps);
 }
 

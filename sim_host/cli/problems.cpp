@@ -32,7 +32,8 @@ std::vector<std::string> problem_names() {
 }
 
 const Problem& chosen_problem(const std::string& name, const ProblemInput& input) {
-  const std::string& chosen = name.empty() ? (input.pomdp.empty() ? std::string("beacon") : std::string("tabular")) : name;
+  const std::string& chosen =
+      name.empty() ? (input.pomdp.empty() ? std::string("beacon") : std::string("tabular")) : name;
   const Problem* p = find_problem(chosen);
   if (p == nullptr) throw UsageError("--problem: expected one of `sextant problems`, got '" + chosen + "'");
   return *p;

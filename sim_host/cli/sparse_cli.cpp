@@ -15,8 +15,7 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   }
   auto* planner = app.add_option("--planner", o.planner, names)->check(CLI::IsMember(planning::sparse_planner_names()));
   if (planner_required) planner->required();
-  app.add_option("--depth", o.depth, "observation levels below the root (d)")
-      ->check(CLI::Range(1, Profile::kMaxDepth));
+  app.add_option("--depth", o.depth, "observation levels below the root (d)")->check(CLI::Range(1, Profile::kMaxDepth));
   app.add_option("--obs-samples", o.obs_samples, "observation samples per propagated node (C, the paper's K)")
       ->check(CLI::Range(1, Profile::kMaxObsSamples));
   app.add_option("--particles", o.particles, "particles per belief (N)")
@@ -43,7 +42,8 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   app.add_option("--deadline-ms", o.deadline_ms, "planning deadline in milliseconds (0: none)")
       ->check(finite_range(0.0, 1e9));
   app.add_option("--seed", o.seed, "random seed, an integer in [0, 2^64 - 1]")->check(seed_value());
-  app.add_option("--stored-depth", o.stored_depth, "posterior levels kept in the pool (0: as deep as the profile allows)")
+  app.add_option("--stored-depth", o.stored_depth,
+                 "posterior levels kept in the pool (0: as deep as the profile allows)")
       ->check(CLI::Range(0, Profile::kMaxStoredDepth));
   app.add_flag("--leaf-expectation", o.leaf_expectation,
                "deepest level of a state-only reward: weighted mean reward of the propagated particles "
@@ -73,8 +73,8 @@ sparse::SparseParams to_params(const SparseCliOptions& o) {
 }
 
 SteadyDeadline::SteadyDeadline(double ms)
-    : end_(std::chrono::steady_clock::now() +
-           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double, std::milli>(ms))),
+    : end_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                  std::chrono::duration<double, std::milli>(ms))),
       never_(!(ms > 0.0)) {}
 
 bool SteadyDeadline::expired() const { return !never_ && std::chrono::steady_clock::now() >= end_; }
@@ -152,7 +152,8 @@ std::string result_text(const std::string& planner, const SparseResult& r,
     for (std::size_t i = 0; i < iterations.size(); ++i) {
       s << "  iteration " << i << " (" << iterations[i].original_nodes << " original nodes, "
         << (i < times.size() ? times[i] : time_s) << " s):";
-      for (int a = 0; a < r.num_actions; ++a) s << " a" << a << " [" << iterations[i].lb[a] << ", " << iterations[i].ub[a] << "]";
+      for (int a = 0; a < r.num_actions; ++a)
+        s << " a" << a << " [" << iterations[i].lb[a] << ", " << iterations[i].ub[a] << "]";
       s << "\n";
     }
   }

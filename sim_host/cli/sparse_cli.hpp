@@ -70,7 +70,6 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
 // The readable form of the same.
 std::string result_text(const std::string& planner, const SparseResult& r,
                         std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
-                        const std::vector<double>& iteration_times, double time_s,
-                        const sparse::SparseParams& params);
+                        const std::vector<double>& iteration_times, double time_s, const sparse::SparseParams& params);
 
 }  // namespace sextant::cli

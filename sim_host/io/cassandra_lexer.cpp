@@ -13,9 +13,7 @@ bool is_space(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c 
 // Ends a token: whitespace, ':' and the start of a comment.
 bool is_delimiter(unsigned char c) { return is_space(c) || c == ':' || c == '#'; }
 
-bool is_number_start(unsigned char c) {
-  return (c >= '0' && c <= '9') || c == '.' || c == '+' || c == '-';
-}
+bool is_number_start(unsigned char c) { return (c >= '0' && c <= '9') || c == '.' || c == '+' || c == '-'; }
 
 bool is_word_start(unsigned char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c >= 0x80;

@@ -9,9 +9,9 @@
 #include <optional>
 #include <unordered_map>
 
-#include "io/input_error.hpp"
 #include "io/cassandra_lexer.hpp"
 #include "io/cassandra_rewards.hpp"
+#include "io/input_error.hpp"
 #include "io/pomdp_file.hpp"
 #include "io/text_file.hpp"
 
@@ -21,9 +21,10 @@ namespace {
 constexpr double kRowTolerance = 1e-6;
 
 // Cassandra's lexer reserves these words; a name may not be one of them.
-constexpr std::string_view kReserved[] = {"discount", "values",  "states", "actions", "observations", "start",
-                                          "include",  "exclude", "T",      "O",       "R",            "uniform",
-                                          "identity", "reset",   "reward", "cost"};
+constexpr std::string_view kReserved[] = {"discount", "values",  "states",   "actions", "observations",
+                                          "start",    "include", "exclude",  "T",       "O",
+                                          "R",        "uniform", "identity", "reset",   "reward",
+                                          "cost"};
 
 bool is_reserved(std::string_view word) {
   return std::find(std::begin(kReserved), std::end(kReserved), word) != std::end(kReserved);
@@ -58,7 +59,8 @@ bool parse_double(std::string_view text, double& value) {
 
 // One of the three name spaces: states, actions, observations.
 struct NameSpace {
-  NameSpace(const char* keyword_, const char* singular_, int cap_) : keyword(keyword_), singular(singular_), cap(cap_) {}
+  NameSpace(const char* keyword_, const char* singular_, int cap_)
+      : keyword(keyword_), singular(singular_), cap(cap_) {}
 
   const char* keyword;   // "states"
   const char* singular;  // "state"
@@ -88,14 +90,14 @@ struct Target {
 // differ in a row's extra word ('reset': T only), in what 'identity' needs
 // and in the words of their messages, which the bad-file corpus pins.
 struct RowStatement {
-  const char* keyword;        // "T", "O"
+  const char* keyword;         // "T", "O"
   std::vector<double>& table;  // [(a * S + s) * cols + c]
-  std::vector<int>& lines;    // per (a, s) row: the last line that wrote it, 0 = never
+  std::vector<int>& lines;     // per (a, s) row: the last line that wrote it, 0 = never
   const NameSpace& cols;
-  const char* col_role;       // a column in messages: "next state", "observation"
-  const char* cols_plural;    // "next states", "observations"
-  const char* matrix_note;    // after "a S x C matrix"
-  bool reset_row;             // a row may be 'reset' (the start distribution)
+  const char* col_role;     // a column in messages: "next state", "observation"
+  const char* cols_plural;  // "next states", "observations"
+  const char* matrix_note;  // after "a S x C matrix"
+  bool reset_row;           // a row may be 'reset' (the start distribution)
 };
 
 struct Numbers {
@@ -140,8 +142,8 @@ class Parser {
     return {"T", transition_, transition_line_, states_, "next state", "next states", "", true};
   }
   RowStatement observations() {
-    return {"O", observation_, observation_line_, observations_, "observation", "observations",
-            ", states by observations", false};
+    return {"O",           observation_,   observation_line_,          observations_,
+            "observation", "observations", ", states by observations", false};
   }
   void parse_reward(const Token& keyword);
   void require_declarations(const Token& keyword);
@@ -246,7 +248,8 @@ Numbers Parser::read_numbers(std::size_t expected, bool probabilities,
     const Token t = lex_.next();
     if (out.count < expected) {
       double v = 0.0;
-      if (!parse_double(t.text, v)) fail(t.line, entry_field(out.count), "expected a finite number, got " + describe(t));
+      if (!parse_double(t.text, v))
+        fail(t.line, entry_field(out.count), "expected a finite number, got " + describe(t));
       if (probabilities && !(v >= 0.0 && v <= 1.0)) {
         fail(t.line, entry_field(out.count), "expected a probability in [0, 1], got " + describe(t));
       }
@@ -268,8 +271,8 @@ void Parser::fail_count(int line, const std::string& field, const std::string& e
 void Parser::parse_discount(const Token& keyword) {
   const std::string field = "discount";
   if (discount_line_) {
-    fail(keyword.line, field, "expected one 'discount:', got a second one (the first is at line " +
-                                  std::to_string(discount_line_) + ")");
+    fail(keyword.line, field,
+         "expected one 'discount:', got a second one (the first is at line " + std::to_string(discount_line_) + ")");
   }
   discount_line_ = keyword.line;
   expect_colon(field);
@@ -281,8 +284,8 @@ void Parser::parse_discount(const Token& keyword) {
 void Parser::parse_values(const Token& keyword) {
   const std::string field = "values";
   if (values_line_) {
-    fail(keyword.line, field, "expected one 'values:', got a second one (the first is at line " +
-                                  std::to_string(values_line_) + ")");
+    fail(keyword.line, field,
+         "expected one 'values:', got a second one (the first is at line " + std::to_string(values_line_) + ")");
   }
   values_line_ = keyword.line;
   expect_colon(field);
@@ -299,8 +302,8 @@ void Parser::parse_values(const Token& keyword) {
 void Parser::parse_declaration(const Token& keyword, NameSpace& space) {
   const std::string field = space.keyword;
   if (space.count >= 0) {
-    fail(keyword.line, field, "expected one '" + field + ":', got a second one (the first is at line " +
-                                  std::to_string(space.line) + ")");
+    fail(keyword.line, field,
+         "expected one '" + field + ":', got a second one (the first is at line " + std::to_string(space.line) + ")");
   }
   space.line = keyword.line;
   expect_colon(field);
@@ -310,34 +313,40 @@ void Parser::parse_declaration(const Token& keyword, NameSpace& space) {
     lex_.next();
     if (!is_integer_literal(first.text) || first.text.size() > 9 || std::stoi(std::string(first.text)) < 1 ||
         std::stoi(std::string(first.text)) > space.cap) {
-      fail(first.line, field, "expected a count in " + range + " or a list of names, got " + describe(first) +
-                                  (is_integer_literal(first.text) && first.text.size() > 1 ? " (at most " + std::to_string(space.cap) + ")" : ""));
+      fail(first.line, field,
+           "expected a count in " + range + " or a list of names, got " + describe(first) +
+               (is_integer_literal(first.text) && first.text.size() > 1 ? " (at most " + std::to_string(space.cap) + ")"
+                                                                        : ""));
     }
     space.count = std::stoi(std::string(first.text));
     if (!at_list_end()) {
-      fail(lex_.peek().line, field, "expected a count or a list of names, not both, got " + describe(lex_.peek()) +
-                                        " after the count");
+      fail(lex_.peek().line, field,
+           "expected a count or a list of names, not both, got " + describe(lex_.peek()) + " after the count");
     }
   } else {
     while (!at_list_end()) {
       const Token t = lex_.next();
       const std::string name(t.text);
       if (t.kind != TokenKind::word || name.front() == '*') {
-        fail(t.line, field, "expected a name (a letter or '_' first), got " + describe(t) +
-                                (t.kind == TokenKind::number ? " (a count must come alone)" : ""));
+        fail(t.line, field,
+             "expected a name (a letter or '_' first), got " + describe(t) +
+                 (t.kind == TokenKind::number ? " (a count must come alone)" : ""));
       }
-      if (is_reserved(name)) fail(t.line, field, "expected a name that is not a keyword of the format, got " + describe(t));
+      if (is_reserved(name))
+        fail(t.line, field, "expected a name that is not a keyword of the format, got " + describe(t));
       const auto [it, inserted] = space.index.emplace(name, static_cast<int>(space.names.size()));
       if (!inserted) {
-        fail(t.line, field, "expected distinct names, got " + describe(t) + " twice (first as " +
-                                std::string(space.singular) + " " + std::to_string(it->second) + ")");
+        fail(t.line, field,
+             "expected distinct names, got " + describe(t) + " twice (first as " + std::string(space.singular) + " " +
+                 std::to_string(it->second) + ")");
       }
       space.names.push_back(name);
       if (static_cast<int>(space.names.size()) > space.cap) {
         fail(t.line, field, "expected at most " + std::to_string(space.cap) + " names, got more");
       }
     }
-    if (space.names.empty()) fail(keyword.line, field, "expected a count in " + range + " or a list of names, got " + describe(lex_.peek()));
+    if (space.names.empty())
+      fail(keyword.line, field, "expected a count in " + range + " or a list of names, got " + describe(lex_.peek()));
     space.count = static_cast<int>(space.names.size());
   }
   if (states_.count > 0 && actions_.count > 0 && observations_.count > 0) allocate_tables(keyword.line, field);
@@ -347,9 +356,10 @@ void Parser::allocate_tables(int line, const std::string& field) {
   const std::uint64_t s = S(), a = A(), z = Z();
   const std::uint64_t entries = a * s * s + a * s * z + s * a;
   if (entries > kMaxTableEntries) {
-    fail(line, field, "expected at most 2^27 = " + std::to_string(kMaxTableEntries) +
-                          " table entries (A*S*S + A*S*Z + S*A), got " + std::to_string(entries) + " (S = " +
-                          std::to_string(s) + ", A = " + std::to_string(a) + ", Z = " + std::to_string(z) + ")");
+    fail(line, field,
+         "expected at most 2^27 = " + std::to_string(kMaxTableEntries) + " table entries (A*S*S + A*S*Z + S*A), got " +
+             std::to_string(entries) + " (S = " + std::to_string(s) + ", A = " + std::to_string(a) +
+             ", Z = " + std::to_string(z) + ")");
   }
   start_.assign(S(), 1.0 / static_cast<double>(S()));
 }
@@ -358,8 +368,8 @@ void Parser::require_declarations(const Token& keyword) {
   for (const NameSpace* space : {&states_, &actions_, &observations_}) {
     if (space->count < 0) {
       fail(keyword.line, std::string(keyword.text),
-           "expected '" + std::string(space->keyword) + ":' to be declared before the first " + std::string(keyword.text) +
-               ":, got no '" + std::string(space->keyword) + ":' so far");
+           "expected '" + std::string(space->keyword) + ":' to be declared before the first " +
+               std::string(keyword.text) + ":, got no '" + std::string(space->keyword) + ":' so far");
     }
   }
   if (transition_.empty()) {
@@ -383,8 +393,9 @@ void Parser::parse_start(const Token& keyword) {
   }
   require_declarations(keyword);
   if (start_line_) {
-    fail(keyword.line, field, "expected one start distribution, got a second one (the first is at line " +
-                                  std::to_string(start_line_) + ")");
+    fail(keyword.line, field,
+         "expected one start distribution, got a second one (the first is at line " + std::to_string(start_line_) +
+             ")");
   }
   start_line_ = keyword.line;
   if (field != "start") {
@@ -417,7 +428,8 @@ void Parser::parse_start(const Token& keyword) {
   }
   if (first.kind == TokenKind::word || first.kind == TokenKind::star) {
     const Target t = read_target(states_, field);
-    if (t.star) fail(first.line, field, "expected a state, a distribution, 'uniform', 'include:' or 'exclude:', got '*'");
+    if (t.star)
+      fail(first.line, field, "expected a state, a distribution, 'uniform', 'include:' or 'exclude:', got '*'");
     std::fill(start_.begin(), start_.end(), 0.0);
     start_[static_cast<std::size_t>(t.first)] = 1.0;
     return;
@@ -429,9 +441,11 @@ void Parser::parse_start(const Token& keyword) {
     start_[static_cast<std::size_t>(t.first)] = 1.0;
     return;
   }
-  const Numbers numbers = read_numbers(S(), true, [&](std::size_t i) { return field + ": " + states_.label(static_cast<int>(i)); });
+  const Numbers numbers =
+      read_numbers(S(), true, [&](std::size_t i) { return field + ": " + states_.label(static_cast<int>(i)); });
   if (numbers.count != S()) {
-    fail_count(first.line, field, std::to_string(S()) + " probabilities (one per state), 'uniform', a state, 'include:' or 'exclude:'",
+    fail_count(first.line, field,
+               std::to_string(S()) + " probabilities (one per state), 'uniform', a state, 'include:' or 'exclude:'",
                numbers.count);
   }
   double sum = 0.0;
@@ -462,8 +476,9 @@ void Parser::parse_rows(const Token& keyword, const RowStatement& st) {
     if (t.kind == TokenKind::word && (t.text == "uniform" || t.text == "identity")) {
       lex_.next();
       if (t.text == "identity" && C != S()) {  // only O can have other columns than states
-        fail(t.line, field, "expected as many " + std::string(st.cols.keyword) + " as states for 'identity', got " +
-                                std::to_string(C) + " " + st.cols.keyword + " and " + std::to_string(S()) + " states");
+        fail(t.line, field,
+             "expected as many " + std::string(st.cols.keyword) + " as states for 'identity', got " +
+                 std::to_string(C) + " " + st.cols.keyword + " and " + std::to_string(S()) + " states");
       }
       for (int act = a.first; act < a.last; ++act) {
         for (std::size_t s = 0; s < S(); ++s) {
@@ -478,15 +493,19 @@ void Parser::parse_rows(const Token& keyword, const RowStatement& st) {
       return;
     }
     const Numbers m = read_numbers(S() * C, true, [&](std::size_t i) {
-      return field + ", " + states_.label(static_cast<int>(i / C)) + ", " + st.cols.label(static_cast<int>(i % C), st.col_role);
+      return field + ", " + states_.label(static_cast<int>(i / C)) + ", " +
+             st.cols.label(static_cast<int>(i % C), st.col_role);
     });
     if (m.count != S() * C) {
-      fail_count(t.line, field, std::to_string(S() * C) + " numbers (a " + std::to_string(S()) + " x " + std::to_string(C) +
-                                    " matrix" + st.matrix_note + "), 'uniform' or 'identity'", m.count);
+      fail_count(t.line, field,
+                 std::to_string(S() * C) + " numbers (a " + std::to_string(S()) + " x " + std::to_string(C) +
+                     " matrix" + st.matrix_note + "), 'uniform' or 'identity'",
+                 m.count);
     }
     for (int act = a.first; act < a.last; ++act) {
       for (std::size_t s = 0; s < S(); ++s) {
-        std::copy(m.values.begin() + static_cast<std::ptrdiff_t>(s * C), m.values.begin() + static_cast<std::ptrdiff_t>((s + 1) * C), row.begin());
+        std::copy(m.values.begin() + static_cast<std::ptrdiff_t>(s * C),
+                  m.values.begin() + static_cast<std::ptrdiff_t>((s + 1) * C), row.begin());
         write_row(act, static_cast<int>(s), row, t.line);
       }
     }
@@ -519,10 +538,14 @@ void Parser::parse_rows(const Token& keyword, const RowStatement& st) {
     lex_.next();
     row = t.text == "uniform" ? std::vector<double>(C, 1.0 / static_cast<double>(C)) : start_;
   } else {
-    Numbers r = read_numbers(C, true, [&](std::size_t i) { return field + ", " + st.cols.label(static_cast<int>(i), st.col_role); });
+    Numbers r = read_numbers(C, true, [&](std::size_t i) {
+      return field + ", " + st.cols.label(static_cast<int>(i), st.col_role);
+    });
     if (r.count != C) {
-      fail_count(t.line, field, std::to_string(C) + " probabilities (one per " + st.col_role + ")" +
-                                    (st.reset_row ? ", 'uniform' or 'reset'" : " or 'uniform'"), r.count);
+      fail_count(t.line, field,
+                 std::to_string(C) + " probabilities (one per " + st.col_role + ")" +
+                     (st.reset_row ? ", 'uniform' or 'reset'" : " or 'uniform'"),
+                 r.count);
     }
     row = std::move(r.values);
   }
@@ -536,9 +559,10 @@ static_assert(kCellBudgetExtra == std::uint64_t{1} << 24, "the message below say
 void Parser::charge(int line, const std::string& field, std::uint64_t cells) {
   cells_written_ += cells;
   if (cells_written_ > cell_budget_) {
-    fail(line, field, "expected statements that write at most " + std::to_string(cell_budget_) +
-                          " table cells in all (" + std::to_string(kCellBudgetFactor) +
-                          " times the tables, plus 2^24), got more (wildcard statements repeated)");
+    fail(line, field,
+         "expected statements that write at most " + std::to_string(cell_budget_) + " table cells in all (" +
+             std::to_string(kCellBudgetFactor) +
+             " times the tables, plus 2^24), got more (wildcard statements repeated)");
   }
 }
 
@@ -549,8 +573,9 @@ void Parser::set_rewards(int line, const std::string& field, const Target& a, co
   for (int act = a.first; act < a.last; ++act) {
     for (int st = s.first; st < s.last; ++st) {
       if (!rewards_->set(act, st, s_next, z, value)) {
-        fail(line, field, "expected rewards that fit in 2^27 table entries with T and O, got more (rewards that depend on s' "
-                          "or o are kept per (a, s) pair: S or S*Z values each)");
+        fail(line, field,
+             "expected rewards that fit in 2^27 table entries with T and O, got more (rewards that depend on s' "
+             "or o are kept per (a, s) pair: S or S*Z values each)");
       }
     }
   }
@@ -568,11 +593,14 @@ void Parser::parse_reward(const Token& keyword) {
     // R: a : s  followed by an S x Z matrix (rows: next states, columns: observations).
     const Token t = lex_.peek();
     const Numbers m = read_numbers(S() * Z(), false, [&](std::size_t i) {
-      return field + ", " + states_.label(static_cast<int>(i / Z()), "next state") + ", " + observations_.label(static_cast<int>(i % Z()));
+      return field + ", " + states_.label(static_cast<int>(i / Z()), "next state") + ", " +
+             observations_.label(static_cast<int>(i % Z()));
     });
     if (m.count != S() * Z()) {
-      fail_count(t.line, field, "':' or " + std::to_string(S() * Z()) + " numbers (a " + std::to_string(S()) + " x " +
-                                    std::to_string(Z()) + " matrix, next states by observations)", m.count);
+      fail_count(t.line, field,
+                 "':' or " + std::to_string(S() * Z()) + " numbers (a " + std::to_string(S()) + " x " +
+                     std::to_string(Z()) + " matrix, next states by observations)",
+                 m.count);
     }
     for (std::size_t sn = 0; sn < S(); ++sn) {
       for (std::size_t o = 0; o < Z(); ++o) {
@@ -588,8 +616,11 @@ void Parser::parse_reward(const Token& keyword) {
   if (lex_.peek().kind != TokenKind::colon) {
     // R: a : s : s'  followed by a row over observations.
     const Token t = lex_.peek();
-    const Numbers r = read_numbers(Z(), false, [&](std::size_t i) { return field + ", " + observations_.label(static_cast<int>(i)); });
-    if (r.count != Z()) fail_count(t.line, field, "':' or " + std::to_string(Z()) + " numbers (one per observation)", r.count);
+    const Numbers r = read_numbers(Z(), false, [&](std::size_t i) {
+      return field + ", " + observations_.label(static_cast<int>(i));
+    });
+    if (r.count != Z())
+      fail_count(t.line, field, "':' or " + std::to_string(Z()) + " numbers (one per observation)", r.count);
     for (int n = sn.first; n < sn.last; ++n) {
       for (std::size_t o = 0; o < Z(); ++o) set_rewards(t.line, field, a, s, n, static_cast<int>(o), r.values[o]);
     }
@@ -624,17 +655,19 @@ void Parser::check_rows(const RowStatement& st) const {
 
 PomdpTables Parser::run() {
   if (lex_.peek().kind == TokenKind::end) {
-    fail(1, "file", "expected a Cassandra .POMDP file (states:, actions:, observations:, T:, O:, R:), got an empty file");
+    fail(1, "file",
+         "expected a Cassandra .POMDP file (states:, actions:, observations:, T:, O:, R:), got an empty file");
   }
   while (lex_.peek().kind != TokenKind::end) {
     const Token t = lex_.next();
     if (t.kind != TokenKind::word || !is_statement_keyword(t.text)) {
       fail(t.line, "statement",
-           "expected one of discount:, values:, states:, actions:, observations:, start:, T:, O:, R:, got " + describe(t) +
-               (t.kind == TokenKind::number ? " (too many numbers for the statement before?)" : ""));
+           "expected one of discount:, values:, states:, actions:, observations:, start:, T:, O:, R:, got " +
+               describe(t) + (t.kind == TokenKind::number ? " (too many numbers for the statement before?)" : ""));
     }
     if (t.text != "start" && lex_.peek().kind != TokenKind::colon) {
-      fail(t.line, std::string(t.text), "expected ':' after '" + std::string(t.text) + "', got " + describe(lex_.peek()));
+      fail(t.line, std::string(t.text),
+           "expected ':' after '" + std::string(t.text) + "', got " + describe(lex_.peek()));
     }
     if (t.text == "discount") parse_discount(t);
     else if (t.text == "values") parse_values(t);
@@ -649,7 +682,8 @@ PomdpTables Parser::run() {
   for (const NameSpace* space : {&states_, &actions_, &observations_}) {
     if (space->count < 0) {
       fail(lex_.last_line(), space->keyword,
-           "expected the declaration '" + std::string(space->keyword) + ":' (a count or a list of names), got end of file");
+           "expected the declaration '" + std::string(space->keyword) +
+               ":' (a count or a list of names), got end of file");
     }
   }
   Token none;

@@ -34,8 +34,8 @@ class CassandraRewards {
   int states_, actions_, observations_;
   std::uint64_t max_entries_;
   std::uint64_t stored_entries_ = 0;
-  std::vector<double> value_;                                       // per pair: R when it depends on (a, s) only
-  std::unordered_map<std::size_t, std::vector<double>> by_next_;    // pair -> R per s'
+  std::vector<double> value_;                                         // per pair: R when it depends on (a, s) only
+  std::unordered_map<std::size_t, std::vector<double>> by_next_;      // pair -> R per s'
   std::unordered_map<std::size_t, std::vector<double>> by_next_obs_;  // pair -> R per (s', o), [s' * Z + o]
 };
 

@@ -43,9 +43,8 @@ void check_sizes(const PomdpTables& m) {
   const auto S = static_cast<std::size_t>(m.num_states);
   const auto A = static_cast<std::size_t>(m.num_actions);
   const auto Z = static_cast<std::size_t>(m.num_observations);
-  const bool ok = m.num_states > 0 && m.num_actions > 0 && m.num_observations > 0 &&
-                  m.transition.size() == A * S * S && m.observation.size() == A * S * Z &&
-                  m.reward.size() == S * A && m.initial_belief.size() == S &&
+  const bool ok = m.num_states > 0 && m.num_actions > 0 && m.num_observations > 0 && m.transition.size() == A * S * S &&
+                  m.observation.size() == A * S * Z && m.reward.size() == S * A && m.initial_belief.size() == S &&
                   (m.state_names.empty() || m.state_names.size() == S) &&
                   (m.action_names.empty() || m.action_names.size() == A) &&
                   (m.observation_names.empty() || m.observation_names.size() == Z);
@@ -91,7 +90,8 @@ std::string write_cassandra_pomdp(const PomdpTables& m, std::string_view header_
   for (int a = 0; a < m.num_actions; ++a) {
     for (int s = 0; s < m.num_states; ++s) {
       out += "R: " + m.action_label(a) + " : " + m.state_label(s) + " : * : * ";
-      append_number(out, m.reward[static_cast<std::size_t>(s) * static_cast<std::size_t>(m.num_actions) + static_cast<std::size_t>(a)]);
+      append_number(out, m.reward[static_cast<std::size_t>(s) * static_cast<std::size_t>(m.num_actions) +
+                                  static_cast<std::size_t>(a)]);
       out += '\n';
     }
   }

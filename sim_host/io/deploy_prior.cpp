@@ -99,28 +99,31 @@ DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int g
     pos = eol + 1;
     ++line_number;
     if (text.size() > kMaxPriorLineBytes) {
-      fail(path, line_number, "line: expected at most " + std::to_string(kMaxPriorLineBytes) + " bytes per line, got " +
-                                  std::to_string(text.size()));
+      fail(path, line_number,
+           "line: expected at most " + std::to_string(kMaxPriorLineBytes) + " bytes per line, got " +
+               std::to_string(text.size()));
     }
     const std::string line = trim(text);
     if (line.empty() || line[0] == '#') continue;
     if (row == n) {
-      fail(path, line_number, "rows: expected " + std::to_string(n) + " rows (grid " + std::to_string(grid) +
-                                  " x " + std::to_string(grid) + "), found more");
+      fail(path, line_number,
+           "rows: expected " + std::to_string(n) + " rows (grid " + std::to_string(grid) + " x " +
+               std::to_string(grid) + "), found more");
     }
     Index column = 0;
     std::size_t start = 0;
     while (true) {
       const std::size_t comma = line.find(',', start);
-      const std::string field = trim(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      const std::string field =
+          trim(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       if (column == n) {
-        fail(path, line_number, "row " + std::to_string(row) + ": expected " + std::to_string(n) +
-                                    " comma-separated numbers, found more");
+        fail(path, line_number,
+             "row " + std::to_string(row) + ": expected " + std::to_string(n) + " comma-separated numbers, found more");
       }
       if (field.size() > kMaxPriorFieldBytes) {
-        fail(path, line_number, field_name(row, column) + ": expected a number of at most " +
-                                    std::to_string(kMaxPriorFieldBytes) + " characters, got " +
-                                    std::to_string(field.size()) + " starting '" + field.substr(0, 20) + "...'");
+        fail(path, line_number,
+             field_name(row, column) + ": expected a number of at most " + std::to_string(kMaxPriorFieldBytes) +
+                 " characters, got " + std::to_string(field.size()) + " starting '" + field.substr(0, 20) + "...'");
       }
       double value = 0.0;
       const char* first = field.data();
@@ -135,21 +138,24 @@ DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int g
       start = comma + 1;
     }
     if (column != n) {
-      fail(path, line_number, "row " + std::to_string(row) + ": expected " + std::to_string(n) +
-                                  " comma-separated numbers, found " + std::to_string(column));
+      fail(path, line_number,
+           "row " + std::to_string(row) + ": expected " + std::to_string(n) + " comma-separated numbers, found " +
+               std::to_string(column));
     }
     prior.row_lines.push_back(line_number);
     ++row;
   }
   if (row != n) {
-    fail(path, line_number, "rows: expected " + std::to_string(n) + " rows (grid " + std::to_string(grid) + " x " +
-                                std::to_string(grid) + "), found " + std::to_string(row));
+    fail(path, line_number,
+         "rows: expected " + std::to_string(n) + " rows (grid " + std::to_string(grid) + " x " + std::to_string(grid) +
+             "), found " + std::to_string(row));
   }
   const auto line_of = [&](Index i) { return prior.row_lines[static_cast<std::size_t>(i)]; };
   for (Index i = 0; i < n; ++i) {
     if (!(prior.covariance(i, i) > 0.0)) {
-      fail(path, line_of(i), field_name(i, i) + ": expected a positive variance on the diagonal, got " +
-                                 std::to_string(prior.covariance(i, i)));
+      fail(path, line_of(i),
+           field_name(i, i) + ": expected a positive variance on the diagonal, got " +
+               std::to_string(prior.covariance(i, i)));
     }
     for (Index j = i + 1; j < n; ++j) {
       const double upper = prior.covariance(i, j), lower = prior.covariance(j, i);
@@ -166,6 +172,8 @@ DeployPrior parse_prior_csv(std::string_view csv, const std::string& path, int g
   return prior;
 }
 
-DeployPrior read_prior_csv(const std::string& path, int grid) { return parse_prior_csv(read_text_file(path, kMaxPriorFileBytes), path, grid); }
+DeployPrior read_prior_csv(const std::string& path, int grid) {
+  return parse_prior_csv(read_text_file(path, kMaxPriorFileBytes), path, grid);
+}
 
 }  // namespace sextant::io

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/input_error.hpp"
 #include "io/cpu_clock.hpp"
+#include "io/input_error.hpp"
 #include "sextant/infospace/marginals.hpp"
 #include "sextant/infospace/sqrt_information.hpp"
 

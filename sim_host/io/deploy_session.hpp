@@ -15,9 +15,9 @@ namespace sextant::io {
 struct DeployRun {
   infospace::Method method = infospace::Method::exact;
   std::vector<infospace::Decision> decisions;
-  double time_s = 0.0;             // the greedy loop only, wall clock
-  double cpu_s = 0.0;              // the same, CPU time of this thread (robust to a loaded machine)
-  double log_det_prior = 0.0;      // log|Lambda| before / after, the original information
+  double time_s = 0.0;         // the greedy loop only, wall clock
+  double cpu_s = 0.0;          // the same, CPU time of this thread (robust to a loaded machine)
+  double log_det_prior = 0.0;  // log|Lambda| before / after, the original information
   double log_det_posterior = 0.0;
   Eigen::VectorXd posterior_variance;  // diag(Sigma) after the k measurements (if asked for)
 };

@@ -3,8 +3,8 @@
 namespace sextant::io {
 
 TabularPomdp PomdpTables::view() const {
-  return TabularPomdp{num_states, num_actions, num_observations, discount, transition, observation, reward,
-                      initial_belief};
+  return TabularPomdp{num_states, num_actions, num_observations, discount,
+                      transition, observation, reward,           initial_belief};
 }
 
 namespace {

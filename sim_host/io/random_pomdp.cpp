@@ -44,7 +44,8 @@ void check(const RandomPomdpSpec& p) {
   if (A * S * S + A * S * Z + S * A > kMaxTableEntries) {
     throw std::invalid_argument("make_random_pomdp: A*S*S + A*S*Z + S*A must be at most 2^27 table entries");
   }
-  if (!(p.discount > 0.0 && p.discount <= 1.0)) throw std::invalid_argument("make_random_pomdp: discount must be in (0, 1]");
+  if (!(p.discount > 0.0 && p.discount <= 1.0))
+    throw std::invalid_argument("make_random_pomdp: discount must be in (0, 1]");
   // The bound keeps reward_max - reward_min finite.
   if (!(std::fabs(p.reward_min) <= kMaxRandomReward && std::fabs(p.reward_max) <= kMaxRandomReward &&
         p.reward_min <= p.reward_max)) {

@@ -9,16 +9,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 class Recorder final : public exact::IterationObserver {
  public:
   Recorder(std::vector<IterationRecord>& out, Clock::time_point start) : out_(out), start_(start) {}
   void on_iteration(const exact::IterationReport& r) override {
-    out_.push_back({{r.ub.begin(), r.ub.end()}, {r.lb.begin(), r.lb.end()}, r.original_nodes, r.switched,
-                    seconds_since(start_)});
+    out_.push_back(
+        {{r.ub.begin(), r.ub.end()}, {r.lb.begin(), r.lb.end()}, r.original_nodes, r.switched, seconds_since(start_)});
   }
 
  private:
@@ -59,8 +57,8 @@ std::string adaptive_planner_limits(const TabularPomdp& model, const exact::Adap
            std::to_string(options.depth);
   }
   if (options.switch_per_iteration < 1 || options.switch_per_iteration > P::kMaxSwitchPerIteration) {
-    return "switch-per-iteration: expected an integer in [1, " + std::to_string(P::kMaxSwitchPerIteration) +
-           "], got " + std::to_string(options.switch_per_iteration);
+    return "switch-per-iteration: expected an integer in [1, " + std::to_string(P::kMaxSwitchPerIteration) + "], got " +
+           std::to_string(options.switch_per_iteration);
   }
   return {};
 }
@@ -90,7 +88,9 @@ AdaptiveRun run_adaptive(HostExactPlanner& planner, const TabularPomdp& model, c
 
 // `new T` rather than make_unique: default-initialisation leaves the node
 // pools' raw storage untouched, so unused capacity costs no page faults.
-std::unique_ptr<HostExactPlanner> make_host_planner() { return std::unique_ptr<HostExactPlanner>(new HostExactPlanner); }
+std::unique_ptr<HostExactPlanner> make_host_planner() {
+  return std::unique_ptr<HostExactPlanner>(new HostExactPlanner);
+}
 
 int argmax(const std::vector<double>& values) {
   int best = 0;

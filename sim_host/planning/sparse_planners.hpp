@@ -46,8 +46,7 @@ decltype(auto) with_sparse_planner(SparsePlanner kind, F&& f) {
   switch (kind) {
     case SparsePlanner::full:
       return f.template operator()<typename SparsePlannerType<Model, Profile, SparsePlanner::full>::type>();
-    case SparsePlanner::adaptive:
-      break;
+    case SparsePlanner::adaptive: break;
   }
   return f.template operator()<typename SparsePlannerType<Model, Profile, SparsePlanner::adaptive>::type>();
 }

@@ -16,7 +16,8 @@ struct Rgb {
 
 // A perceptually ordered ramp (dark blue -> teal -> yellow), linear between stops.
 Rgb ramp(double t) {
-  static constexpr std::array<Rgb, 5> stops = {{{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
+  static constexpr std::array<Rgb, 5> stops = {
+      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
   t = std::clamp(t, 0.0, 1.0) * static_cast<double>(stops.size() - 1);
   const auto k = std::min<std::size_t>(static_cast<std::size_t>(t), stops.size() - 2);
   const double f = t - static_cast<double>(k);
@@ -104,12 +105,12 @@ std::string deploy_heatmap_svg(const DeployHeatmapInput& input) {
   const double bar_width = 2.0 * panel + gap;
   for (int s = 0; s < steps; ++s) {
     svg << "<rect x=\"" << margin + s * bar_width / steps << "\" y=\"" << bar_top << "\" width=\""
-        << bar_width / steps + 0.5 << "\" height=\"" << bar_height << "\" fill=\""
-        << colour((s + 0.5) / steps) << "\"/>\n";
+        << bar_width / steps + 0.5 << "\" height=\"" << bar_height << "\" fill=\"" << colour((s + 0.5) / steps)
+        << "\"/>\n";
   }
   svg << "<text x=\"" << margin << "\" y=\"" << bar_top + bar_height + 14.0 << "\">" << number(low) << "</text>\n";
-  svg << "<text x=\"" << margin + bar_width << "\" y=\"" << bar_top + bar_height + 14.0
-      << "\" text-anchor=\"end\">" << number(high) << "</text>\n";
+  svg << "<text x=\"" << margin + bar_width << "\" y=\"" << bar_top + bar_height + 14.0 << "\" text-anchor=\"end\">"
+      << number(high) << "</text>\n";
   svg << "<text x=\"" << margin + bar_width / 2.0 << "\" y=\"" << bar_top + bar_height + 14.0
       << "\" text-anchor=\"middle\">marginal variance Sigma_ii</text>\n";
   svg << "</svg>\n";

@@ -44,16 +44,16 @@ std::string bounds_svg(const BoundsSeries& b, const std::string& title) {
     const std::string c = colour(static_cast<int>(a), n);
     for (int which = 0; which < 2; ++which) {
       const auto& series = which == 0 ? b.ub : b.lb;
-      s << "<polyline fill='none' stroke='" << c << "' stroke-width='2'" << (which == 1 ? " stroke-dasharray='6 4'" : "")
-        << " points='";
+      s << "<polyline fill='none' stroke='" << c << "' stroke-width='2'"
+        << (which == 1 ? " stroke-dasharray='6 4'" : "") << " points='";
       for (std::size_t i = 0; i < iterations; ++i) {
         if (std::isfinite(series[i][a])) s << f.px(static_cast<double>(i)) << "," << f.py(series[i][a]) << " ";
       }
       s << "'/>\n";
       for (std::size_t i = 0; i < iterations; ++i) {
         if (std::isfinite(series[i][a])) {
-          s << "<circle cx='" << f.px(static_cast<double>(i)) << "' cy='" << f.py(series[i][a]) << "' r='2.5' fill='" << c
-            << "'/>";
+          s << "<circle cx='" << f.px(static_cast<double>(i)) << "' cy='" << f.py(series[i][a]) << "' r='2.5' fill='"
+            << c << "'/>";
         }
       }
       s << "\n";
@@ -63,8 +63,8 @@ std::string bounds_svg(const BoundsSeries& b, const std::string& title) {
         << f.py(b.reference_q[a]) << "' stroke='" << c << "' stroke-dasharray='1 3'/>\n";
     }
     const double y = 50 + 18 * static_cast<double>(a);
-    s << "<line x1='615' x2='640' y1='" << y << "' y2='" << y << "' stroke='" << c << "' stroke-width='2'/><text x='646' y='"
-      << y + 4 << "' font-size='12'>action " << a << "</text>\n";
+    s << "<line x1='615' x2='640' y1='" << y << "' y2='" << y << "' stroke='" << c
+      << "' stroke-width='2'/><text x='646' y='" << y + 4 << "' font-size='12'>action " << a << "</text>\n";
   }
   const double y = 60 + 18 * static_cast<double>(actions);
   s << "<text x='615' y='" << y << "' font-size='11'>solid: ub, dashed: lb</text>\n";

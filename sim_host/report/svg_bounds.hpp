@@ -10,7 +10,7 @@ namespace sextant::report {
 struct BoundsSeries {
   std::vector<std::vector<double>> ub;  // [iteration][action]
   std::vector<std::vector<double>> lb;
-  std::vector<double> reference_q;      // optional: the full planner's estimates
+  std::vector<double> reference_q;  // optional: the full planner's estimates
 };
 
 std::string bounds_svg(const BoundsSeries& series, const std::string& title);

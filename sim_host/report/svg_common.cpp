@@ -18,7 +18,8 @@ std::vector<double> ticks(double lo, double hi, int count) {
       break;
     }
   }
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) out.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
+    out.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
   return out;
 }
 

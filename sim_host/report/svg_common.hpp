@@ -7,7 +7,7 @@
 namespace sextant::report {
 
 struct Frame {
-  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;  // data range
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;                  // data range
   double left = 60, top = 30, width = 540, height = 480;  // plot area in pixels
   double px(double x) const { return left + (x - x0) / (x1 - x0) * width; }
   double py(double y) const { return top + height - (y - y0) / (y1 - y0) * height; }

@@ -212,5 +212,5 @@ TEST_CASE("adaptive on TigerModel: lb_hat <= ub_hat at every topology, and tau_Z
     }
   }
   MESSAGE("topologies where [lb_hat, ub_hat] misses the full estimate for some action: " << outside << " of "
-                                                                                          << topologies);
+                                                                                         << topologies);
 }

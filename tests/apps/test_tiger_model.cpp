@@ -88,6 +88,5 @@ TEST_CASE("TigerModel passes the conformance kit") {
   CHECK(r.ok());
   CHECK(r.comparisons > 1000);
   // With a discount outside (0, 1] it does not.
-  CHECK(model::check_conformance(TigerModel(0.0), std::span<const int>(states)).failed ==
-        model::Conformance::discount);
+  CHECK(model::check_conformance(TigerModel(0.0), std::span<const int>(states)).failed == model::Conformance::discount);
 }

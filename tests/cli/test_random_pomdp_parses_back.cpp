@@ -57,7 +57,8 @@ TEST_CASE("random-pomdp output reads back as make_random_pomdp's tables, bit for
     const std::string text = run(command, status);
     REQUIRE(status == 0);
     const sextant::io::PomdpTables got = sextant::io::parse_cassandra_pomdp(text, "random-pomdp stdout");
-    const sextant::io::PomdpTables want = sextant::io::make_random_pomdp(c.S, c.A, c.Z, c.seed, c.discount, c.rmin, c.rmax);
+    const sextant::io::PomdpTables want =
+        sextant::io::make_random_pomdp(c.S, c.A, c.Z, c.seed, c.discount, c.rmin, c.rmax);
     CHECK(sextant::validate(got.view()) == sextant::Status::ok);
     CHECK(got.num_states == c.S);
     CHECK(got.num_actions == c.A);

@@ -45,8 +45,8 @@ TEST_CASE("the wedge shortcut decides as the exact test does") {
 
 TEST_CASE("batch normal pairs equal the one-at-a-time draws, slow paths included") {
   int outside_rectangle = 0;
-  for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{50}, std::size_t{64}, std::size_t{65},
-                                  std::size_t{200}}) {
+  for (const std::size_t count :
+       {std::size_t{0}, std::size_t{1}, std::size_t{50}, std::size_t{64}, std::size_t{65}, std::size_t{200}}) {
     for (std::uint64_t key = 0; key < 300; ++key) {
       const RandomStream stream(11 + key, 0xC0FFEE ^ (key << 20), Purpose::transition);
       std::vector<sextant::sparse::NormalPair> batch(count);

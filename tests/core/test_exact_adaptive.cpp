@@ -242,7 +242,8 @@ TEST_CASE("property: bounds hold, tighten and meet Q* at tau_Z on 500 random pro
       CHECK(checker.non_monotone_ == 0);
     }
   }
-  MESSAGE("problems: " << problems << ", certified from tau_O: " << certified_count << ", runs ending in a tie: " << ties);
+  MESSAGE("problems: " << problems << ", certified from tau_O: " << certified_count
+                       << ", runs ending in a tie: " << ties);
   CHECK(certified_count > problems * 9 / 10);  // random Q* ties are rare
 }
 

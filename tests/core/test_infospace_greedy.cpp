@@ -20,7 +20,7 @@ using sextant::test::AllocationGuard;
 
 namespace {
 
-constexpr int kCells = 100;  // the supplement's 10 x 10 grid
+constexpr int kCells = 100;                // the supplement's 10 x 10 grid
 FixedDeployStorage<kCells> fixed_storage;  // static: 160 KB of matrices, never on the stack
 
 // Loads the prior covariance into the workspace (through the core's own
@@ -143,7 +143,7 @@ TEST_CASE("greedy rejects bad arguments") {
   std::vector<Decision> too_many(kCells + 1);
   CHECK(greedy_deploy(ws, Method::exact, 1.0, too_many) == Status::invalid_argument);
   std::vector<Decision> all(kCells);
-  CHECK(greedy_deploy(ws, Method::exact, 1.0, all) == Status::ok);  // every cell, once
+  CHECK(greedy_deploy(ws, Method::exact, 1.0, all) == Status::ok);                // every cell, once
   CHECK(greedy_deploy(ws, Method::exact, 1.0, one) == Status::invalid_argument);  // none left
 
   std::vector<double> small(10);

@@ -52,8 +52,8 @@ double log_alpha_over_beta(const RowMajorMatrix& r, const Eigen::VectorXd& sigma
   for (Index i = 2; i <= n; ++i) log_alpha += static_cast<double>(i - 1) * 2.0 * std::log(r(i - 1, i - 1));
   double log_beta = 0.0;
   for (Index i = 1; i <= n; ++i) {
-    log_beta += std::log(sigma_diag(i - 1)) + log_eta[static_cast<std::size_t>(n)] -
-                log_eta[static_cast<std::size_t>(i - 1)];
+    log_beta +=
+        std::log(sigma_diag(i - 1)) + log_eta[static_cast<std::size_t>(n)] - log_eta[static_cast<std::size_t>(i - 1)];
   }
   return log_alpha - log_beta;
 }

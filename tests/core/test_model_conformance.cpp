@@ -204,10 +204,13 @@ TEST_CASE("the options: chosen seeds and actions, and bad inputs are reported as
   o.seeds = seeds;
   o.actions = actions;
   o.draws = 64;
-  CHECK(model::check_conformance(m, 2, [](int i) { return i; }, o).ok());
+  CHECK(model::check_conformance(
+            m, 2, [](int i) { return i; }, o)
+            .ok());
   const int bad_action[] = {3};
   o.actions = bad_action;
-  const ConformanceReport r = model::check_conformance(m, 2, [](int i) { return i; }, o);
+  const ConformanceReport r = model::check_conformance(
+      m, 2, [](int i) { return i; }, o);
   show(r);
   CHECK(r.failed == Conformance::bad_input);
   CHECK(r.action == 3);

@@ -146,8 +146,9 @@ TEST_CASE("the ziggurat's exp and log agree with libm to a few ulp") {
 TEST_CASE("the ziggurat's layers have equal area and close at the top") {
   const auto& t = sextant::ziggurat::kTables;
   const double v = sextant::ziggurat::kLayerArea;
-  for (std::size_t i = 1; i + 1 < t.x.size() - 1; ++i) CHECK(t.x[i] * (t.f[i + 1] - t.f[i]) == doctest::Approx(v).epsilon(1e-9));
-  CHECK(t.x[0] * t.f[1] == doctest::Approx(v).epsilon(1e-12));  // base strip: rectangle under f(r) + tail
+  for (std::size_t i = 1; i + 1 < t.x.size() - 1; ++i)
+    CHECK(t.x[i] * (t.f[i + 1] - t.f[i]) == doctest::Approx(v).epsilon(1e-9));
+  CHECK(t.x[0] * t.f[1] == doctest::Approx(v).epsilon(1e-12));             // base strip: rectangle under f(r) + tail
   CHECK(t.x[255] * (1.0 - t.f[255]) == doctest::Approx(v).epsilon(1e-6));  // the top layer closes at f = 1
 }
 

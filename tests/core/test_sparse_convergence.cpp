@@ -60,7 +60,8 @@ TEST_CASE("alias tables sample rows with the right frequencies") {
     const bool keep = b[1] < out[column].threshold || out[column].threshold == 0xFFFFFFFFu;
     ++counts[keep ? column : out[column].alias];
   }
-  for (int k = 0; k < 5; ++k) CHECK(counts[k] / static_cast<double>(n) == doctest::Approx(p[k]).epsilon(0.02).scale(1.0));
+  for (int k = 0; k < 5; ++k)
+    CHECK(counts[k] / static_cast<double>(n) == doctest::Approx(p[k]).epsilon(0.02).scale(1.0));
   CHECK(counts[1] == 0);
 }
 

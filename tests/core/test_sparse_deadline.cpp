@@ -124,24 +124,31 @@ bool same(double x, double y) { return !(x < y) && !(x > y); }
 // that wants none calls the overload without one), and neither may a
 // temporary reach the engine directly.
 template <class Planner>
-constexpr bool takes_temporary_deadline =
-    requires(Planner& p, const RingModel& m, const ParticleBelief<int, RingProfile::kMaxParticles>& b,
-             const SparseParams& s) { p.plan(m, b, s, NoDeadline{}); };
+constexpr bool takes_temporary_deadline = requires(Planner& p, const RingModel& m,
+                                                   const ParticleBelief<int, RingProfile::kMaxParticles>& b,
+                                                   const SparseParams& s) {
+  p.plan(m, b, s, NoDeadline{});
+};
 template <class Planner>
-constexpr bool takes_named_deadline =
-    requires(Planner& p, const RingModel& m, const ParticleBelief<int, RingProfile::kMaxParticles>& b,
-             const SparseParams& s, const NoDeadline& d) { p.plan(m, b, s, d); };
+constexpr bool takes_named_deadline = requires(Planner& p, const RingModel& m,
+                                               const ParticleBelief<int, RingProfile::kMaxParticles>& b,
+                                               const SparseParams& s, const NoDeadline& d) {
+  p.plan(m, b, s, d);
+};
 template <class Planner>
-constexpr bool runs_without_deadline =
-    requires(Planner& p, const RingModel& m, const ParticleBelief<int, RingProfile::kMaxParticles>& b,
-             const SparseParams& s) { p.plan(m, b, s); };
+constexpr bool runs_without_deadline = requires(Planner& p, const RingModel& m,
+                                                const ParticleBelief<int, RingProfile::kMaxParticles>& b,
+                                                const SparseParams& s) {
+  p.plan(m, b, s);
+};
 static_assert(!takes_temporary_deadline<Full> && !takes_temporary_deadline<Adaptive>,
               "a temporary deadline would be read after it is gone");
 static_assert(takes_named_deadline<Full> && takes_named_deadline<Adaptive>);
 static_assert(runs_without_deadline<Full> && runs_without_deadline<Adaptive>);
 template <class Engine>
-constexpr bool engine_takes_temporary_deadline =
-    requires(Engine& e, const RingModel& m, const SparseParams& s) { e.begin(m, s, NoDeadline{}); };
+constexpr bool engine_takes_temporary_deadline = requires(Engine& e, const RingModel& m, const SparseParams& s) {
+  e.begin(m, s, NoDeadline{});
+};
 static_assert(!engine_takes_temporary_deadline<SparseEngine<RingModel, RingProfile>>,
               "the engine keeps the deadline for the session: a temporary must not bind");
 
@@ -182,8 +189,7 @@ TEST_CASE("the adaptive planner's deadline: in iteration 0 and inside a refineme
   WorkLog log;
   log.work = &f.work;
   const NoDeadline none;
-  const Adaptive::Result undisturbed =
-      g_adaptive.plan(f.model, f.root, f.params, none, &log);
+  const Adaptive::Result undisturbed = g_adaptive.plan(f.model, f.root, f.params, none, &log);
   REQUIRE(log.count >= 3);
   REQUIRE(undisturbed.iterations >= 2);
   const std::uint64_t iteration0 = log.at[0];

@@ -9,10 +9,9 @@
 
 #include "sextant/base/deadline.hpp"
 #include "sextant/beacon/beacon_model.hpp"
-#include "sextant/sparse/replanning_loop.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/firmware/link_runner.hpp"
 #include "sextant/firmware/mission_loop.hpp"
-#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
@@ -20,6 +19,7 @@
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "sextant/sparse/replanning_loop.hpp"
 
 #if defined(__cpp_exceptions) || defined(__GXX_RTTI)
 #error "this file must be compiled with the embedded flags (-fno-exceptions -fno-rtti)"
@@ -30,7 +30,8 @@ namespace sextant::embedded_check {
 // Both entry points of both sparse planners, from a root belief of RootSize particles.
 template <class Model, class Profile, std::size_t RootSize>
 void plan_all(const Model& model, const sparse::ParticleBelief<typename Model::State, RootSize>& root,
-              const sparse::SparseParams& params, const Deadline& deadline, sparse::FullSparsePlanner<Model, Profile>& full,
+              const sparse::SparseParams& params, const Deadline& deadline,
+              sparse::FullSparsePlanner<Model, Profile>& full,
               sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive) {
   (void)full.plan(model, root, params);
   (void)full.plan(model, root, params, deadline);
@@ -61,20 +62,25 @@ template class sparse::AdaptiveSparsePlanner<TabularGenerative, sparse::DefaultP
 template class sparse::AdaptiveSparsePlanner<TabularGenerative, sparse::McuProfile>;
 
 // plan(), a member template, from roots of the profile's size and of the firmware filters' sizes.
-template void embedded_check::plan_all<beacon::BeaconModel, sparse::DefaultProfile, sparse::DefaultProfile::kMaxParticles>(
+template void
+embedded_check::plan_all<beacon::BeaconModel, sparse::DefaultProfile, sparse::DefaultProfile::kMaxParticles>(
     const beacon::BeaconModel&, const sparse::ParticleBelief<beacon::Point2, sparse::DefaultProfile::kMaxParticles>&,
-    const sparse::SparseParams&, const Deadline&, sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>&,
+    const sparse::SparseParams&, const Deadline&,
+    sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>&,
     sparse::AdaptiveSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>&);
 template void embedded_check::plan_all<beacon::BeaconModel, sparse::McuProfile, sparse::McuProfile::kMaxParticles>(
     const beacon::BeaconModel&, const sparse::ParticleBelief<beacon::Point2, sparse::McuProfile::kMaxParticles>&,
     const sparse::SparseParams&, const Deadline&, sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>&,
     sparse::AdaptiveSparsePlanner<beacon::BeaconModel, sparse::McuProfile>&);
-template void embedded_check::plan_all<TabularGenerative, sparse::DefaultProfile, sparse::DefaultProfile::kMaxParticles>(
-    const TabularGenerative&, const sparse::ParticleBelief<TabularGenerative::State, sparse::DefaultProfile::kMaxParticles>&,
+template void
+embedded_check::plan_all<TabularGenerative, sparse::DefaultProfile, sparse::DefaultProfile::kMaxParticles>(
+    const TabularGenerative&,
+    const sparse::ParticleBelief<TabularGenerative::State, sparse::DefaultProfile::kMaxParticles>&,
     const sparse::SparseParams&, const Deadline&, sparse::FullSparsePlanner<TabularGenerative, sparse::DefaultProfile>&,
     sparse::AdaptiveSparsePlanner<TabularGenerative, sparse::DefaultProfile>&);
 template void embedded_check::plan_all<TabularGenerative, sparse::McuProfile, sparse::McuProfile::kMaxParticles>(
-    const TabularGenerative&, const sparse::ParticleBelief<TabularGenerative::State, sparse::McuProfile::kMaxParticles>&,
+    const TabularGenerative&,
+    const sparse::ParticleBelief<TabularGenerative::State, sparse::McuProfile::kMaxParticles>&,
     const sparse::SparseParams&, const Deadline&, sparse::FullSparsePlanner<TabularGenerative, sparse::McuProfile>&,
     sparse::AdaptiveSparsePlanner<TabularGenerative, sparse::McuProfile>&);
 
@@ -84,7 +90,8 @@ template class sparse::ReplanningLoop<beacon::BeaconModel, beacon::McuFirmware::
                                       beacon::McuFirmware::kMaxFilterParticles>;
 template class sparse::ReplanningLoop<beacon::BeaconModel, beacon::DefaultFirmware::Planner,
                                       beacon::DefaultFirmware::kMaxFilterParticles>;
-template class sparse::ReplanningLoop<beacon::BeaconModel, sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
+template class sparse::ReplanningLoop<beacon::BeaconModel,
+                                      sparse::FullSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
                                       beacon::McuFirmware::kMaxFilterParticles>;
 template class sparse::ReplanningLoop<beacon::BeaconModel,
                                       sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,

@@ -29,8 +29,8 @@ struct AdapterHolder {
 template <typename P, std::size_t N>
 class AppOf : private AdapterHolder, public firmware::MissionLoop<beacon::MissionAdapter, P, N> {
  public:
-  AppOf(const beacon::Scenario& scenario, const MissionConfig& config, P& planner,
-        hal::Hal<beacon::BeaconReading> hal, const beacon::GateConfig& gate = beacon::GateConfig{})
+  AppOf(const beacon::Scenario& scenario, const MissionConfig& config, P& planner, hal::Hal<beacon::BeaconReading> hal,
+        const beacon::GateConfig& gate = beacon::GateConfig{})
       : AdapterHolder{beacon::MissionAdapter(scenario, gate)},
         firmware::MissionLoop<beacon::MissionAdapter, P, N>(adapter, config, planner, hal) {}
   // The filter's mean position.

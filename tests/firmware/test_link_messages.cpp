@@ -65,8 +65,8 @@ TEST_CASE("a tick whose reading is longer than kMaxReadingBytes is neither encod
   REQUIRE(n > 0);
   payload[4 + 8 + 1 + 8 + 1] = static_cast<std::uint8_t>(kMaxReadingBytes + 1);
   std::array<std::uint8_t, kMaxFrameSize> frame{};
-  const std::size_t fn =
-      encode_frame(static_cast<std::uint8_t>(MessageType::tick), 1, std::span<const std::uint8_t>(payload.data(), n), frame);
+  const std::size_t fn = encode_frame(static_cast<std::uint8_t>(MessageType::tick), 1,
+                                      std::span<const std::uint8_t>(payload.data(), n), frame);
   FrameDecoder decoder;
   REQUIRE(decoder.write(std::span<const std::uint8_t>(frame.data(), fn)) == fn);
   Frame f;

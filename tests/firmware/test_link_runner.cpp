@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "alloc_guard.hpp"
-#include "sextant/firmware/link_runner.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
+#include "sextant/firmware/link_runner.hpp"
 
 using namespace sextant;
 using namespace sextant::firmware;

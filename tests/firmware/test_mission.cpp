@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "alloc_guard.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/firmware/mission_loop.hpp"
-#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/hal/empty_hal.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
@@ -165,7 +165,8 @@ TEST_CASE("closed loop on the empty board reaches the default mission's goal") {
       REQUIRE(board.sensor.push(r));
     }
     const CycleReport report = app.cycle();
-    if (report.acted) truth = model.step(truth, static_cast<int>(report.action), world, static_cast<std::uint32_t>(2 * k));
+    if (report.acted)
+      truth = model.step(truth, static_cast<int>(report.action), world, static_cast<std::uint32_t>(2 * k));
     if (model.in_obstacle(truth)) ++collisions;
     const double dx = truth.x - mission.model.goal.x, dy = truth.y - mission.model.goal.y;
     reached = std::sqrt(dx * dx + dy * dy) <= mission.goal_radius;

@@ -27,7 +27,7 @@ Reading reading_at_estimate(const beacon::Scenario& m, const App& app, std::uint
   Reading r;
   r.value.beacon = 0;
   r.value.measurement = {est[0] - m.model.beacons[0].x + 1e-3 * static_cast<double>(t % 997),
-                   est[1] - m.model.beacons[0].y};
+                         est[1] - m.model.beacons[0].y};
   r.timestamp_us = t;
   r.valid = true;
   return r;

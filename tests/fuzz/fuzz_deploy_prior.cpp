@@ -16,8 +16,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/input_error.hpp"
 #include "io/deploy_prior.hpp"
+#include "io/input_error.hpp"
 
 namespace {
 

@@ -98,10 +98,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   whole = Seen{};
   bytewise = Seen{};
   chunked = Seen{};
-  run(input, [](std::size_t) { return std::size_t{0}; }, whole);
-  run(input, [](std::size_t) { return std::size_t{1}; }, bytewise);
-  run(input, [&](std::size_t i) { return size == 0 ? std::size_t{1} : std::size_t{1} + data[i % size] % 40; },
-      chunked);
+  run(
+      input, [](std::size_t) { return std::size_t{0}; }, whole);
+  run(
+      input, [](std::size_t) { return std::size_t{1}; }, bytewise);
+  run(
+      input, [&](std::size_t i) { return size == 0 ? std::size_t{1} : std::size_t{1} + data[i % size] % 40; }, chunked);
   require(same(whole, bytewise));
   require(same(whole, chunked));
   return 0;

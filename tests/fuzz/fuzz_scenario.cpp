@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const nlohmann::json form = sextant::beacon::host::scenario_to_json(scenario.scenario);
-  const sextant::beacon::host::ScenarioFile again = sextant::beacon::host::parse_scenario(form.dump(), "fuzz.json (written)");
+  const sextant::beacon::host::ScenarioFile again =
+      sextant::beacon::host::parse_scenario(form.dump(), "fuzz.json (written)");
   require(sextant::beacon::host::scenario_to_json(again.scenario) == form);
   return 0;
 }

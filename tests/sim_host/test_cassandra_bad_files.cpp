@@ -9,8 +9,8 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -62,7 +62,8 @@ Expectation read_expectation(const std::filesystem::path& path) {
 
 std::vector<std::filesystem::path> corpus() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(SEXTANT_SOURCE_DIR) + "/tests/data/pomdp/bad")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(SEXTANT_SOURCE_DIR) + "/tests/data/pomdp/bad")) {
     if (entry.path().extension() == ".pomdp") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
@@ -151,7 +152,11 @@ TEST_CASE("single-byte corruptions of a good file never crash") {
 
 TEST_CASE("a file larger than kMaxFileBytes is refused before it is read") {
   const std::string path = (std::filesystem::temp_directory_path() / "sextant_test_huge.pomdp").string();
-  { std::FILE* f = std::fopen(path.c_str(), "wb"); REQUIRE(f != nullptr); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    REQUIRE(f != nullptr);
+    std::fclose(f);
+  }
   std::filesystem::resize_file(path, sextant::io::kMaxFileBytes + 1);  // sparse: no disk used
   CHECK(error_of(path) == path + ": file: expected at most 1073741824 bytes, got 1073741825");
   std::filesystem::remove(path);

@@ -147,7 +147,8 @@ TEST_CASE("declarations by count use indices; labels fall back to indices") {
 
 TEST_CASE("T: single entries, rows, matrices, identity, uniform, reset") {
   SUBCASE("single entries, names and indices mixed") {
-    const PomdpTables m = parse(kSmall + "T: go : a : a 0.25\nT: 0 : 0 : b 0.75\nT: go : 1 : b 1\n" + kSmallObservations);
+    const PomdpTables m =
+        parse(kSmall + "T: go : a : a 0.25\nT: 0 : 0 : b 0.75\nT: go : 1 : b 1\n" + kSmallObservations);
     const sextant::TabularPomdp v = m.view();
     CHECK(same(v.T(0, 0, 0), 0.25));
     CHECK(same(v.T(0, 0, 1), 0.75));
@@ -184,9 +185,9 @@ TEST_CASE("T: single entries, rows, matrices, identity, uniform, reset") {
   SUBCASE("wildcards in every position, later entries override earlier ones") {
     const PomdpTables m = parse(
         "states: a b c\nactions: u v\nobservations: x\n"
-        "T: * : * : * 0.5\n"         // everything 0.5 (rows sum to 1.5 until overridden)
-        "T: * : * : a 0\n"           // column a cleared: rows now 0.5 + 0.5
-        "T: v : c\n1 0 0\n"          // one row replaced
+        "T: * : * : * 0.5\n"  // everything 0.5 (rows sum to 1.5 until overridden)
+        "T: * : * : a 0\n"    // column a cleared: rows now 0.5 + 0.5
+        "T: v : c\n1 0 0\n"   // one row replaced
         "T: u : * : b 0.25\nT: u : * : c 0.75\n"
         "O: * : * : * 1\n");
     const sextant::TabularPomdp v = m.view();
@@ -205,7 +206,8 @@ TEST_CASE("T: single entries, rows, matrices, identity, uniform, reset") {
 TEST_CASE("O: single entries, rows, matrices, identity, uniform") {
   const std::string t = "T: go identity\n";
   SUBCASE("single entries and wildcards") {
-    const PomdpTables m = parse(kSmall + t + "O: * : * : x 0.5\nO: go : * : y 0.5\nO: go : b : x 0.1\nO: 0 : 1 : 1 0.9\n");
+    const PomdpTables m =
+        parse(kSmall + t + "O: * : * : x 0.5\nO: go : * : y 0.5\nO: go : b : x 0.1\nO: 0 : 1 : 1 0.9\n");
     CHECK(same(m.view().O(0, 0, 0), 0.5));
     CHECK(same(m.view().O(0, 1, 0), 0.1));
     CHECK(same(m.view().O(0, 1, 1), 0.9));
@@ -238,8 +240,8 @@ TEST_CASE("start: vector, uniform, a state, an index, include, exclude") {
   CHECK(same(start("start exclude: 0"), {0.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}));
   // '*' in a list stands for every state, however often it is repeated.
   CHECK(same(start("start include: b * * c *"), {0.25, 0.25, 0.25, 0.25}));
-  CHECK_THROWS_WITH_AS(parse(pre + "start exclude: * a *\n" + body), doctest::Contains("expected at least one state left"),
-                       sextant::cli::InputError);
+  CHECK_THROWS_WITH_AS(parse(pre + "start exclude: * a *\n" + body),
+                       doctest::Contains("expected at least one state left"), sextant::cli::InputError);
   CHECK(same(start("# no start line"), {0.25, 0.25, 0.25, 0.25}));
   // start may come after the T: and O: entries too.
   CHECK(same(parse(pre + body + "start: b\n").initial_belief, {0.0, 1.0, 0.0, 0.0}));
@@ -327,8 +329,9 @@ TEST_CASE("write -> read is exact") {
   }
   SUBCASE("random problems, declared by count") {
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
-      const PomdpTables m = sextant::io::make_random_pomdp(1 + static_cast<int>(seed % 5), 1 + static_cast<int>(seed % 3),
-                                                           1 + static_cast<int>(seed % 4), seed, 0.9, -1e6, 1e-7);
+      const PomdpTables m =
+          sextant::io::make_random_pomdp(1 + static_cast<int>(seed % 5), 1 + static_cast<int>(seed % 3),
+                                         1 + static_cast<int>(seed % 4), seed, 0.9, -1e6, 1e-7);
       check_same_tables(parse(sextant::io::write_cassandra_pomdp(m, "header\nsecond line")), m);
     }
   }

@@ -32,11 +32,11 @@ std::string temp_path(const std::string& name) {
 }  // namespace
 
 TEST_CASE("deploy: usage errors exit 2") {
-  CHECK(deploy({"--grid", "4", "--sensors", "2"}) == 2);                                     // --method missing
-  CHECK(deploy({"--grid", "0", "--sensors", "1", "--method", "exact"}) == 2);                // grid range
+  CHECK(deploy({"--grid", "4", "--sensors", "2"}) == 2);                       // --method missing
+  CHECK(deploy({"--grid", "0", "--sensors", "1", "--method", "exact"}) == 2);  // grid range
   CHECK(deploy({"--grid", "51", "--sensors", "1", "--method", "exact"}) == 2);
-  CHECK(deploy({"--grid", "3", "--sensors", "10", "--method", "exact"}) == 2);               // k > n
-  CHECK(deploy({"--grid", "3", "--sensors", "2", "--method", "greedy"}) == 2);               // method name
+  CHECK(deploy({"--grid", "3", "--sensors", "10", "--method", "exact"}) == 2);  // k > n
+  CHECK(deploy({"--grid", "3", "--sensors", "2", "--method", "greedy"}) == 2);  // method name
   CHECK(deploy({"--grid", "3", "--sensors", "2", "--method", "exact", "--noise-var", "0"}) == 2);
   CHECK(deploy({"--grid", "3", "--sensors", "2", "--method", "exact", "--noise-var", "-1"}) == 2);
   CHECK(deploy({"--grid", "3", "--sensors", "2", "--method", "exact", "--prior", "smooth", "--length-scale", "0"}) ==
@@ -70,9 +70,9 @@ TEST_CASE("deploy: writes the heat map and the beacon scenario over a base scena
   std::ofstream(base) << R"({"goal": [5, 5], "beacons": [[0, 0]], "steps": 40})";
   const std::string scenario = temp_path("scenario.json");
   const std::string svg = temp_path("heat.svg");
-  CHECK(deploy({"--grid", "6", "--sensors", "3", "--method", "conservative", "--prior", "smooth", "--seed", "2",
-                "--beacons-out", scenario, "--scenario", base, "--cell-size", "2", "--origin", "-3,1.5", "--svg", svg,
-                "--json"}) == 0);
+  CHECK(deploy({"--grid",   "6",      "--sensors",     "3",      "--method",   "conservative", "--prior",     "smooth",
+                "--seed",   "2",      "--beacons-out", scenario, "--scenario", base,           "--cell-size", "2",
+                "--origin", "-3,1.5", "--svg",         svg,      "--json"}) == 0);
   std::ifstream in(scenario);
   const nlohmann::json written = nlohmann::json::parse(in);
   CHECK(written["goal"] == nlohmann::json::array({5, 5}));

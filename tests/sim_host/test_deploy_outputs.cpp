@@ -109,7 +109,8 @@ TEST_CASE("beacons: a bad base scenario is an input error naming file and line")
   }
   const std::string array = temp_path("array.json");
   std::ofstream(array) << "[1, 2]\n";
-  CHECK_THROWS_WITH_AS(io::read_json_object(array), (array + ":1: top level: expected a JSON object (the scenario's keys), got array").c_str(),
+  CHECK_THROWS_WITH_AS(io::read_json_object(array),
+                       (array + ":1: top level: expected a JSON object (the scenario's keys), got array").c_str(),
                        sextant::cli::InputError);
   CHECK_THROWS_AS(io::read_json_object("/nonexistent/x.json"), sextant::cli::InputError);
 }

@@ -80,8 +80,9 @@ TEST_CASE("CSV prior: every bad file is refused with FILE:LINE: FIELD: expected 
         std::string::npos);
 
   const std::string negative = write_temp("neg.csv", "1,0,0,0\n0,-1,0,0\n0,0,1,0\n0,0,0,1\n");
-  CHECK(input_error([&] { io::read_prior_csv(negative, 2); }).find(":2: row 1, column 1: expected a positive variance") !=
-        std::string::npos);
+  CHECK(input_error([&] {
+          io::read_prior_csv(negative, 2);
+        }).find(":2: row 1, column 1: expected a positive variance") != std::string::npos);
 
   const std::string asymmetric = write_temp("asym.csv", "1,0.5,0,0\n0.4,1,0,0\n0,0,1,0\n0,0,0,1\n");
   const std::string asym_message = input_error([&] { io::read_prior_csv(asymmetric, 2); });
@@ -134,11 +135,14 @@ TEST_CASE("generated priors are symmetric positive definite and reproducible") {
 
 TEST_CASE("CSV prior limits: numbers, lines and files beyond their limits are refused with FILE:LINE: FIELD") {
   const std::string long_number = std::string(SEXTANT_SOURCE_DIR) + "/tests/data/prior/bad/number-too-long.csv";
-  CHECK(input_error([&] { io::read_prior_csv(long_number, 2); }) ==
-        long_number + ":3: row 1, column 2: expected a number of at most 64 characters, got 70 starting '0.000000000000000000...'");
+  CHECK(
+      input_error([&] { io::read_prior_csv(long_number, 2); }) ==
+      long_number +
+          ":3: row 1, column 2: expected a number of at most 64 characters, got 70 starting '0.000000000000000000...'");
 
   // A comment line of 1 MiB + 1 bytes: every line counts, comments too.
-  const std::string long_line = write_temp("longline.csv", "# " + std::string(io::kMaxPriorLineBytes - 1, 'x') + "\n1\n");
+  const std::string long_line =
+      write_temp("longline.csv", "# " + std::string(io::kMaxPriorLineBytes - 1, 'x') + "\n1\n");
   CHECK(input_error([&] { io::read_prior_csv(long_line, 1); }) ==
         long_line + ":1: line: expected at most 1048576 bytes per line, got 1048577");
   const std::string at_limit = write_temp("atlimit.csv", "# " + std::string(io::kMaxPriorLineBytes - 2, 'x') + "\n1\n");
@@ -146,6 +150,7 @@ TEST_CASE("CSV prior limits: numbers, lines and files beyond their limits are re
 
   const std::string huge = write_temp("huge.csv", "1\n");
   std::filesystem::resize_file(huge, io::kMaxPriorFileBytes + 1);  // sparse: no disk used
-  CHECK(input_error([&] { io::read_prior_csv(huge, 1); }) == huge + ": file: expected at most 268435456 bytes, got 268435457");
+  CHECK(input_error([&] { io::read_prior_csv(huge, 1); }) ==
+        huge + ": file: expected at most 268435456 bytes, got 268435457");
   std::filesystem::remove(huge);
 }

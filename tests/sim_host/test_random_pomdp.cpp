@@ -52,7 +52,8 @@ TEST_CASE("different seeds give different problems") {
 
 TEST_CASE("every problem is valid, rows sum to 1, rewards lie in range") {
   for (std::uint64_t seed = 0; seed < 200; ++seed) {
-    const int S = 1 + static_cast<int>(seed % 9), A = 1 + static_cast<int>(seed % 4), Z = 1 + static_cast<int>(seed % 6);
+    const int S = 1 + static_cast<int>(seed % 9), A = 1 + static_cast<int>(seed % 4),
+              Z = 1 + static_cast<int>(seed % 6);
     const double rmin = -10.0 + static_cast<double>(seed % 7), rmax = rmin + static_cast<double>(seed % 3);
     const PomdpTables m = make_random_pomdp(S, A, Z, seed, 0.95, rmin, rmax);
     INFO("seed " << seed);

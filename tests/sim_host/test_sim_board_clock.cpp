@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "sextant/beacon/scenario.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/host/sim_board.hpp"
+#include "sextant/beacon/scenario.hpp"
 
 using namespace sextant;
 using namespace sextant::beacon::host;

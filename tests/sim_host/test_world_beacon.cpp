@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "alloc_guard.hpp"
+#include "sextant/beacon/host/world.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/sparse/particle_filter.hpp"
-#include "sextant/beacon/host/world.hpp"
 
 using namespace sextant;
 using beacon::Point2;

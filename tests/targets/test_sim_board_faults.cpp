@@ -40,8 +40,10 @@ TEST_CASE("fault injection delivers each fault kind at its rate, reproducibly") 
       ++dropped;
       continue;
     }
-    CHECK(std::bit_cast<std::uint64_t>(ra->value.measurement[0]) == std::bit_cast<std::uint64_t>(rb->value.measurement[0]));
-    const double dx = ra->value.measurement[0] - clean(k).value.measurement[0], dy = ra->value.measurement[1] - clean(k).value.measurement[1];
+    CHECK(std::bit_cast<std::uint64_t>(ra->value.measurement[0]) ==
+          std::bit_cast<std::uint64_t>(rb->value.measurement[0]));
+    const double dx = ra->value.measurement[0] - clean(k).value.measurement[0],
+                 dy = ra->value.measurement[1] - clean(k).value.measurement[1];
     const double d = std::sqrt(dx * dx + dy * dy);
     if (d > 1e-9) {
       ++displaced;
@@ -73,7 +75,8 @@ TEST_CASE("NaN, stuck and delayed readings look as they should") {
     const auto second = f.inject(1, clean(1));
     REQUIRE(first);
     REQUIRE(second);
-    CHECK(std::bit_cast<std::uint64_t>(second->value.measurement[0]) == std::bit_cast<std::uint64_t>(first->value.measurement[0]));
+    CHECK(std::bit_cast<std::uint64_t>(second->value.measurement[0]) ==
+          std::bit_cast<std::uint64_t>(first->value.measurement[0]));
     CHECK(second->timestamp_us == clean(1).timestamp_us);
     CHECK(f.counts().stuck == 1);
   }

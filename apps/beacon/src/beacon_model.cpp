@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "sextant/base/vector_clones.hpp"
-#include "sextant/sparse/draws.hpp"
 #include "sextant/model/batch.hpp"
+#include "sextant/sparse/draws.hpp"
 
 namespace sextant::beacon {
 

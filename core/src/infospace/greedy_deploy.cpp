@@ -23,13 +23,10 @@ Result<DeployWorkspace> DeployWorkspace::bind(Index n, std::span<double> doubles
   double* weights = sigma_diag + nv;
   double* gains = weights + nv;
   double* work = gains + nv;
-  return {DeployWorkspace(n, r, scratch, sigma_diag, weights, gains, work, indices.data(), flags.data()),
-          Status::ok};
+  return {DeployWorkspace(n, r, scratch, sigma_diag, weights, gains, work, indices.data(), flags.data()), Status::ok};
 }
 
-void set_uniform_weights(const DeployWorkspace& ws) {
-  ws.weights().setConstant(1.0 / static_cast<double>(ws.n()));
-}
+void set_uniform_weights(const DeployWorkspace& ws) { ws.weights().setConstant(1.0 / static_cast<double>(ws.n())); }
 
 Status prepare_marginals(const DeployWorkspace& ws, Recursion recursion) {
   for (std::uint8_t& t : ws.taken()) t = 0;

@@ -15,12 +15,12 @@
 #include "corridor_model.hpp"
 #include "sextant/base/panic.hpp"
 #include "sextant/base/random.hpp"
-#include "sextant/model/conformance.hpp"
-#include "sextant/sparse/adaptive_planner.hpp"
-#include "sextant/sparse/full_planner.hpp"
 #include "sextant/firmware/mission_loop.hpp"
 #include "sextant/firmware/model_adapter.hpp"
 #include "sextant/firmware/model_world.hpp"
+#include "sextant/model/conformance.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
 
 using consumer::Line;
 using corridor::CorridorModel;

@@ -1,8 +1,7 @@
 // The firmware image for the onboard computer (aarch64 Linux; also builds on
-// the x86 host): the application chosen for the build (firmware/image.hpp) on the mission loop, with the link on stdin/stdout.
-// `sextant pil --target aarch64` starts it under qemu-aarch64 with pipes.
-// Exit codes: 0 after the host's shutdown, 1 if the host went away, 2 if the
-// mission could not start, 70 on a panic.
+// the x86 host): the application chosen for the build (firmware/image.hpp) on the mission loop, with the link on
+// stdin/stdout. `sextant pil --target aarch64` starts it under qemu-aarch64 with pipes. Exit codes: 0 after the host's
+// shutdown, 1 if the host went away, 2 if the mission could not start, 70 on a panic.
 #include <unistd.h>
 
 #include <cerrno>

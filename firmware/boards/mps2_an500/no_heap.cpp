@@ -59,8 +59,8 @@ void report_stack_use() {
   while (p < &__stack_top && *p == kPaint) ++p;
   const auto reserve = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
                                                   reinterpret_cast<std::uintptr_t>(&__heap_limit));
-  const auto used = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
-                                               reinterpret_cast<std::uintptr_t>(p));
+  const auto used =
+      static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) - reinterpret_cast<std::uintptr_t>(p));
   debug_write("mps2-an500: stack used ");
   debug_write_number(used);
   debug_write(" of ");

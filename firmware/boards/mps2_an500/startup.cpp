@@ -101,7 +101,10 @@ extern "C" __attribute__((section(".isr_vector"), used)) const Vector sextant_ve
     sextant_fault_handler,  // MemManage
     sextant_fault_handler,  // BusFault
     sextant_fault_handler,  // UsageFault
-    nullptr, nullptr, nullptr, nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
     sextant_fault_handler,  // SVCall
     sextant_fault_handler,  // DebugMonitor
     nullptr,

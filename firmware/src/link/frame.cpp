@@ -65,8 +65,8 @@ bool FrameDecoder::next(Frame& out) {
     if (size_ < frame_size) return false;
 
     const std::uint16_t expected = crc16(std::span<const std::uint8_t>(buffer_.data() + 2, kHeaderSize - 2 + length));
-    const auto received = static_cast<std::uint16_t>(buffer_[kHeaderSize + length] |
-                                                     (buffer_[kHeaderSize + length + 1] << 8));
+    const auto received =
+        static_cast<std::uint16_t>(buffer_[kHeaderSize + length] | (buffer_[kHeaderSize + length + 1] << 8));
     if (expected != received) {
       ++stats_.crc_errors;
       ++stats_.bytes_discarded;

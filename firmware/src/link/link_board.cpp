@@ -29,8 +29,7 @@ HostRequest LinkBoard::wait() {
         case link::MessageType::shutdown:
           if (frame.length == 0) return HostRequest::shutdown;
           break;
-        default:
-          break;  // not for the firmware: ignore
+        default: break;  // not for the firmware: ignore
       }
     }
     // next() has drained every complete frame, so at most one partial frame

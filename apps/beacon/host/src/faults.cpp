@@ -44,8 +44,11 @@ FaultConfig faults_from_json(const nlohmann::json& j, const std::string& source)
   for (const auto& [key, value] : j.items()) {
     if (key != "dropout" && key != "outlier" && key != "outlier_distance" && key != "nan" && key != "stuck" &&
         key != "delay" && key != "delay_steps") {
-      throw cli::InputError(source + ": faults." + key +
-                            ": unknown key (expected dropout, outlier, outlier_distance, nan, stuck, delay, delay_steps)");
+      std::string message = source;
+      message += ": faults.";
+      message += key;
+      message += ": unknown key (expected dropout, outlier, outlier_distance, nan, stuck, delay, delay_steps)";
+      throw cli::InputError(message);
     }
   }
   c.dropout = number_field(j, "dropout", c.dropout, source);
@@ -55,7 +58,8 @@ FaultConfig faults_from_json(const nlohmann::json& j, const std::string& source)
   c.stuck = number_field(j, "stuck", c.stuck, source);
   c.delay = number_field(j, "delay", c.delay, source);
   if (j.contains("delay_steps")) {
-    if (!j.at("delay_steps").is_number_integer()) throw cli::InputError(source + ": faults.delay_steps: expected an integer");
+    if (!j.at("delay_steps").is_number_integer())
+      throw cli::InputError(source + ": faults.delay_steps: expected an integer");
     c.delay_steps = j.at("delay_steps").get<int>();
   }
   validate_faults(c, source);
@@ -74,8 +78,12 @@ FaultConfig apply_fault_flags(FaultConfig c, const FaultFlags& f) {
 }
 
 nlohmann::json faults_to_json(const FaultConfig& c) {
-  return {{"dropout", c.dropout}, {"outlier", c.outlier}, {"outlier_distance", c.outlier_distance},
-          {"nan", c.nan},         {"stuck", c.stuck},     {"delay", c.delay},
+  return {{"dropout", c.dropout},
+          {"outlier", c.outlier},
+          {"outlier_distance", c.outlier_distance},
+          {"nan", c.nan},
+          {"stuck", c.stuck},
+          {"delay", c.delay},
           {"delay_steps", c.delay_steps}};
 }
 

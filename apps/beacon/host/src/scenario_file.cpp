@@ -28,8 +28,14 @@ class Reader {
       if (!ok) {
         std::string list;
         for (const char* k : allowed) list += std::string(list.empty() ? "" : ", ") + k;
-        throw cli::InputError(file_ + ": " + (path.empty() ? "" : path + ".") + it.key() + ": unknown key (allowed: " +
-                              list + ")");
+        std::string message = file_;
+        message += ": ";
+        if (!path.empty()) message += path + ".";
+        message += it.key();
+        message += ": unknown key (allowed: ";
+        message += list;
+        message += ")";
+        throw cli::InputError(message);
       }
     }
   }
@@ -138,7 +144,8 @@ void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
         rd.fail("observation_noise.law", expected, law);
       }
     }
-    if (o.contains("base_var")) p.noise_base_var = rd.number(o["base_var"], "observation_noise.base_var", 0.0, 100.0, true);
+    if (o.contains("base_var"))
+      p.noise_base_var = rd.number(o["base_var"], "observation_noise.base_var", 0.0, 100.0, true);
   }
   if (doc.contains("initial_belief")) {
     const json& b = rd.object(doc["initial_belief"], "initial_belief");
@@ -153,9 +160,9 @@ void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
       }
       for (int i = 0; i < 2; ++i) {
         for (int j = 0; j < 2; ++j) {
-          m.initial_cov[i][j] = rd.number(c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)],
-                                          "initial_belief.cov[" + std::to_string(i) + "][" + std::to_string(j) + "]",
-                                          -1e6, 1e6);
+          m.initial_cov[i][j] =
+              rd.number(c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)],
+                        "initial_belief.cov[" + std::to_string(i) + "][" + std::to_string(j) + "]", -1e6, 1e6);
         }
       }
       double l[2][2];
@@ -195,7 +202,8 @@ void check_nesting(const std::string& text, const std::string& name) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxScenarioNesting) {
-        throw cli::InputError(name + ":" + std::to_string(line) + ": (parse): expected arrays and objects nested at most " +
+        throw cli::InputError(name + ":" + std::to_string(line) +
+                              ": (parse): expected arrays and objects nested at most " +
                               std::to_string(kMaxScenarioNesting) + " deep, got deeper");
       }
     } else if (c == ']' || c == '}') {

@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "sextant/beacon/beacon_model.hpp"
-#include "sextant/firmware/mission_loop.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/host/world.hpp"
+#include "sextant/firmware/mission_loop.hpp"
 
 namespace sextant::beacon::host {
 
@@ -140,8 +140,7 @@ std::unique_ptr<FirmwareEndpoint> make_for(const beacon::Scenario& mission, Plan
 }
 
 // What the sensor reports at the true position `x` (before faults).
-SensorReading clean_reading(const beacon::BeaconModel& model, beacon::Point2 truth, beacon::Point2 z,
-                            std::uint64_t t) {
+SensorReading clean_reading(const beacon::BeaconModel& model, beacon::Point2 truth, beacon::Point2 z, std::uint64_t t) {
   double distance = 0.0;
   SensorReading r;
   r.value.beacon = static_cast<std::uint32_t>(model.nearest_beacon(truth, distance));
@@ -161,21 +160,21 @@ link::ReadingBytes to_link(const SensorReading& r) {
   return raw;
 }
 
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
-                                                           ProfileKind profile, PlannerKind planner) {
-  if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, beacon::McuFirmware::config(), false);
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
+                                                           PlannerKind planner) {
+  if (profile == ProfileKind::mcu)
+    return make_for<beacon::McuFirmware>(mission, planner, beacon::McuFirmware::config(), false);
   return make_for<beacon::DefaultFirmware>(mission, planner, beacon::DefaultFirmware::config(), false);
 }
 
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
-                                                           ProfileKind profile, PlannerKind planner,
-                                                           const firmware::MissionConfig& config, bool realtime) {
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
+                                                           PlannerKind planner, const firmware::MissionConfig& config,
+                                                           bool realtime) {
   if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, config, realtime);
   return make_for<beacon::DefaultFirmware>(mission, planner, config, realtime);
 }
 
-LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options,
-                           FirmwareEndpoint& firmware) {
+LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options, FirmwareEndpoint& firmware) {
   LoopResult result;
   BeaconWorld world(mission, options.seed);
   const beacon::BeaconModel model(mission.model);

@@ -16,7 +16,7 @@ PanicHandler set_panic_handler(PanicHandler handler);
 }  // namespace sextant
 
 // Checks an internal invariant in every build type (unlike assert).
-#define SEXTANT_CHECK(cond)                                 \
-  do {                                                      \
+#define SEXTANT_CHECK(cond)                                   \
+  do {                                                        \
     if (!(cond)) ::sextant::panic(#cond, __FILE__, __LINE__); \
   } while (false)

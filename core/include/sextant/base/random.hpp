@@ -21,9 +21,9 @@ enum class Purpose : std::uint32_t {
   particle_pick = 3,
   resample = 4,
   topology = 5,
-  problem = 6,   // generating random problems
-  world = 7,     // the simulated world (ground truth, sensor noise, faults)
-  filter = 8,    // the robot's particle filter
+  problem = 6,  // generating random problems
+  world = 7,    // the simulated world (ground truth, sensor noise, faults)
+  filter = 8,   // the robot's particle filter
 };
 
 namespace philox {
@@ -89,10 +89,9 @@ class RandomStream {
 
   // 128 random bits for draw `index`.
   constexpr philox::Block block(std::uint32_t index) const {
-    const philox::Block counter = {static_cast<std::uint32_t>(key_), static_cast<std::uint32_t>(key_ >> 32),
-                                   index, purpose_};
-    return philox::philox4x32_10(counter, static_cast<std::uint32_t>(seed_),
-                                 static_cast<std::uint32_t>(seed_ >> 32));
+    const philox::Block counter = {static_cast<std::uint32_t>(key_), static_cast<std::uint32_t>(key_ >> 32), index,
+                                   purpose_};
+    return philox::philox4x32_10(counter, static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32));
   }
 
   constexpr std::uint64_t bits64(std::uint32_t index) const {

@@ -30,8 +30,8 @@ inline constexpr double kLn2Lo = 1.90821492927058770002e-10;
 // e^x for x in about [-700, 700]: x = k ln 2 + t, |t| <= ln 2 / 2, Taylor to
 // degree 17 (the remainder, 0.35^18 / 18!, is below 2^-53 relative).
 constexpr double exp(double x) {
-  const double kInvLn2 = 1.44269504088896338700;
-  const double kd = x * kInvLn2;
+  const double inv_ln2 = 1.44269504088896338700;
+  const double kd = x * inv_ln2;
   const long k = static_cast<long>(kd < 0.0 ? kd - 0.5 : kd + 0.5);
   const double t = (x - static_cast<double>(k) * kLn2Hi) - static_cast<double>(k) * kLn2Lo;
   double term = 1.0, sum = 1.0;
@@ -96,7 +96,8 @@ constexpr Tables make_tables() {
   t.x[0] = kLayerArea / detail::density(kTailStart);
   t.x[1] = kTailStart;
   for (int i = 1; i < kLayers - 1; ++i) {
-    const double height = kLayerArea / t.x[static_cast<std::size_t>(i)] + detail::density(t.x[static_cast<std::size_t>(i)]);
+    const double height =
+        kLayerArea / t.x[static_cast<std::size_t>(i)] + detail::density(t.x[static_cast<std::size_t>(i)]);
     t.x[static_cast<std::size_t>(i) + 1] = detail::sqrt(-2.0 * detail::log(height));
   }
   t.x[kLayers] = 0.0;

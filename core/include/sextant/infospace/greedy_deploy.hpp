@@ -27,15 +27,20 @@ class DeployWorkspace {
  public:
   DeployWorkspace() = default;
   // Views over separate buffers, each of the size its accessor says.
-  DeployWorkspace(Index n, double* r, double* scratch, double* sigma_diag, double* weights, double* gains,
-                  double* work, Index* gather, std::uint8_t* taken)
-      : n_(n), r_(r), scratch_(scratch), sigma_diag_(sigma_diag), weights_(weights), gains_(gains), work_(work),
-        gather_(gather), taken_(taken) {}
+  DeployWorkspace(Index n, double* r, double* scratch, double* sigma_diag, double* weights, double* gains, double* work,
+                  Index* gather, std::uint8_t* taken)
+      : n_(n),
+        r_(r),
+        scratch_(scratch),
+        sigma_diag_(sigma_diag),
+        weights_(weights),
+        gains_(gains),
+        work_(work),
+        gather_(gather),
+        taken_(taken) {}
 
   // Doubles and indices a workspace for n cells needs, for bind().
-  static constexpr std::size_t doubles_needed(Index n) {
-    return static_cast<std::size_t>(2 * n * n + 4 * n);
-  }
+  static constexpr std::size_t doubles_needed(Index n) { return static_cast<std::size_t>(2 * n * n + 4 * n); }
   static constexpr std::size_t indices_needed(Index n) { return static_cast<std::size_t>(n); }
   static constexpr std::size_t flags_needed(Index n) { return static_cast<std::size_t>(n); }
 
@@ -96,8 +101,8 @@ Status prepare_marginals(const DeployWorkspace& ws, Recursion recursion);
 // One greedy decision.
 struct Decision {
   Index cell = -1;
-  double gain = 0.0;            // the chosen cell's gain in the method's objective
-  double log_det_after = 0.0;   // log|Lambda| after the measurement (the original information)
+  double gain = 0.0;           // the chosen cell's gain in the method's objective
+  double log_det_after = 0.0;  // log|Lambda| after the measurement (the original information)
 };
 
 // The free cell with the largest gain (ties within kTieTolerance: lowest index),

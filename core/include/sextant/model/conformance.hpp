@@ -214,8 +214,8 @@ class ConformanceRun {
     if (again != nullptr) return fail_at(Conformance::repeatable, again, si, a, seed, i);
 
     if (!check(same_bytes(next, applied))) {
-      return fail_at(Conformance::step_matches_apply, "step(x, a, s, i) != apply(x, a, draw_noise(s, i))", si, a,
-                     seed, i);
+      return fail_at(Conformance::step_matches_apply, "step(x, a, s, i) != apply(x, a, draw_noise(s, i))", si, a, seed,
+                     i);
     }
     if (!reward_ok(x, a, si, seed, i, "|reward(x, a)| above max_abs_reward() or not finite")) return false;
     if (!reward_ok(next, a, si, seed, i,
@@ -249,8 +249,8 @@ class ConformanceRun {
         m_.draw_noises(t, n, out);
         for (std::uint32_t i = 0; i < n; ++i) {
           if (!check(same_bytes(out[i], m_.draw_noise(t, i)))) {
-            return fail(Conformance::batch_noises, "draw_noises(s, n, out)[i] != draw_noise(s, i)", -1, -1, true,
-                        seed, i);
+            return fail(Conformance::batch_noises, "draw_noises(s, n, out)[i] != draw_noise(s, i)", -1, -1, true, seed,
+                        i);
           }
         }
       }
@@ -385,8 +385,7 @@ template <std::size_t Batch = 32, GenerativeModel M>
 ConformanceReport check_conformance(const M& model, std::span<const typename M::State> states,
                                     const ConformanceOptions& options = {}) {
   return check_conformance<Batch>(
-      model, static_cast<int>(states.size()), [states](int i) { return states[static_cast<std::size_t>(i)]; },
-      options);
+      model, static_cast<int>(states.size()), [states](int i) { return states[static_cast<std::size_t>(i)]; }, options);
 }
 
 }  // namespace sextant::model

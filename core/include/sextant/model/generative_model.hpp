@@ -27,8 +27,8 @@ namespace sextant::model {
 // into the model or elsewhere (a rule the compiler cannot check: a pointer
 // would differ between targets and break determinism).
 template <typename T>
-concept PlainValue = std::is_trivially_copyable_v<T> && std::is_default_constructible_v<T> &&
-                     std::is_trivially_destructible_v<T>;
+concept PlainValue =
+    std::is_trivially_copyable_v<T> && std::is_default_constructible_v<T> && std::is_trivially_destructible_v<T>;
 
 template <typename M>
 concept GenerativeModel = requires(const M& m, const typename M::State& x, const typename M::Observation& z, int a,

@@ -99,9 +99,9 @@ class AdaptiveExactPlanner {
     double reach = 1.0;  // P(reaching this node from the root)
     double v_ub = 0.0;
     double v_lb = 0.0;
-    Handle parent;       // propagated node above (invalid at the root)
-    Handle first_prop;   // propagated children, one per action, in action order
-    Handle next_sibling; // next child of the same propagated node
+    Handle parent;           // propagated node above (invalid at the root)
+    Handle first_prop;       // propagated children, one per action, in action order
+    Handle next_sibling;     // next child of the same propagated node
     std::int32_t label = 0;  // observation z (original edge) or state x' (simplified edge)
     std::uint8_t depth = 0;
     bool delta = false;     // reached by a simplified edge: the belief is delta(label)
@@ -178,9 +178,7 @@ class AdaptiveExactPlanner {
   bool dominated(Handle p) const;
   std::size_t select_gap(Candidate* out, std::size_t k);
   std::size_t select_random(Candidate* out, std::size_t k, int iteration);
-  bool is_candidate(const PropagatedNode& p) const {
-    return !p.original && !p.first_child.valid() && p.ub > p.lb;
-  }
+  bool is_candidate(const PropagatedNode& p) const { return !p.original && !p.first_child.valid() && p.ub > p.lb; }
 
   // --- the root -----------------------------------------------------------
   void read_root();

@@ -36,7 +36,8 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
   // Pruning dominated actions is right for deciding; refining to tau_Z
   // (stop_when_certified = false) must reach every subtree.
   prune_dominated_ = options.stop_when_certified;
-  stored_depth_ = options.stored_depth < 0 ? (depth_ > 0 ? depth_ - 1 : 0) : (options.stored_depth > depth_ ? depth_ : options.stored_depth);
+  stored_depth_ = options.stored_depth < 0 ? (depth_ > 0 ? depth_ - 1 : 0)
+                                           : (options.stored_depth > depth_ ? depth_ : options.stored_depth);
   posteriors_.clear();
   propagated_.clear();
   original_nodes_ = 0;
@@ -50,7 +51,8 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
     root.reach = 1.0;
   }
   std::span<double> b0 = belief_at(0);
-  for (int x = 0; x < num_states_; ++x) b0[static_cast<std::size_t>(x)] = model.initial_belief[static_cast<std::size_t>(x)];
+  for (int x = 0; x < num_states_; ++x)
+    b0[static_cast<std::size_t>(x)] = model.initial_belief[static_cast<std::size_t>(x)];
 
   if (depth_ == 0) {
     // The root is the last decision: Q(b0, a) = r(b0, a), nothing to refine.
@@ -85,7 +87,8 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
       result.outcome = Outcome::deadline;
       break;
     }
-    const std::size_t n = options.strategy == Strategy::gap ? select_gap(chosen, k) : select_random(chosen, k, iteration);
+    const std::size_t n =
+        options.strategy == Strategy::gap ? select_gap(chosen, k) : select_random(chosen, k, iteration);
     if (n == 0) {
       // No simplified node left that could move a bound: the bounds are exact.
       result.outcome = is_separated ? Outcome::separated : Outcome::tie;
@@ -333,7 +336,8 @@ void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int de
     // worth r + gamma sum_x' b^-(x') W_a'(x'): a lower bound on Q*(b, a), and
     // one at least as high as the worst policy's.
     for (int b = 0; b < num_actions_; ++b) {
-      const double* fixed = v_fixed_ + (static_cast<std::size_t>(b) * (kMaxDepth + 1) + static_cast<std::size_t>(depth + 1)) * kMaxStates;
+      const double* fixed =
+          v_fixed_ + (static_cast<std::size_t>(b) * (kMaxDepth + 1) + static_cast<std::size_t>(depth + 1)) * kMaxStates;
       double future = 0.0;
       for (int y = 0; y < num_states_; ++y) future += pred[static_cast<std::size_t>(y)] * fixed[y];
       const double lb = node.reward + gamma_ * future;
@@ -404,7 +408,9 @@ std::size_t AdaptiveExactPlanner<Profile>::children_needed(const PropagatedNode&
   // p is about to become original: count the observations it can produce.
   std::size_t n = 0;
   for (int z = 0; z < model_->num_observations; ++z) {
-    if (observation_joint(*model_, p.action, z, predicted_at(depth), {joint_, static_cast<std::size_t>(num_states_)}) > 0.0) ++n;
+    if (observation_joint(*model_, p.action, z, predicted_at(depth), {joint_, static_cast<std::size_t>(num_states_)}) >
+        0.0)
+      ++n;
   }
   return n;
 }
@@ -420,7 +426,8 @@ bool AdaptiveExactPlanner<Profile>::switch_to_original(Handle p) {
   if (store_children) {
     const std::size_t n = children_needed(propagated_[p], t);
     const std::size_t props_per_child = t + 1 < depth_ ? static_cast<std::size_t>(num_actions_) : 0;
-    if (posteriors_.capacity() - posteriors_.size() < n || propagated_.capacity() - propagated_.size() < n * props_per_child) {
+    if (posteriors_.capacity() - posteriors_.size() < n ||
+        propagated_.capacity() - propagated_.size() < n * props_per_child) {
       capacity_limited_ = true;
       return false;
     }

@@ -58,12 +58,12 @@ constexpr const char* to_string(Outcome o) {
 }
 
 struct AdaptiveResult {
-  int action = 0;            // certified action, or the one with the highest lb
-  bool certified = false;    // lb(action) > ub(a) for every other a
+  int action = 0;          // certified action, or the one with the highest lb
+  bool certified = false;  // lb(action) > ub(a) for every other a
   Outcome outcome = Outcome::invalid;
-  double regret_bound = 0.0; // max_{a != action} ub(a) - lb(action); < 0 when certified
-  int iterations = 0;        // refinement iterations after the initial topology
-  std::size_t original_nodes = 0;   // propagated nodes with beta = 1
+  double regret_bound = 0.0;       // max_{a != action} ub(a) - lb(action); < 0 when certified
+  int iterations = 0;              // refinement iterations after the initial topology
+  std::size_t original_nodes = 0;  // propagated nodes with beta = 1
   std::size_t stored_posterior_nodes = 0;
   std::size_t stored_propagated_nodes = 0;
   // True when some switch was not made because the pool was full.

@@ -51,7 +51,9 @@ class TabularGenerative {
   const TabularPomdp& pomdp() const { return model_; }
 
   Noise draw_noise(const RandomStream& stream, std::uint32_t index) const { return stream.block(index); }
-  void draw_noises(const RandomStream& stream, std::size_t n, Noise* out) const { sparse::philox_blocks(stream, n, out); }
+  void draw_noises(const RandomStream& stream, std::size_t n, Noise* out) const {
+    sparse::philox_blocks(stream, n, out);
+  }
   State apply(State s, int a, const Noise& n) const { return sample_row(transition_alias(a, s), model_.num_states, n); }
   State step(State s, int a, const RandomStream& stream, std::uint32_t index) const {
     return apply(s, a, stream.block(index));
@@ -78,7 +80,8 @@ class TabularGenerative {
            (static_cast<std::size_t>(a) * model_.num_states + s) * model_.num_observations;
   }
   static int sample_row(const AliasEntry* row, int n, const philox::Block& b) {
-    const auto column = static_cast<std::uint32_t>((static_cast<std::uint64_t>(b[0]) * static_cast<std::uint32_t>(n)) >> 32);
+    const auto column =
+        static_cast<std::uint32_t>((static_cast<std::uint64_t>(b[0]) * static_cast<std::uint32_t>(n)) >> 32);
     const AliasEntry& e = row[column];
     return static_cast<int>(b[1] < e.threshold || e.threshold == 0xFFFFFFFFu ? column : e.alias);
   }

@@ -26,12 +26,8 @@ struct TabularPomdp {
   std::span<const double> reward;          // R(s,a) at [s * A + a]
   std::span<const double> initial_belief;  // b0(s) at [s]
 
-  double T(int a, int s, int s_next) const {
-    return transition[index3(a, s, num_states, s_next, num_states)];
-  }
-  double O(int a, int s_next, int z) const {
-    return observation[index3(a, s_next, num_states, z, num_observations)];
-  }
+  double T(int a, int s, int s_next) const { return transition[index3(a, s, num_states, s_next, num_states)]; }
+  double O(int a, int s_next, int z) const { return observation[index3(a, s_next, num_states, z, num_observations)]; }
   double R(int s, int a) const { return reward[static_cast<std::size_t>(s) * num_actions + a]; }
 
   std::span<const double> transition_row(int a, int s) const {

@@ -46,7 +46,8 @@ class AdaptiveCandidates {
   template <class NodePool>
   void reset(const NodePool& pool, std::uint32_t allocated, double weight_per_level) {
     const std::size_t blocks = (allocated + kScoreBlockNodes - 1) / kScoreBlockNodes;
-    std::fill(score_.begin(), score_.begin() + static_cast<std::ptrdiff_t>(blocks * kScoreBlockNodes * kA), kNotCandidate);
+    std::fill(score_.begin(), score_.begin() + static_cast<std::ptrdiff_t>(blocks * kScoreBlockNodes * kA),
+              kNotCandidate);
     std::fill(block_dirty_.begin(), block_dirty_.begin() + static_cast<std::ptrdiff_t>(blocks), true);
     level_start_.fill(allocated);
     for (std::uint32_t idx = allocated; idx-- > 0;) {
@@ -89,7 +90,7 @@ class AdaptiveCandidates {
       const bool filter = gap && pass == 0;
       // Past the last switchable level there is nothing left to look at.
       for (int k = 0; k < last_switchable_depth; ++k) {
-        const std::uint32_t end = level_start_[static_cast<std::size_t>(k + 1)];
+        const std::uint32_t end = level_start_[static_cast<std::size_t>(k) + 1];
         for (std::uint32_t idx = level_start_[static_cast<std::size_t>(k)]; idx < end; ++idx) {
           // A block none of whose scores reaches the worst kept one holds
           // no candidate that ranks among the best: skip it.
@@ -192,7 +193,7 @@ class AdaptiveCandidates {
     if (block_dirty_[block]) {
       const std::size_t first = static_cast<std::size_t>(block) * kScoreBlockNodes * kA;
       double m = kNotCandidate;
-      for (std::size_t i = first; i < first + kScoreBlockNodes * kA; ++i) {
+      for (std::size_t i = first; i < first + std::size_t{kScoreBlockNodes} * kA; ++i) {
         const double v = score_[i];
         if (std::isnan(v)) {
           m = std::numeric_limits<double>::infinity();
@@ -222,7 +223,7 @@ class AdaptiveCandidates {
     }
   }
 
-  FixedVector<Candidate, Profile::kMaxPoolNodes * static_cast<std::size_t>(kA)> list_;
+  FixedVector<Candidate, Profile::kMaxPoolNodes* static_cast<std::size_t>(kA)> list_;
   // The scores of every stored (node, action), kept up to date wherever a
   // node's bounds change (rescore), so that the scan reads 8 bytes per (node,
   // action) in one array instead of two cache lines of every node: in
@@ -232,7 +233,7 @@ class AdaptiveCandidates {
   static constexpr double kNotCandidate = -1.0;  // scores are >= 0 otherwise
   static constexpr std::uint32_t kScoreBlockNodes = 16;
   static constexpr std::size_t kScoreBlocks = (Profile::kMaxPoolNodes + kScoreBlockNodes - 1) / kScoreBlockNodes;
-  std::array<double, kScoreBlocks * kScoreBlockNodes * static_cast<std::size_t>(kA)> score_{};
+  std::array<double, kScoreBlocks * kScoreBlockNodes* static_cast<std::size_t>(kA)> score_{};
   std::array<double, kScoreBlocks> block_max_{};
   std::array<bool, kScoreBlocks> block_dirty_{};
   std::array<std::uint8_t, Profile::kMaxPoolNodes> scan_root_action_{};

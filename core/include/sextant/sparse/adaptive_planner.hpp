@@ -65,7 +65,7 @@ class AdaptiveSparsePlanner {
     Handle children[kA] = {};  // first of C consecutive children; invalid when not stored
     double r[kA] = {};
     std::uint64_t original[kA] = {};  // original propagated nodes in the subtree of (this, a)
-    double g[kA] = {};  // lb rule blind: the value of repeating action a from this node
+    double g[kA] = {};                // lb rule blind: the value of repeating action a from this node
   };
 
   // One planning session from `root`. The deadline is read only during the
@@ -80,8 +80,7 @@ class AdaptiveSparsePlanner {
     records_.clear();
     if (!engine_.begin(model, params, deadline) || root.size() == 0 || params.switch_per_iteration < 1 ||
         params.max_iterations < 0 || params.stored_depth < 0 || params.initial_original_depth < 0 ||
-        !(params.initial_original_fraction >= 0.0) ||
-        !(params.initial_original_fraction <= 1.0)) {
+        !(params.initial_original_fraction >= 0.0) || !(params.initial_original_fraction <= 1.0)) {
       result.status = Status::invalid_argument;
       return result;
     }
@@ -407,8 +406,9 @@ class AdaptiveSparsePlanner {
           engine_.make_simplified_child(k, a, j);
         }
         const Handle child = first.valid() ? Handle{first.index + static_cast<std::uint32_t>(j)} : Handle{};
-        const Bounds b = posterior(k + 1, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)),
-                                   informed_children, child);
+        const Bounds b =
+            posterior(k + 1, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)),
+                      informed_children, child);
         sum_ub += b.ub;
         sum_lb += b.lb;
         for (int x = 0; x < num_actions && with_g; ++x) sum_g[x] += b.g[x];

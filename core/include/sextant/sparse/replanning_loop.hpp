@@ -40,8 +40,7 @@ class ReplanningLoop {
   Step step(const typename Model::Observation* reading, const Deadline& deadline = NoDeadline{}) {
     Step s;
     if (reading != nullptr && last_action_ >= 0) {
-      s.filter = filter_update(*model_, belief_, last_action_, *reading, seed_,
-                                       static_cast<std::uint32_t>(step_));
+      s.filter = filter_update(*model_, belief_, last_action_, *reading, seed_, static_cast<std::uint32_t>(step_));
       s.filtered = true;
     }
     SparseParams p = params_;

@@ -72,13 +72,14 @@ class SparseEngine {
   using Observation = typename Model::Observation;
   using Noise = typename Model::Noise;
   static constexpr std::size_t kN = Profile::kMaxParticles;
-  static constexpr std::size_t kNoise =
-      kN > static_cast<std::size_t>(Profile::kMaxObsSamples) ? kN : static_cast<std::size_t>(Profile::kMaxObsSamples);
+  static constexpr std::size_t kNoise = kN > static_cast<std::size_t>(Profile::kMaxObsSamples)
+                                            ? kN
+                                            : static_cast<std::size_t>(Profile::kMaxObsSamples);
   static constexpr int kA = Profile::kMaxActions;
 
   struct Level {
-    ParticleBelief<State, kN> post;      // the posterior's particles (when !delta)
-    bool delta = false;                  // the posterior is delta(delta_state)
+    ParticleBelief<State, kN> post;  // the posterior's particles (when !delta)
+    bool delta = false;              // the posterior is delta(delta_state)
     State delta_state{};
     std::array<double, kN> cumulative{};  // cumulative weights of post, for picks
     // pick[j]: the particle child j of every action starts from (drawn once per
@@ -87,9 +88,9 @@ class SparseEngine {
     // depth d - 1, draws none).
     std::array<std::uint16_t, Profile::kMaxObsSamples> pick{};
     bool picks_drawn = false;
-    std::array<Noise, kNoise> noise{};    // transition noise i of this node (all actions)
+    std::array<Noise, kNoise> noise{};  // transition noise i of this node (all actions)
     std::uint64_t key = 0;
-    std::array<State, kN> prop{};         // propagated states of the current action
+    std::array<State, kN> prop{};          // propagated states of the current action
     std::array<double, kN> prop_reward{};  // R(prop_i) when the reward is state-only
     std::size_t prop_size = 0;
   };
@@ -416,7 +417,8 @@ class SparseEngine {
     const Level& l = levels_[k];
     const RandomStream picks(params_.seed, motion_key(l.key), Purpose::particle_pick);
     if (l.delta) {
-      return static_cast<std::uint16_t>(picks.below(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(l.prop_size)));
+      return static_cast<std::uint16_t>(
+          picks.below(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(l.prop_size)));
     }
     const std::size_t n = l.post.size();
     const double target = picks.uniform(static_cast<std::uint32_t>(j)) * l.cumulative[n - 1];

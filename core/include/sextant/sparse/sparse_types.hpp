@@ -42,8 +42,8 @@ constexpr const char* to_string(Outcome o) {
 }
 
 struct SparseParams {
-  int depth = 3;          // d: observation levels below the root
-  int obs_samples = 50;   // C (the paper's K): children per propagated node
+  int depth = 3;         // d: observation levels below the root
+  int obs_samples = 50;  // C (the paper's K): children per propagated node
   // N: particles of every particle set in the tree (the root belief is
   // resampled to N when it holds a different number).
   int particles = 50;
@@ -95,12 +95,12 @@ struct SparseResult {
   int num_actions = 0;
   int action = 0;
   bool certified = false;
-  double regret_bound = 0.0;     // max_{a != action} ub(a) - lb(action); < 0 when certified
-  double q[MaxActions] = {};     // full planner: the estimates; adaptive: midpoint of the final bounds
+  double regret_bound = 0.0;  // max_{a != action} ub(a) - lb(action); < 0 when certified
+  double q[MaxActions] = {};  // full planner: the estimates; adaptive: midpoint of the final bounds
   double ub[MaxActions] = {};
   double lb[MaxActions] = {};
-  bool bounds_valid = true;      // false when the deadline hit before the first evaluation finished
-  int iterations = 0;            // refinement iterations after iteration 0
+  bool bounds_valid = true;  // false when the deadline hit before the first evaluation finished
+  int iterations = 0;        // refinement iterations after iteration 0
   std::uint64_t original_nodes = 0;
   std::uint64_t total_nodes = 0;  // propagated nodes in the tree
   std::uint64_t stored_nodes = 0;

@@ -8,7 +8,7 @@
 namespace sextant::sparse {
 
 struct Theorem3Guarantee {
-  double v_max = 0.0;        // R_max * sum_{k=0}^{L} gamma^k
+  double v_max = 0.0;  // R_max * sum_{k=0}^{L} gamma^k
   double lambda = 0.0;
   double error_bound = 0.0;  // L(L-1)/2 * lambda
   double confidence = 0.0;   // the probability the bound holds (>= requested; may be <= 0: vacuous)

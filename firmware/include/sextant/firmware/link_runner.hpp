@@ -21,7 +21,9 @@ class LinkRunner {
   using Loop = MissionLoop<Adapter, typename Firmware::Planner, Firmware::kMaxFilterParticles>;
 
   LinkRunner(Adapter& adapter, ByteStream& stream)
-      : board_(stream), sensor_(board_), config_(Firmware::config()),
+      : board_(stream),
+        sensor_(board_),
+        config_(Firmware::config()),
         loop_(adapter, config_, planner_, hal::Hal<typename Adapter::Reading>{sensor_, board_, board_, board_}) {}
 
   int run() {

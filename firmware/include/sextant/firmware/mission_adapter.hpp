@@ -41,7 +41,7 @@ concept MissionAdapter = requires(const A& a, A& mutable_a, const typename A::Re
   requires A::kNumVerdicts >= 1;
   { a.model() } -> std::same_as<const typename A::Model&>;
   { a.validate() } -> std::same_as<Status>;
-  { mutable_a.reset() };
+  {mutable_a.reset()};
   { a.observation(value) } -> std::same_as<typename A::Model::Observation>;
   { A::verdict_name(std::uint8_t{0}) } -> std::convertible_to<const char*>;
 };

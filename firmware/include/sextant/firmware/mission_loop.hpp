@@ -71,8 +71,7 @@ class MissionLoop {
       return Status::invalid_argument;
     }
     seed_ = seed;
-    const Status s =
-        adapter_->sample_initial_belief(static_cast<std::size_t>(config_.filter_particles), seed, belief_);
+    const Status s = adapter_->sample_initial_belief(static_cast<std::size_t>(config_.filter_particles), seed, belief_);
     if (s != Status::ok) return s;
     adapter_->reset();
     counts_ = Counts{};

@@ -36,24 +36,26 @@ inline constexpr std::size_t kMaxFilterParticles = Profile::kMaxParticles;
 template <FirmwareProfile Firmware>
 constexpr bool settings_fit() {
   using Profile = typename Firmware::Profile;
-  constexpr MissionConfig c = Firmware::config();
+  constexpr MissionConfig kSettings = Firmware::config();
   if constexpr (requires { Firmware::Adapter::kMaxActions; }) {
     static_assert(Firmware::Adapter::kMaxActions <= Profile::kMaxActions,
                   "kMaxActions: the application's actions must fit the profile");
   }
   static_assert(Firmware::kMaxFilterParticles == kMaxFilterParticles<Profile>,
                 "kMaxFilterParticles: the filter holds the profile's kMaxParticles");
-  static_assert(c.filter_particles >= 1 && static_cast<std::size_t>(c.filter_particles) <= Firmware::kMaxFilterParticles,
+  static_assert(kSettings.filter_particles >= 1 &&
+                    static_cast<std::size_t>(kSettings.filter_particles) <= Firmware::kMaxFilterParticles,
                 "filter_particles: at most kMaxFilterParticles");
-  static_assert(c.planner.particles >= 1 && static_cast<std::size_t>(c.planner.particles) <= Profile::kMaxParticles,
+  static_assert(kSettings.planner.particles >= 1 &&
+                    static_cast<std::size_t>(kSettings.planner.particles) <= Profile::kMaxParticles,
                 "planner.particles: at most the profile's kMaxParticles");
-  static_assert(c.planner.obs_samples >= 1 && c.planner.obs_samples <= Profile::kMaxObsSamples,
+  static_assert(kSettings.planner.obs_samples >= 1 && kSettings.planner.obs_samples <= Profile::kMaxObsSamples,
                 "planner.obs_samples: at most the profile's kMaxObsSamples");
-  static_assert(c.planner.depth >= 1 && c.planner.depth <= Profile::kMaxDepth,
+  static_assert(kSettings.planner.depth >= 1 && kSettings.planner.depth <= Profile::kMaxDepth,
                 "planner.depth: at most the profile's kMaxDepth");
-  static_assert(c.planner.stored_depth <= Profile::kMaxStoredDepth,
+  static_assert(kSettings.planner.stored_depth <= Profile::kMaxStoredDepth,
                 "planner.stored_depth: at most the profile's kMaxStoredDepth");
-  static_assert(c.planner.max_iterations <= Profile::kMaxIterations,
+  static_assert(kSettings.planner.max_iterations <= Profile::kMaxIterations,
                 "planner.max_iterations: at most the profile's kMaxIterations");
   return true;
 }

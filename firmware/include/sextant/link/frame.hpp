@@ -46,12 +46,12 @@ std::size_t encode_frame(std::uint8_t type, std::uint16_t sequence, std::span<co
 
 // What the decoder has thrown away, and why.
 struct DecoderStats {
-  std::uint32_t frames = 0;             // frames delivered
-  std::uint32_t bytes_discarded = 0;    // bytes skipped while hunting for a frame start
-  std::uint32_t length_errors = 0;      // header announced more than kMaxPayload
-  std::uint32_t crc_errors = 0;         // complete candidate whose CRC did not match
-  std::uint32_t version_errors = 0;     // intact frame of another protocol version (not delivered)
-  std::uint32_t overflow_bytes = 0;     // bytes refused by write() because the buffer was full
+  std::uint32_t frames = 0;           // frames delivered
+  std::uint32_t bytes_discarded = 0;  // bytes skipped while hunting for a frame start
+  std::uint32_t length_errors = 0;    // header announced more than kMaxPayload
+  std::uint32_t crc_errors = 0;       // complete candidate whose CRC did not match
+  std::uint32_t version_errors = 0;   // intact frame of another protocol version (not delivered)
+  std::uint32_t overflow_bytes = 0;   // bytes refused by write() because the buffer was full
 };
 
 // Streaming decoder. Bytes go in with write(), frames come out of next().

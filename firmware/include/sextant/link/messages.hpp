@@ -37,16 +37,16 @@ enum class MessageType : std::uint8_t {
 };
 
 struct HelloMsg {
-  std::uint64_t seed = 0;        // the mission's random seed (filter and planner)
-  std::uint32_t max_steps = 0;   // the host stops after this many ticks
+  std::uint64_t seed = 0;       // the mission's random seed (filter and planner)
+  std::uint32_t max_steps = 0;  // the host stops after this many ticks
 };
 
 struct HelloAckMsg {
   std::uint8_t protocol_version = kProtocolVersion;
-  std::uint32_t particles = 0;          // the firmware's profile: filter particles N
-  std::uint32_t obs_samples = 0;        // planner observation samples C
-  std::uint32_t depth = 0;              // planner depth
-  std::uint32_t workspace_bytes = 0;    // sizeof the mission's whole state
+  std::uint32_t particles = 0;        // the firmware's profile: filter particles N
+  std::uint32_t obs_samples = 0;      // planner observation samples C
+  std::uint32_t depth = 0;            // planner depth
+  std::uint32_t workspace_bytes = 0;  // sizeof the mission's whole state
 };
 
 inline constexpr std::size_t kMaxReadingBytes = 64;
@@ -62,14 +62,14 @@ struct ReadingBytes {
 
 struct TickMsg {
   std::uint32_t step = 0;
-  std::uint64_t time_us = 0;            // the host's (simulated) clock
+  std::uint64_t time_us = 0;  // the host's (simulated) clock
   bool has_reading = false;
-  ReadingBytes reading{};               // meaningful when has_reading
+  ReadingBytes reading{};  // meaningful when has_reading
 };
 
 struct CommandMsg {
   std::uint32_t step = 0;
-  bool acted = false;                   // false: hold still
+  bool acted = false;  // false: hold still
   std::uint32_t action = 0;
 };
 

@@ -32,13 +32,13 @@ struct StepRecord {
   std::uint32_t step = 0;
   std::uint64_t time_us = 0;
   LoopMode mode = LoopMode::acting;
-  std::uint32_t action = 0;                   // the action commanded (meaningless while holding)
-  bool acted = false;                         // false: the actuator was told to hold
+  std::uint32_t action = 0;                    // the action commanded (meaningless while holding)
+  bool acted = false;                          // false: the actuator was told to hold
   std::array<double, kSummarySize> summary{};  // the application's belief summary
-  std::uint32_t readings_accepted = 0;        // totals since the loop started
+  std::uint32_t readings_accepted = 0;         // totals since the loop started
   std::uint32_t readings_rejected = 0;
   Status plan_status = Status::ok;
-  std::uint64_t plan_time_us = 0;             // clock time spent planning this cycle
+  std::uint64_t plan_time_us = 0;  // clock time spent planning this cycle
 };
 
 enum class LogLevel : std::uint8_t { info = 0, warning = 1, error = 2 };

@@ -72,7 +72,9 @@ class BeaconModel {
   // x' = x + a + sqrt(motion_noise_var) * (n1, n2), one Philox block.
   Noise draw_noise(const RandomStream& stream, std::uint32_t index) const { return sparse::normal_pair(stream, index); }
   // draw_noise(stream, i) for i < n, in one batch (sparse/draws.hpp).
-  void draw_noises(const RandomStream& stream, std::size_t n, Noise* out) const { sparse::normal_pairs(stream, n, out); }
+  void draw_noises(const RandomStream& stream, std::size_t n, Noise* out) const {
+    sparse::normal_pairs(stream, n, out);
+  }
   State apply(const State& x, int a, const Noise& n) const {
     const Point2& move = params_->actions[static_cast<std::size_t>(a)];
     return {x.x + move.x + motion_sigma_ * n.first, x.y + move.y + motion_sigma_ * n.second};

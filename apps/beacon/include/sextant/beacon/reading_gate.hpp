@@ -35,13 +35,13 @@ using SensorReading = hal::Reading<BeaconReading>;
 
 enum class GateVerdict : std::uint8_t {
   accepted = 0,
-  flagged_invalid,   // the sensor's own validity flag was false
-  not_finite,        // NaN or infinity
-  out_of_range,      // |z| beyond the physical range
-  unknown_beacon,    // beacon index beyond the mission's table
-  stale,             // older than max_age, from the future, or older than the last accepted
-  stuck,             // bit-identical to the previous reading
-  outlier,           // innovation beyond the chi-square gate
+  flagged_invalid,  // the sensor's own validity flag was false
+  not_finite,       // NaN or infinity
+  out_of_range,     // |z| beyond the physical range
+  unknown_beacon,   // beacon index beyond the mission's table
+  stale,            // older than max_age, from the future, or older than the last accepted
+  stuck,            // bit-identical to the previous reading
+  outlier,          // innovation beyond the chi-square gate
 };
 inline constexpr int kNumVerdicts = 8;
 

@@ -49,8 +49,7 @@ Status sample_initial_belief(const Scenario& m, std::size_t n, std::uint64_t see
   belief.set_size(n);
   for (std::size_t i = 0; i < n; ++i) {
     const sparse::NormalPair e = sparse::normal_pair(stream, static_cast<std::uint32_t>(i));
-    belief.state(i) = {m.initial_mean.x + l[0][0] * e.first,
-                       m.initial_mean.y + l[1][0] * e.first + l[1][1] * e.second};
+    belief.state(i) = {m.initial_mean.x + l[0][0] * e.first, m.initial_mean.y + l[1][0] * e.first + l[1][1] * e.second};
     belief.set_log_weight(i, 0.0);
   }
   return belief.normalise();

@@ -76,8 +76,7 @@ class TigerModel {
   // z ~ O(. | x', a), x' the state reached. Listening hears the true side
   // with probability 0.85; after opening a door the observation says nothing
   // (either side with probability 1/2), as in the Cassandra file.
-  constexpr Observation sample_observation(State x_next, int a, const RandomStream& stream,
-                                           std::uint32_t index) const {
+  constexpr Observation sample_observation(State x_next, int a, const RandomStream& stream, std::uint32_t index) const {
     if (a != kListen) return static_cast<Observation>(stream.below(index, 2));
     return stream.uniform(index) < kListenAccuracy ? x_next : 1 - x_next;
   }
@@ -107,9 +106,9 @@ class TigerModel {
   // max |R(x, a)|: the scale of the Theorem 3 error bound.
   constexpr double max_abs_reward() const { return -kTigerReward; }
 
-  static constexpr double kLogHit = -0.16251892949777494;   // log 0.85
-  static constexpr double kLogMiss = -1.8971199848858813;   // log 0.15
-  static constexpr double kLogHalf = -0.6931471805599453;   // log 0.5
+  static constexpr double kLogHit = -0.16251892949777494;  // log 0.85
+  static constexpr double kLogMiss = -1.8971199848858813;  // log 0.15
+  static constexpr double kLogHalf = -0.6931471805599453;  // log 0.5
 
  private:
   double discount_;

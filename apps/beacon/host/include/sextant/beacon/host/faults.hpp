@@ -65,8 +65,8 @@ class FaultInjector {
 
   FaultConfig config_;
   std::uint64_t seed_;
-  SensorReading history_[kHistory]{};  // clean readings by step, for delays
-  std::uint32_t history_step_[kHistory]{};   // which step each slot holds
+  SensorReading history_[kHistory]{};       // clean readings by step, for delays
+  std::uint32_t history_step_[kHistory]{};  // which step each slot holds
   bool history_valid_[kHistory]{};
   std::optional<SensorReading> last_delivered_;
   FaultCounts counts_{};

@@ -16,12 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sextant/beacon/scenario.hpp"
+#include "sextant/beacon/host/faults.hpp"
 #include "sextant/beacon/reading_gate.hpp"
+#include "sextant/beacon/scenario.hpp"
 #include "sextant/firmware/mission_config.hpp"
 #include "sextant/hal/hal.hpp"
 #include "sextant/link/messages.hpp"
-#include "sextant/beacon/host/faults.hpp"
 
 namespace sextant::beacon::host {
 
@@ -29,7 +29,10 @@ namespace sextant::beacon::host {
 link::ReadingBytes to_link(const SensorReading& reading);
 
 // The HAL drivers of the simulated robot (host side: may allocate).
-class SimBoard final : public hal::Sensor<BeaconReading>, public hal::Actuator, public hal::Clock, public hal::Telemetry {
+class SimBoard final : public hal::Sensor<BeaconReading>,
+                       public hal::Actuator,
+                       public hal::Clock,
+                       public hal::Telemetry {
  public:
   // realtime: the clock adds the wall time spent inside the cycle to the
   // tick's simulated time, so a planning deadline expires in real time
@@ -59,9 +62,9 @@ class SimBoard final : public hal::Sensor<BeaconReading>, public hal::Actuator, 
  private:
   bool realtime_;
   std::deque<SensorReading> pending_;
-  std::uint64_t now_us_ = 0;          // the current tick's simulated time
-  std::int64_t cycle_start_ns_ = 0;   // wall clock at begin_cycle (realtime only)
-  bool in_cycle_ = false;             // wall time counts only inside a cycle
+  std::uint64_t now_us_ = 0;         // the current tick's simulated time
+  std::int64_t cycle_start_ns_ = 0;  // wall clock at begin_cycle (realtime only)
+  bool in_cycle_ = false;            // wall time counts only inside a cycle
   mutable std::uint64_t last_read_us_ = 0;
   link::CommandMsg command_{};
   std::vector<hal::StepRecord> records_;
@@ -99,11 +102,11 @@ enum class ProfileKind { default_profile, mcu };
 
 // The mission loop in this process, on a SimBoard, with the profile's
 // settings (beacon/firmware_profiles.hpp) or the caller's.
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
-                                                           ProfileKind profile, PlannerKind planner);
-std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission,
-                                                           ProfileKind profile, PlannerKind planner,
-                                                           const firmware::MissionConfig& config, bool realtime);
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
+                                                           PlannerKind planner);
+std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
+                                                           PlannerKind planner, const firmware::MissionConfig& config,
+                                                           bool realtime);
 
 // What the loop saw in one cycle (for progress lines, CSV and plots).
 struct CycleInfo {
@@ -139,8 +142,7 @@ struct LoopResult {
 };
 
 // Runs the mission: stops at the goal (the truth within goal_radius) or after `steps` cycles.
-LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options,
-                           FirmwareEndpoint& firmware);
+LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options, FirmwareEndpoint& firmware);
 
 // The run/pil JSON of docs/cli.md (plus extra keys: holds, readings, faults, profile).
 nlohmann::json loop_result_json(const LoopResult& result, const nlohmann::json& profile);

@@ -10,8 +10,8 @@
 namespace sextant::beacon::host {
 
 struct TrajectoryStep {
-  beacon::Point2 truth;                    // true position at the start of the step
-  std::vector<beacon::Point2> particles;   // the belief planned from
+  beacon::Point2 truth;                   // true position at the start of the step
+  std::vector<beacon::Point2> particles;  // the belief planned from
 };
 
 // `final_truth`: the true position after the last action.

@@ -6,8 +6,8 @@
 // random numbers come from (seed, Purpose::world), independent of the planner's.
 #include <cstdint>
 
-#include "sextant/beacon/scenario.hpp"
 #include "sextant/beacon/beacon_model.hpp"
+#include "sextant/beacon/scenario.hpp"
 
 namespace sextant::beacon::host {
 

@@ -215,9 +215,9 @@ fs::path default_firmware(const std::string& target) {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   const fs::path build_root = self.parent_path().parent_path();
-  if (target == "mps2-an500") return build_root / "cortex-m7" / "firmware" / "sextant_firmware_mps2_an500.elf";
-  if (target == "aarch64") return build_root / "aarch64" / "firmware" / "sextant_firmware_linux";
-  return self.parent_path() / "firmware" / "sextant_firmware_linux";
+  if (target == "mps2-an500") return build_root / "cortex-m7" / "sextant_firmware_mps2_an500.elf";
+  if (target == "aarch64") return build_root / "aarch64" / "sextant_firmware_linux";
+  return self.parent_path() / "sextant_firmware_linux";
 }
 
 std::vector<std::string> emulator_command(const std::string& target, const fs::path& firmware) {

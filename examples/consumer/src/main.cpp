@@ -124,7 +124,7 @@ bool plan_once(const CorridorModel& model, const Belief& b0) {
   }
   Line line;
   line.text("adaptive: action ").text(corridor::action_name(adaptive.action)).text(", certified ");
-  line.yes_no(adaptive.certified).text(" (").text(to_string(adaptive.outcome)).text("), iterations ");
+  line.yes_no(adaptive.certified).text(" (").text(sextant::sparse::to_string(adaptive.outcome)).text("), iterations ");
   line.integer(adaptive.iterations).text(", bounds");
   print_bounds(line, adaptive);
   line.end();

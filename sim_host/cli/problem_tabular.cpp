@@ -37,17 +37,6 @@ void load(const ProblemInput& input, LoadedTabular& out) {
   }
 }
 
-// State i of b0 by inverse CDF of draw u.
-int state_of(const TabularPomdp& view, double u) {
-  double c = 0.0;
-  int s = 0;
-  for (; s < view.num_states - 1; ++s) {
-    c += view.initial_belief[static_cast<std::size_t>(s)];
-    if (u < c) break;
-  }
-  return s;
-}
-
 }  // namespace
 
 int plan_tabular(const ProblemInput& input, const SparseCliOptions& o) {
@@ -67,10 +56,10 @@ int run_tabular(const ProblemInput& input, const SparseCliOptions& o, int steps)
   load(input, *loaded);
   const TabularPomdp* view = &loaded->view;
   const auto from_b0 = [view](const RandomStream& stream, std::uint32_t i) {
-    return state_of(*view, stream.uniform(i));
+    return b0_state(*view, stream.uniform(i));
   };
   const RandomStream world(o.seed, 0xB0ull, Purpose::world);
-  return run_model_mission("tabular", loaded->storage.model(), from_b0, state_of(*view, world.uniform(0)), o, steps);
+  return run_model_mission("tabular", loaded->storage.model(), from_b0, b0_state(*view, world.uniform(0)), o, steps);
 }
 
 }  // namespace sextant::cli

@@ -8,19 +8,12 @@
 #include "sextant/beacon/beacon_model.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/host/world.hpp"
+#include "sextant/firmware/link_board.hpp"
 #include "sextant/firmware/mission_loop.hpp"
 
 namespace sextant::beacon::host {
 
 namespace {
-// The tick's reading as the firmware's link sensor decodes it.
-SensorReading from_link(const link::ReadingBytes& raw) {
-  SensorReading r;
-  r.timestamp_us = raw.timestamp_us;
-  r.valid = decode_reading(std::span<const std::uint8_t>(raw.bytes.data(), raw.size), r.value) && raw.valid;
-  return r;
-}
-
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -42,7 +35,7 @@ void SimBoard::begin_cycle(const link::TickMsg& tick) {
   cycle_start_ns_ = steady_ns();
   in_cycle_ = true;
   pending_.clear();
-  if (tick.has_reading) pending_.push_back(from_link(tick.reading));
+  if (tick.has_reading) pending_.push_back(firmware::reading_from_link<BeaconReading, MissionAdapter>(tick.reading));
   command_ = link::CommandMsg{tick.step, false, 0};
 }
 

@@ -12,20 +12,24 @@
 
 namespace sextant {
 
+// The state of b0 that the uniform draw u in [0, 1) picks, by inverse CDF.
+inline int b0_state(const TabularPomdp& pomdp, double u) {
+  double c = 0.0;
+  int s = 0;
+  for (; s < pomdp.num_states - 1; ++s) {
+    c += pomdp.initial_belief[static_cast<std::size_t>(s)];
+    if (u < c) break;
+  }
+  return s;
+}
+
 template <std::size_t Capacity>
 void sample_root_from_b0(const TabularPomdp& pomdp, int n, std::uint64_t seed,
                          sparse::ParticleBelief<int, Capacity>& root) {
   root.set_size(static_cast<std::size_t>(n));
   const RandomStream draw(seed, 0xB0ull, Purpose::filter);
   for (int i = 0; i < n; ++i) {
-    const double u = draw.uniform(static_cast<std::uint32_t>(i));
-    double c = 0.0;
-    int s = 0;
-    for (; s < pomdp.num_states - 1; ++s) {
-      c += pomdp.initial_belief[static_cast<std::size_t>(s)];
-      if (u < c) break;
-    }
-    root.state(static_cast<std::size_t>(i)) = s;
+    root.state(static_cast<std::size_t>(i)) = b0_state(pomdp, draw.uniform(static_cast<std::uint32_t>(i)));
     root.set_log_weight(static_cast<std::size_t>(i), 0.0);
   }
   (void)root.normalise();

@@ -65,6 +65,17 @@ class LinkBoard final : public hal::Actuator, public hal::Clock, public hal::Tel
   std::uint16_t next_sequence_ = 0;
 };
 
+// A tick's reading bytes as the sensor's reading, decoded by `Codec`
+// (Codec::decode_reading(bytes, value) -> bool). Bytes that do not decode
+// arrive as a reading flagged invalid, so the loop's gate counts them.
+template <typename Value, typename Codec>
+hal::Reading<Value> reading_from_link(const link::ReadingBytes& raw) {
+  hal::Reading<Value> r;
+  r.timestamp_us = raw.timestamp_us;
+  r.valid = Codec::decode_reading(std::span<const std::uint8_t>(raw.bytes.data(), raw.size), r.value) && raw.valid;
+  return r;
+}
+
 // The link's sensor for readings of type `Value`, decoded by `Codec`
 // (Codec::decode_reading(bytes, value) -> bool). Bytes that do not decode
 // arrive as a reading flagged invalid, so the loop's gate counts them.
@@ -75,10 +86,7 @@ class LinkSensor final : public hal::Sensor<Value> {
   bool poll(hal::Reading<Value>& out) override {
     link::ReadingBytes raw;
     if (!board_->poll_bytes(raw)) return false;
-    hal::Reading<Value> r;
-    r.timestamp_us = raw.timestamp_us;
-    r.valid = Codec::decode_reading(std::span<const std::uint8_t>(raw.bytes.data(), raw.size), r.value) && raw.valid;
-    out = r;
+    out = reading_from_link<Value, Codec>(raw);
     return true;
   }
 

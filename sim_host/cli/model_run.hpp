@@ -29,7 +29,9 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
                      "still while planning); the iteration budget bounds each cycle");
   }
   const auto kind = planning::find_sparse_planner(o.planner);
-  if (!kind) throw UsageError("--planner: expected one of the sparse planners, got '" + o.planner + "'");
+  if (!kind) {
+    throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
+  }
   using Adapter = firmware::ModelAdapter<Model, InitialState>;
   firmware::MissionConfig config;
   config.planner = to_params(o);

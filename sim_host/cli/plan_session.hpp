@@ -21,9 +21,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
   const sparse::SparseParams params = to_params(o);
   const auto kind = planning::find_sparse_planner(o.planner);
   if (!kind) {
-    std::string names;
-    for (const std::string& n : planning::sparse_planner_names()) names += (names.empty() ? "" : ", ") + n;
-    throw UsageError("--planner: expected one of " + names + ", got '" + o.planner + "'");
+    throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
   }
   SparseResult result;
   std::size_t memory = 0, heap = 0;

@@ -33,4 +33,10 @@ std::vector<std::string> sparse_planner_names() {
   return names;
 }
 
+std::string sparse_planner_list() {
+  std::string names;
+  for (const std::string& n : sparse_planner_names()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
 }  // namespace sextant::planning

@@ -27,6 +27,8 @@ std::optional<SparsePlanner> find_sparse_planner(std::string_view name);
 std::string_view name_of(SparsePlanner kind);
 // The names, for a command line's list of accepted values.
 std::vector<std::string> sparse_planner_names();
+// The same names as one line ("full, adaptive"), for messages.
+std::string sparse_planner_list();
 
 template <typename Model, typename Profile, SparsePlanner Kind>
 struct SparsePlannerType;

@@ -24,6 +24,30 @@
 //     no statement about the infinite horizon follows.
 // Without the hook the planners solve the finite-horizon problem of depth d,
 // as the paper does.
+//
+//   double upper_bound(const State& x, int steps_to_go) const;
+//   double lower_bound(const State& x, int steps_to_go) const;
+//       U(x, k) and L(x, k): bounds on the discounted reward of the next k
+//       steps from state x (k = 0 gives the terminal value's contribution, or
+//       0 without one), used by a planner at a node of the tree it has not
+//       expanded. Both hold sample by sample, not in expectation:
+//         - U(x, k) >= sum_{t<k} gamma^t R(x_t, a_t) (+ gamma^k h(x_k)) for
+//           every action sequence and every noise draw (a hindsight bound:
+//           e.g. the best return with the noise known, or k * max R);
+//         - L(x, k) <= the same sum for one fixed blind policy (an action
+//           sequence the robot can run without knowing x, e.g. "always
+//           action 0") under every noise draw.
+//       Because they hold for each particle and each draw, the maximum of U
+//       (minimum of L) over a node's particles bounds the sampled tree's value
+//       there, whatever the sampled observations: such bounds may enter a
+//       certificate. Their weighted means over the particles are estimates
+//       that hold only in expectation; a planner may use them to choose where
+//       to look, and must label them as such if it reports them.
+//       Consistency, which keeps the bounds monotone as a tree deepens:
+//       U(x, k) >= R(x, a) + gamma * U(step(x, a, .), k - 1) for every a and
+//       draw, and L(x, k) <= R(x, a0) + gamma * L(step(x, a0, .), k - 1) for
+//       the blind policy's action a0. The conformance kit checks both on
+//       sampled states.
 #include "sextant/model/generative_model.hpp"
 
 namespace sextant::model {
@@ -31,6 +55,16 @@ namespace sextant::model {
 template <typename M>
 concept HasTerminalValue = requires(const M& m, const typename M::State& x) {
   { m.terminal_value(x) } -> std::convertible_to<double>;
+};
+
+template <typename M>
+concept HasUpperBound = requires(const M& m, const typename M::State& x, int steps_to_go) {
+  { m.upper_bound(x, steps_to_go) } -> std::convertible_to<double>;
+};
+
+template <typename M>
+concept HasLowerBound = requires(const M& m, const typename M::State& x, int steps_to_go) {
+  { m.lower_bound(x, steps_to_go) } -> std::convertible_to<double>;
 };
 
 }  // namespace sextant::model

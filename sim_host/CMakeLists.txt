@@ -3,10 +3,12 @@
 # Host-only libraries live here and in the applications' host/ folders.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)  # the soak benchmark's painted-stack thread
 
 add_library(sextant_host STATIC
   cli/bench_deploy.cpp
   cli/bench_exact.cpp
+  cli/bench_soak.cpp
   cli/bench_sparse.cpp
   cli/cli_common.cpp
   cli/cmd_bench.cpp
@@ -20,6 +22,7 @@ add_library(sextant_host STATIC
   cli/commands.cpp
   cli/fault_flags.cpp
   cli/heap_counter.cpp
+  cli/painted_stack.cpp
   cli/problem_beacon.cpp
   cli/problem_tabular.cpp
   cli/problem_tiger.cpp
@@ -30,7 +33,7 @@ add_library(sextant_host STATIC
   planning/tabular_setup.cpp)
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
-                      sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
+                      sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json Threads::Threads PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

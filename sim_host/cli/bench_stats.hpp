@@ -14,4 +14,15 @@ inline double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The q-quantile of v (q in [0, 1]) by the nearest-rank rule: the smallest
+// value with at least a fraction q of v at or below it (0 when empty).
+inline double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  std::size_t rank = static_cast<std::size_t>(q * static_cast<double>(v.size()) + 0.999999999);
+  if (rank < 1) rank = 1;
+  if (rank > v.size()) rank = v.size();
+  return v[rank - 1];
+}
+
 }  // namespace sextant::cli

@@ -104,6 +104,13 @@ class InProcessFirmware final : public FirmwareEndpoint {
     return out;
   }
   void stop() override {}
+  std::optional<PoolUse> pool_use() const override {
+    if constexpr (requires { planner_->pool_high_water(); }) {
+      return PoolUse{planner_->pool_high_water(), Planner::kPoolCapacity};
+    } else {
+      return std::nullopt;
+    }
+  }
   nlohmann::json describe() const override {
     return {{"profile", Firmware::kName},
             {"planner", Planner::kName},
@@ -177,7 +184,7 @@ LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& o
 
   std::optional<SensorReading> clean;  // the reading taken after the last cycle's motion
   for (int k = 0; k < options.steps; ++k) {
-    const std::uint64_t now = static_cast<std::uint64_t>(k) * options.period_us;
+    const std::uint64_t now = options.start_us + static_cast<std::uint64_t>(k) * options.period_us;
     link::TickMsg tick;
     tick.step = static_cast<std::uint32_t>(k);
     tick.time_us = now;

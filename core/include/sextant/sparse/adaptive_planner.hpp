@@ -200,6 +200,7 @@ class AdaptiveSparsePlanner {
   std::span<const Record> iterations() const { return records_.span(); }
   std::uint64_t weight_failures() const { return engine_.weight_failures(); }
   std::size_t pool_high_water() const { return pool_.high_water(); }
+  static constexpr std::size_t kPoolCapacity = Profile::kMaxPoolNodes;
 
  private:
   struct Bounds {

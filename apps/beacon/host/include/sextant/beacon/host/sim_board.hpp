@@ -11,6 +11,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,14 @@ class FirmwareEndpoint {
   virtual void stop() = 0;
   // The profile it runs ({"profile", "particles", "obs_samples", "depth", "workspace_bytes"}).
   virtual nlohmann::json describe() const = 0;
+  // The planner's tree pool: the most nodes in use at once since the firmware
+  // started, and its capacity; nothing when the planner keeps no pool or the
+  // firmware does not report it (the soak benchmark's growth check).
+  struct PoolUse {
+    std::size_t high_water = 0;
+    std::size_t capacity = 0;
+  };
+  virtual std::optional<PoolUse> pool_use() const { return std::nullopt; }
 };
 
 enum class PlannerKind { full, adaptive };
@@ -123,6 +132,10 @@ struct LoopOptions {
   int steps = 10;
   std::uint64_t seed = 1;
   std::uint64_t period_us = 1'000'000;  // simulated time per cycle
+  // The simulated clock at the first tick. A firmware that flies mission
+  // after mission sees its clock keep running (hal::Clock never goes back),
+  // so a caller reusing one firmware starts each mission after the last.
+  std::uint64_t start_us = 0;
   FaultConfig faults{};
   std::function<void(const CycleInfo&)> on_cycle;  // optional
 };

@@ -1,0 +1,263 @@
+// `sextant bench soak`: many missions in a row on one firmware instance, with
+// the sensor's fault mix and a real planning deadline, to show that the
+// firmware keeps working and that nothing grows from mission to mission.
+// Each mission is the beacon mission of `sextant run` with seed S + m; the
+// firmware runs in this process on the simulator's board (the same mission
+// loop as every image), on a thread whose stack is painted so its high-water
+// mark can be read after every mission. Reports the goal rate, collisions,
+// holds and resumes, deadline overruns (cycles longer than the deadline: the
+// maximum and p99), and the high-water marks of the stack, the tree pool and
+// the heap (blocks the simulator left allocated after each mission).
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench_stats.hpp"
+#include "cli_common.hpp"
+#include "fault_flags.hpp"
+#include "painted_stack.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
+#include "sextant/beacon/host/sim_board.hpp"
+#include "sextant/heap_count/counting_allocator.hpp"
+
+namespace sextant::cli {
+namespace {
+
+struct SoakOptions {
+  int missions = 1000;
+  std::uint64_t seed = 1;
+  double deadline_ms = 50.0;
+  std::string profile = "mcu";
+  std::string planner = "adaptive";
+  std::string scenario_path;
+  beacon::host::FaultFlags faults;
+  bool json = false;
+  int progress_every = 50;
+};
+
+// The fault mix a soak runs unless told otherwise.
+beacon::host::FaultConfig default_soak_faults() {
+  beacon::host::FaultConfig f;
+  f.dropout = 0.20;
+  f.outlier = 0.05;
+  f.stuck = 0.05;
+  f.delay = 0.05;
+  f.nan = 0.02;
+  return f;
+}
+
+struct MissionFigures {
+  std::uint64_t seed = 0;
+  double total_reward = 0.0;
+  bool success = false;  // the goal reached without a collision
+  int collisions = 0;
+  int holds = 0;
+  int resumes = 0;  // cycles that acted right after a hold
+  std::size_t stack_high_water = 0;
+  std::size_t pool_high_water = 0;
+  long heap_blocks_left = 0;  // allocations minus deallocations over the mission
+};
+
+struct SoakTotals {
+  std::vector<MissionFigures> missions;
+  std::vector<double> cycle_ms;
+  int overruns = 0;
+  beacon::host::FaultCounts faults{};
+  std::size_t pool_capacity = 0;
+  bool has_pool = false;
+};
+
+void add_counts(beacon::host::FaultCounts& to, const beacon::host::FaultCounts& c) {
+  to.delivered += c.delivered;
+  to.dropouts += c.dropouts;
+  to.outliers += c.outliers;
+  to.nans += c.nans;
+  to.stuck += c.stuck;
+  to.delayed += c.delayed;
+}
+
+SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultConfig& faults, const SoakOptions& o,
+                PaintedStackThread& thread) {
+  const bool mcu = o.profile == "mcu";
+  firmware::MissionConfig config = mcu ? beacon::McuFirmware::config() : beacon::DefaultFirmware::config();
+  config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
+  const auto planner = o.planner == "full" ? beacon::host::PlannerKind::full : beacon::host::PlannerKind::adaptive;
+  auto fw = beacon::host::make_in_process_firmware(
+      sc.scenario, mcu ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile, planner, config,
+      true);
+
+  SoakTotals totals;
+  std::uint64_t clock_us = 0;  // the robot's clock runs on from mission to mission
+  heap_count::arm();
+  for (int m = 0; m < o.missions; ++m) {
+    MissionFigures fig;
+    const std::size_t alloc0 = heap_count::allocations();
+    const std::size_t free0 = heap_count::deallocations();
+    {
+      beacon::host::LoopOptions lo;
+      lo.steps = sc.scenario.steps;
+      lo.seed = o.seed + static_cast<std::uint64_t>(m);
+      lo.faults = faults;
+      lo.start_us = clock_us;
+      lo.on_cycle = [&](const beacon::host::CycleInfo& c) {
+        const double ms = c.wall_s * 1000.0;
+        totals.cycle_ms.push_back(ms);
+        if (ms > o.deadline_ms) ++totals.overruns;
+      };
+      const beacon::host::LoopResult r = beacon::host::run_closed_loop(sc.scenario, lo, *fw);
+      clock_us += static_cast<std::uint64_t>(lo.steps + 1) * lo.period_us;
+      fig.seed = lo.seed;
+      fig.total_reward = r.total_reward;
+      fig.success = r.reached_goal && r.collisions == 0;
+      fig.collisions = r.collisions;
+      fig.holds = r.holds;
+      for (std::size_t k = 1; k < r.actions.size(); ++k) {
+        if (r.actions[k - 1] < 0 && r.actions[k] >= 0) ++fig.resumes;
+      }
+      add_counts(totals.faults, r.faults);
+    }
+    const std::size_t alloc1 = heap_count::allocations();
+    const std::size_t free1 = heap_count::deallocations();
+    fig.heap_blocks_left = static_cast<long>(alloc1 - alloc0) - static_cast<long>(free1 - free0);
+    fig.stack_high_water = thread.high_water();
+    if (const auto pool = fw->pool_use()) {
+      totals.has_pool = true;
+      totals.pool_capacity = pool->capacity;
+      fig.pool_high_water = pool->high_water;
+    }
+    totals.missions.push_back(fig);
+    if (o.progress_every > 0 && ((m + 1) % o.progress_every == 0 || m + 1 == o.missions)) {
+      int successes = 0;
+      for (const auto& f : totals.missions) successes += f.success ? 1 : 0;
+      std::fprintf(stderr, "soak: %d/%d missions, %d reached the goal without collision, %d overruns\n", m + 1,
+                   o.missions, successes, totals.overruns);
+    }
+  }
+  heap_count::disarm();
+  return totals;
+}
+
+nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::host::FaultConfig& faults) {
+  int successes = 0, collisions = 0, holds = 0, resumes = 0, missions_with_holds = 0;
+  long heap_left_max = 0;
+  for (const auto& f : t.missions) {
+    successes += f.success ? 1 : 0;
+    collisions += f.collisions;
+    holds += f.holds;
+    resumes += f.resumes;
+    missions_with_holds += f.holds > 0 ? 1 : 0;
+    heap_left_max = std::max(heap_left_max, f.heap_blocks_left);
+  }
+  const MissionFigures& first = t.missions.front();
+  const MissionFigures& last = t.missions.back();
+  double cycle_max = 0.0;
+  for (double ms : t.cycle_ms) cycle_max = std::max(cycle_max, ms);
+  nlohmann::json j;
+  j["missions"] = o.missions;
+  j["first_seed"] = o.seed;
+  j["profile"] = o.profile;
+  j["planner"] = o.planner;
+  j["deadline_ms"] = o.deadline_ms;
+  j["fault_mix"] = beacon::host::faults_to_json(faults);
+  j["faults_injected"] = beacon::host::to_json(t.faults);
+  j["goal_without_collision"] = successes;
+  j["collisions"] = collisions;
+  j["holds"] = holds;
+  j["missions_with_holds"] = missions_with_holds;
+  j["resumes_after_hold"] = resumes;
+  j["cycles"] = t.cycle_ms.size();
+  j["cycle_ms"] = {{"median", median(t.cycle_ms)}, {"p99", quantile(t.cycle_ms, 0.99)}, {"max", cycle_max}};
+  j["deadline_overruns"] = t.overruns;
+  j["stack_high_water_bytes"] = {{"after_first_mission", first.stack_high_water},
+                                 {"after_last_mission", last.stack_high_water},
+                                 {"stack_bytes", 0}};
+  if (t.has_pool) {
+    j["pool_high_water_nodes"] = {{"after_first_mission", first.pool_high_water},
+                                  {"after_last_mission", last.pool_high_water},
+                                  {"capacity", t.pool_capacity}};
+  }
+  j["heap_blocks_left_after_a_mission_max"] = heap_left_max;
+  nlohmann::json per = nlohmann::json::array();
+  for (const auto& f : t.missions) {
+    per.push_back({{"seed", f.seed},
+                   {"goal_without_collision", f.success},
+                   {"collisions", f.collisions},
+                   {"total_reward", f.total_reward},
+                   {"holds", f.holds},
+                   {"stack_high_water_bytes", f.stack_high_water},
+                   {"pool_high_water_nodes", f.pool_high_water},
+                   {"heap_blocks_left", f.heap_blocks_left}});
+  }
+  j["per_mission"] = per;
+  j["machine_note"] = "wall-clock figures are this machine's; the deadline is real time";
+  return j;
+}
+
+}  // namespace
+
+int bench_soak(int argc, char** argv) {
+  CLI::App app{
+      "Soak: many beacon missions in a row on one in-process firmware, with the sensor's fault mix\n"
+      "(default 20% dropouts, 5% outliers, 5% stuck, 5% delayed, 2% NaN; the fault flags change it)\n"
+      "and a real planning deadline. Reports goal rate, collisions, holds and resumes, deadline\n"
+      "overruns (max, p99), and whether the stack, the tree pool or the heap grow between missions.",
+      "bench soak"};
+  SoakOptions o;
+  app.add_option("--missions", o.missions, "missions to fly (default 1000)")->check(CLI::Range(1, 1000000));
+  app.add_option("--seed", o.seed, "the first mission's seed; mission m uses seed + m")->check(seed_value());
+  app.add_option("--deadline-ms", o.deadline_ms, "planning deadline per cycle, real time (default 50)")
+      ->check(finite_range(0.1, 60000.0));
+  app.add_option("--profile", o.profile, "mcu (default: the firmware images' settings) or default")
+      ->check(CLI::IsMember({"default", "mcu"}));
+  app.add_option("--planner", o.planner, "adaptive (default) or full")->check(CLI::IsMember({"adaptive", "full"}));
+  app.add_option("--scenario", o.scenario_path, "beacon scenario file (JSON); default: the built-in one");
+  app.add_option("--progress-every", o.progress_every, "a progress line on stderr every this many missions (0: none)")
+      ->check(CLI::Range(0, 1000000));
+  add_fault_flags(app, o.faults);
+  app.add_flag("--json", o.json, "one JSON object on stdout");
+  if (auto code = parse_arguments(app, argc, argv)) return *code;
+  return run_guarded("sextant bench soak", [&]() -> int {
+    const beacon::host::ScenarioFile sc =
+        o.scenario_path.empty() ? beacon::host::ScenarioFile{} : beacon::host::read_scenario(o.scenario_path);
+    // The scenario's own faults count only when it has any; otherwise the soak's mix.
+    beacon::host::FaultConfig base = default_soak_faults();
+    if (!sc.faults.is_null() && !sc.faults.empty()) base = beacon::host::faults_from_json(sc.faults, sc.source);
+    const beacon::host::FaultConfig faults = beacon::host::apply_fault_flags(base, o.faults);
+
+    PaintedStackThread thread(std::size_t{8} << 20);
+    SoakTotals totals;
+    thread.run([&] { totals = soak(sc, faults, o, thread); });
+    nlohmann::json j = report(totals, o, faults);
+    j["stack_high_water_bytes"]["stack_bytes"] = thread.size();
+    if (o.json) {
+      print_json(j);
+      return kExitOk;
+    }
+    std::printf("soak: %d missions (seeds %llu..%llu), %s profile, %s planner, deadline %.1f ms\n", o.missions,
+                static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed + o.missions - 1),
+                o.profile.c_str(), o.planner.c_str(), o.deadline_ms);
+    std::printf("  goal without collision  %d/%d\n", j["goal_without_collision"].get<int>(), o.missions);
+    std::printf("  collisions              %d\n", j["collisions"].get<int>());
+    std::printf("  holds                   %d (in %d missions), resumes after a hold %d\n", j["holds"].get<int>(),
+                j["missions_with_holds"].get<int>(), j["resumes_after_hold"].get<int>());
+    std::printf("  cycles                  %zu: median %.3f ms, p99 %.3f ms, max %.3f ms; overruns %d\n",
+                totals.cycle_ms.size(), j["cycle_ms"]["median"].get<double>(), j["cycle_ms"]["p99"].get<double>(),
+                j["cycle_ms"]["max"].get<double>(), totals.overruns);
+    std::printf("  stack high-water        %zu bytes after the first mission, %zu after the last\n",
+                j["stack_high_water_bytes"]["after_first_mission"].get<std::size_t>(),
+                j["stack_high_water_bytes"]["after_last_mission"].get<std::size_t>());
+    if (j.contains("pool_high_water_nodes")) {
+      std::printf("  pool high-water         %zu nodes after the first mission, %zu after the last (capacity %zu)\n",
+                  j["pool_high_water_nodes"]["after_first_mission"].get<std::size_t>(),
+                  j["pool_high_water_nodes"]["after_last_mission"].get<std::size_t>(),
+                  j["pool_high_water_nodes"]["capacity"].get<std::size_t>());
+    }
+    std::printf("  heap blocks left after a mission: at most %ld\n",
+                j["heap_blocks_left_after_a_mission_max"].get<long>());
+    return kExitOk;
+  });
+}
+
+}  // namespace sextant::cli

@@ -30,19 +30,24 @@
 //       U(x, k) and L(x, k): bounds on the discounted reward of the next k
 //       steps from state x (k = 0 gives the terminal value's contribution, or
 //       0 without one), used by a planner at a node of the tree it has not
-//       expanded. Both hold sample by sample, not in expectation:
+//       expanded. Each holds trajectory by trajectory:
 //         - U(x, k) >= sum_{t<k} gamma^t R(x_t, a_t) (+ gamma^k h(x_k)) for
 //           every action sequence and every noise draw (a hindsight bound:
 //           e.g. the best return with the noise known, or k * max R);
 //         - L(x, k) <= the same sum for one fixed blind policy (an action
 //           sequence the robot can run without knowing x, e.g. "always
 //           action 0") under every noise draw.
-//       Because they hold for each particle and each draw, the maximum of U
-//       (minimum of L) over a node's particles bounds the sampled tree's value
-//       there, whatever the sampled observations: such bounds may enter a
-//       certificate. Their weighted means over the particles are estimates
-//       that hold only in expectation; a planner may use them to choose where
-//       to look, and must label them as such if it reports them.
+//       What they bound. Averaged over a belief, they bound the POMDP's own
+//       values: V*(b) <= E_{x~b}[U(x, k)] (no policy does better than one
+//       that knows the noise), and E_{x~b}[L(x, k)] <= the blind policy's
+//       value, which is at most V*(b). A planner may use their particle means
+//       to choose where to look and as such bounds of the POMDP, labelled as
+//       holding in expectation (the means are estimates). They are not
+//       bounds on a sampled tree's values, not even as a maximum or minimum
+//       over a node's particles: the tree reweights its particles at every
+//       level, so its value mixes the steps of different particles. A
+//       certificate on the sampled tree needs per-step bounds (the focused
+//       planner's reward_reach hook, sparse/focused_bounds.hpp).
 //       Consistency, which keeps the bounds monotone as a tree deepens:
 //       U(x, k) >= R(x, a) + gamma * U(step(x, a, .), k - 1) for every a and
 //       draw, and L(x, k) <= R(x, a0) + gamma * L(step(x, a0, .), k - 1) for

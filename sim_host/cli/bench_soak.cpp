@@ -8,6 +8,8 @@
 // holds and resumes, deadline overruns (cycles longer than the deadline: the
 // maximum and p99), and the high-water marks of the stack, the tree pool and
 // the heap (blocks the simulator left allocated after each mission).
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -54,7 +56,9 @@ struct MissionFigures {
   bool success = false;  // the goal reached without a collision
   int collisions = 0;
   int holds = 0;
-  int resumes = 0;  // cycles that acted right after a hold
+  int resumes = 0;           // cycles that acted right after a hold
+  int holds_at_end = 0;      // 1 when the mission's last cycle held (its steps ran out while holding)
+  int longest_hold_run = 0;  // the most cycles in a row it held
   std::size_t stack_high_water = 0;
   std::size_t pool_high_water = 0;
   long heap_blocks_left = 0;  // allocations minus deallocations over the mission
@@ -78,8 +82,16 @@ void add_counts(beacon::host::FaultCounts& to, const beacon::host::FaultCounts& 
   to.delayed += c.delayed;
 }
 
+// What the soak thread has done so far, for the progress lines the waiting
+// thread prints.
+struct Progress {
+  std::atomic<int> done{0};
+  std::atomic<int> successes{0};
+  std::atomic<int> overruns{0};
+};
+
 SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultConfig& faults, const SoakOptions& o,
-                PaintedStackThread& thread) {
+                PaintedStackThread& thread, Progress& progress) {
   const bool mcu = o.profile == "mcu";
   firmware::MissionConfig config = mcu ? beacon::McuFirmware::config() : beacon::DefaultFirmware::config();
   config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
@@ -116,6 +128,12 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
       for (std::size_t k = 1; k < r.actions.size(); ++k) {
         if (r.actions[k - 1] < 0 && r.actions[k] >= 0) ++fig.resumes;
       }
+      fig.holds_at_end = !r.actions.empty() && r.actions.back() < 0 ? 1 : 0;
+      int run = 0;
+      for (int a : r.actions) {
+        run = a < 0 ? run + 1 : 0;
+        fig.longest_hold_run = std::max(fig.longest_hold_run, run);
+      }
       add_counts(totals.faults, r.faults);
     }
     const std::size_t alloc1 = heap_count::allocations();
@@ -128,25 +146,25 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
       fig.pool_high_water = pool->high_water;
     }
     totals.missions.push_back(fig);
-    if (o.progress_every > 0 && ((m + 1) % o.progress_every == 0 || m + 1 == o.missions)) {
-      int successes = 0;
-      for (const auto& f : totals.missions) successes += f.success ? 1 : 0;
-      std::fprintf(stderr, "soak: %d/%d missions, %d reached the goal without collision, %d overruns\n", m + 1,
-                   o.missions, successes, totals.overruns);
-    }
+    progress.successes.fetch_add(fig.success ? 1 : 0, std::memory_order_relaxed);
+    progress.overruns.store(totals.overruns, std::memory_order_relaxed);
+    progress.done.store(m + 1, std::memory_order_release);
   }
   heap_count::disarm();
   return totals;
 }
 
 nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::host::FaultConfig& faults) {
-  int successes = 0, collisions = 0, holds = 0, resumes = 0, missions_with_holds = 0;
+  int successes = 0, collisions = 0, holds = 0, resumes = 0, missions_with_holds = 0, holding_at_end = 0;
+  int longest_hold_run = 0;
   long heap_left_max = 0;
   for (const auto& f : t.missions) {
     successes += f.success ? 1 : 0;
     collisions += f.collisions;
     holds += f.holds;
     resumes += f.resumes;
+    holding_at_end += f.holds_at_end;
+    longest_hold_run = std::max(longest_hold_run, f.longest_hold_run);
     missions_with_holds += f.holds > 0 ? 1 : 0;
     heap_left_max = std::max(heap_left_max, f.heap_blocks_left);
   }
@@ -167,6 +185,8 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   j["holds"] = holds;
   j["missions_with_holds"] = missions_with_holds;
   j["resumes_after_hold"] = resumes;
+  j["missions_ended_holding"] = holding_at_end;
+  j["longest_hold_run"] = longest_hold_run;
   j["cycles"] = t.cycle_ms.size();
   j["cycle_ms"] = {{"median", median(t.cycle_ms)}, {"p99", quantile(t.cycle_ms, 0.99)}, {"max", cycle_max}};
   j["deadline_overruns"] = t.overruns;
@@ -228,7 +248,17 @@ int bench_soak(int argc, char** argv) {
 
     PaintedStackThread thread(std::size_t{8} << 20);
     SoakTotals totals;
-    thread.run([&] { totals = soak(sc, faults, o, thread); });
+    Progress progress;
+    int reported = 0;
+    const auto report_progress = [&] {
+      const int done = progress.done.load(std::memory_order_acquire);
+      if (o.progress_every <= 0 || done == reported) return;
+      if (done / o.progress_every == reported / o.progress_every && done != o.missions) return;
+      reported = done;
+      std::fprintf(stderr, "soak: %d/%d missions, %d reached the goal without collision, %d overruns\n", done,
+                   o.missions, progress.successes.load(), progress.overruns.load());
+    };
+    thread.run([&] { totals = soak(sc, faults, o, thread, progress); }, report_progress);
     nlohmann::json j = report(totals, o, faults);
     j["stack_high_water_bytes"]["stack_bytes"] = thread.size();
     if (o.json) {
@@ -240,8 +270,11 @@ int bench_soak(int argc, char** argv) {
                 o.profile.c_str(), o.planner.c_str(), o.deadline_ms);
     std::printf("  goal without collision  %d/%d\n", j["goal_without_collision"].get<int>(), o.missions);
     std::printf("  collisions              %d\n", j["collisions"].get<int>());
-    std::printf("  holds                   %d (in %d missions), resumes after a hold %d\n", j["holds"].get<int>(),
-                j["missions_with_holds"].get<int>(), j["resumes_after_hold"].get<int>());
+    std::printf(
+        "  holds                   %d (in %d missions); resumed %d times, %d missions ended holding; longest %d "
+        "cycles\n",
+        j["holds"].get<int>(), j["missions_with_holds"].get<int>(), j["resumes_after_hold"].get<int>(),
+        j["missions_ended_holding"].get<int>(), j["longest_hold_run"].get<int>());
     std::printf("  cycles                  %zu: median %.3f ms, p99 %.3f ms, max %.3f ms; overruns %d\n",
                 totals.cycle_ms.size(), j["cycle_ms"]["median"].get<double>(), j["cycle_ms"]["p99"].get<double>(),
                 j["cycle_ms"]["max"].get<double>(), totals.overruns);

@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -39,7 +40,8 @@ PaintedStackThread::PaintedStackThread(std::size_t bytes) : bytes_(bytes) {
 
 PaintedStackThread::~PaintedStackThread() { munmap(base_, bytes_); }
 
-void PaintedStackThread::run(const std::function<void()>& body) {
+void PaintedStackThread::run(const std::function<void()>& body, const std::function<void()>& while_waiting,
+                             int poll_ms) {
   pthread_attr_t attr;
   pthread_attr_init(&attr);
   if (pthread_attr_setstack(&attr, base_, bytes_) != 0) {
@@ -51,7 +53,16 @@ void PaintedStackThread::run(const std::function<void()>& body) {
   const int rc = pthread_create(&thread, &attr, thread_main, &job);
   pthread_attr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start the soak thread: " + std::string(std::strerror(rc)));
-  pthread_join(thread, nullptr);
+  for (;;) {
+    timespec until{};
+    clock_gettime(CLOCK_REALTIME, &until);
+    until.tv_nsec += static_cast<long>(poll_ms) * 1'000'000L;
+    until.tv_sec += until.tv_nsec / 1'000'000'000L;
+    until.tv_nsec %= 1'000'000'000L;
+    if (pthread_timedjoin_np(thread, nullptr, &until) == 0) break;
+    if (while_waiting) while_waiting();
+  }
+  if (while_waiting) while_waiting();
   if (job.error) std::rethrow_exception(job.error);
 }
 

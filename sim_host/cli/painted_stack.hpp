@@ -16,10 +16,13 @@ class PaintedStackThread {
   PaintedStackThread(const PaintedStackThread&) = delete;
   PaintedStackThread& operator=(const PaintedStackThread&) = delete;
 
-  // Runs `body` on the painted stack and waits for it to return. Throws
+  // Runs `body` on the painted stack and waits for it to return, calling
+  // `while_waiting` (may be empty) on the calling thread about every
+  // `poll_ms` milliseconds meanwhile: progress reports belong there, so that
+  // their stack (printf's is deep) does not count as the body's. Throws
   // std::runtime_error when the thread cannot be created; an exception
   // thrown by `body` is rethrown here.
-  void run(const std::function<void()>& body);
+  void run(const std::function<void()>& body, const std::function<void()>& while_waiting = {}, int poll_ms = 200);
 
   // Bytes between the stack's top and the deepest byte written so far: the
   // high-water mark since the buffer was painted. May be called from the

@@ -27,7 +27,8 @@ assert all(m["heap_blocks_left"] == 0 for m in per[1:]), [m["heap_blocks_left"] 
 p = d["pool_high_water_nodes"]
 assert 0 < p["after_last_mission"] <= p["capacity"], p
 s = d["stack_high_water_bytes"]
-assert 0 < s["after_first_mission"] <= s["after_last_mission"] < s["stack_bytes"] // 8, s
+assert 0 < s["after_first_mission"] < s["stack_bytes"] // 8, s
+assert all(m["stack_high_water_bytes"] == s["after_first_mission"] for m in per), [m["stack_high_water_bytes"] for m in per]
 PY
 
 # Nothing carries over: without faults and with a deadline the planner never

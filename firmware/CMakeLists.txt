@@ -6,6 +6,7 @@ add_library(sextant_firmware STATIC
   src/link/frame.cpp
   src/link/link_board.cpp
   src/link/messages.cpp
+  src/link/mission_upload.cpp
   src/mission/mission_config.cpp)
 target_include_directories(sextant_firmware PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -26,6 +26,11 @@ HostRequest LinkBoard::wait() {
           command_ = link::CommandMsg{t.step, false, 0};
           return HostRequest::tick;
         }
+        case link::MessageType::mission_chunk:
+          // A repeated chunk was staged already: taking it twice would look
+          // like a chunk out of order.
+          if (fresh && link::decode(frame, chunk_) == Status::ok) return HostRequest::mission_chunk;
+          break;
         case link::MessageType::shutdown:
           if (frame.length == 0) return HostRequest::shutdown;
           break;
@@ -41,6 +46,7 @@ HostRequest LinkBoard::wait() {
 }
 
 void LinkBoard::send_hello_ack(const link::HelloAckMsg& ack) { send(ack); }
+void LinkBoard::send_mission_ack(const link::MissionAckMsg& ack) { send(ack); }
 void LinkBoard::send_command() { send(command_); }
 void LinkBoard::resend_command() { send(command_); }
 

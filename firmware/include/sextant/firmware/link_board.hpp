@@ -11,24 +11,28 @@
 #include "sextant/hal/hal.hpp"
 #include "sextant/link/frame.hpp"
 #include "sextant/link/messages.hpp"
+#include "sextant/link/mission_upload.hpp"
 
 namespace sextant::firmware {
 
 using hal::ByteStream;
 
 // What the host asked for next.
-enum class HostRequest : std::uint8_t { hello, tick, repeated_tick, shutdown, end_of_stream };
+enum class HostRequest : std::uint8_t { hello, tick, repeated_tick, mission_chunk, shutdown, end_of_stream };
 
 class LinkBoard final : public hal::Actuator, public hal::Clock, public hal::Telemetry {
  public:
   explicit LinkBoard(ByteStream& stream) : stream_(&stream) {}
 
-  // Reads until the next hello, fresh tick, repeated tick or shutdown.
+  // Reads until the next hello, fresh tick, repeated tick, fresh mission
+  // chunk or shutdown.
   HostRequest wait();
   [[nodiscard]] const link::HelloMsg& hello() const { return hello_; }
   [[nodiscard]] const link::TickMsg& tick() const { return tick_; }
+  [[nodiscard]] const link::MissionChunkMsg& mission_chunk() const { return chunk_; }
 
   void send_hello_ack(const link::HelloAckMsg& ack);
+  void send_mission_ack(const link::MissionAckMsg& ack);
   // Sends the command of the current tick (after the cycle) and remembers it
   // for a repeated tick.
   void send_command();
@@ -60,6 +64,7 @@ class LinkBoard final : public hal::Actuator, public hal::Clock, public hal::Tel
   link::RepeatFilter repeats_;
   link::HelloMsg hello_{};
   link::TickMsg tick_{};
+  link::MissionChunkMsg chunk_{};
   bool reading_pending_ = false;
   link::CommandMsg command_{};
   std::uint16_t next_sequence_ = 0;

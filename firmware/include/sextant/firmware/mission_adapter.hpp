@@ -23,14 +23,35 @@
 //   static const char* verdict_name(uint8_t);
 //   static constexpr int kMaxActions;  optional: the most actions the
 //       application's models have, checked against each profile's capacity
+//
+// Optional, for missions uploaded over the link (link/mission_upload.hpp;
+// an image whose application has none answers every upload "not supported"):
+//   using Mission = ...;            what one mission is (plain, fixed size)
+//   using MissionCapacity = ...;    how much of it a firmware profile holds
+//   static MissionCheck decode_mission(uint8_t format, span<const uint8_t> bytes,
+//                                      const MissionCapacity&, Mission& out);
+//       decodes and checks every field; on a refusal names the field
+//   void use_mission(const Mission&);  flies this mission from the next start
+//                                      (it must outlive the adapter's use of it)
+// and the firmware profile a `static constexpr MissionCapacity kMissionCapacity`.
 #include <concepts>
 #include <cstdint>
+#include <span>
 
 #include "sextant/base/status.hpp"
 #include "sextant/hal/sensor.hpp"
 #include "sextant/model/generative_model.hpp"
 
 namespace sextant::firmware {
+
+// The application's verdict on an uploaded mission: the field it refused
+// (an id of the application's table) and which element of an array field.
+inline constexpr std::uint16_t kNoFieldIndex = 0xFFFFu;
+struct MissionCheck {
+  bool ok = true;
+  std::uint16_t field = 0;
+  std::uint16_t index = kNoFieldIndex;
+};
 
 template <typename A>
 concept MissionAdapter = requires(const A& a, A& mutable_a, const typename A::Reading& value) {
@@ -44,6 +65,17 @@ concept MissionAdapter = requires(const A& a, A& mutable_a, const typename A::Re
   {mutable_a.reset()};
   { a.observation(value) } -> std::same_as<typename A::Model::Observation>;
   { A::verdict_name(std::uint8_t{0}) } -> std::convertible_to<const char*>;
+};
+
+// A firmware profile whose application takes uploaded missions.
+template <typename F>
+concept TakesMissions = requires(typename F::Adapter& adapter, const typename F::Adapter::Mission& mission,
+                                 typename F::Adapter::Mission& out, std::span<const std::uint8_t> bytes) {
+  typename F::Adapter::Mission;
+  typename F::Adapter::MissionCapacity;
+  { F::kMissionCapacity } -> std::convertible_to<typename F::Adapter::MissionCapacity>;
+  { F::Adapter::decode_mission(std::uint8_t{0}, bytes, F::kMissionCapacity, out) } -> std::same_as<MissionCheck>;
+  {adapter.use_mission(mission)};
 };
 
 }  // namespace sextant::firmware

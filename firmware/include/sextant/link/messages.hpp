@@ -2,10 +2,12 @@
 // The messages of the processor-in-the-loop link (payloads of link frames).
 //
 //   host -> firmware: hello (start a mission), tick (one step: the time and
-//                     the reading that arrived, if any), shutdown
+//                     the reading that arrived, if any), shutdown,
+//                     mission_chunk (a part of an uploaded mission;
+//                     mission_upload.hpp)
 //   firmware -> host: hello_ack (protocol and profile), command (the
 //                     actuator's action or a hold), telemetry (one record per
-//                     step), log
+//                     step), log, mission_ack (the answer to an upload)
 //
 // The messages know no application: a reading travels as the bytes of the
 // application's reading codec (at most kMaxReadingBytes), with its time and
@@ -34,6 +36,8 @@ enum class MessageType : std::uint8_t {
   telemetry = 5,
   log = 6,
   shutdown = 7,
+  mission_chunk = 8,
+  mission_ack = 9,
 };
 
 struct HelloMsg {

@@ -3,6 +3,7 @@
 # firmware profiles. Embedded flags: the images run it.
 add_library(sextant_app_beacon STATIC
   src/beacon_model.cpp
+  src/mission_codec.cpp
   src/reading.cpp
   src/reading_gate.cpp
   src/scenario.cpp)

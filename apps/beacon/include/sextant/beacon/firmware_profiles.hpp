@@ -8,6 +8,7 @@
 
 #include "sextant/beacon/beacon_model.hpp"
 #include "sextant/beacon/mission_adapter.hpp"
+#include "sextant/beacon/mission_limits.hpp"
 #include "sextant/firmware/mission_config.hpp"
 #include "sextant/firmware/profile.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
@@ -19,6 +20,9 @@ namespace sextant::beacon {
 
 // What a firmware image holds of the application: the built-in default
 // scenario and the adapter over it (a board's main defines one statically).
+// A mission uploaded over the link replaces the built-in one at the next
+// start (firmware/link_runner.hpp); each profile names how many beacons,
+// obstacles and actions its image takes (kMissionCapacity).
 struct BeaconImage {
   Scenario scenario = default_scenario();
   MissionAdapter adapter{scenario};
@@ -33,6 +37,11 @@ struct McuFirmware {
   using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
   static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
   static constexpr const char* kName = "mcu";
+  // The MCU holds fewer beacons and obstacles than the application allows:
+  // every obstacle is a term of each of the planner's reward evaluations and
+  // every beacon one of each likelihood's nearest-beacon search, on a core
+  // that plans within the cycle's budget.
+  static constexpr MissionCapacity kMissionCapacity{4, 8, 4};
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
@@ -45,6 +54,10 @@ struct McuFirmware {
   }
 };
 static_assert(firmware::settings_fit<McuFirmware>());
+static_assert(fits_types(McuFirmware::kMissionCapacity) &&
+                  McuFirmware::kMissionCapacity.actions <= static_cast<std::size_t>(McuFirmware::Profile::kMaxActions),
+              "kMissionCapacity: within the mission's types and the planner's actions");
+static_assert(firmware::TakesMissions<McuFirmware>);
 
 // Host / onboard computer: 100 filter particles, depth 3, C = 10, N = 20.
 struct DefaultFirmware {
@@ -54,6 +67,7 @@ struct DefaultFirmware {
   using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
   static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
   static constexpr const char* kName = "default";
+  static constexpr MissionCapacity kMissionCapacity{kMaxBeacons, kMaxObstacles, kMaxActions};
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
@@ -66,5 +80,10 @@ struct DefaultFirmware {
   }
 };
 static_assert(firmware::settings_fit<DefaultFirmware>());
+static_assert(fits_types(DefaultFirmware::kMissionCapacity) &&
+                  DefaultFirmware::kMissionCapacity.actions <=
+                      static_cast<std::size_t>(DefaultFirmware::Profile::kMaxActions),
+              "kMissionCapacity: within the mission's types and the planner's actions");
+static_assert(firmware::TakesMissions<DefaultFirmware>);
 
 }  // namespace sextant::beacon

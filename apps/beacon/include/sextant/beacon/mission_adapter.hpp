@@ -9,6 +9,8 @@
 #include <span>
 
 #include "sextant/beacon/beacon_model.hpp"
+#include "sextant/beacon/mission_codec.hpp"
+#include "sextant/beacon/mission_limits.hpp"
 #include "sextant/beacon/reading.hpp"
 #include "sextant/beacon/reading_gate.hpp"
 #include "sextant/beacon/scenario.hpp"
@@ -25,6 +27,10 @@ class MissionAdapter {
   static constexpr int kNumVerdicts = beacon::kNumVerdicts;
   // A scenario holds at most this many actions (checked against each profile).
   static constexpr int kMaxActions = static_cast<int>(beacon::kMaxActions);
+
+  // Missions uploaded over the link (mission_codec.hpp).
+  using Mission = Scenario;
+  using MissionCapacity = beacon::MissionCapacity;
 
   // `scenario` must outlive the adapter.
   explicit MissionAdapter(const Scenario& scenario, const GateConfig& gate = GateConfig{})
@@ -77,6 +83,16 @@ class MissionAdapter {
   static bool decode_reading(std::span<const std::uint8_t> in, Reading& out) { return beacon::decode_reading(in, out); }
   static std::size_t encode_reading(const Reading& r, std::span<std::uint8_t> out) {
     return beacon::encode_reading(r, out);
+  }
+
+  static firmware::MissionCheck decode_mission(std::uint8_t format, std::span<const std::uint8_t> bytes,
+                                               const MissionCapacity& capacity, Mission& out) {
+    return beacon::decode_mission(format, bytes, capacity, out);
+  }
+  // Flies `mission` from the next start on (it must outlive the adapter's use of it).
+  void use_mission(const Mission& mission) {
+    scenario_ = &mission;
+    model_ = BeaconModel(mission.model);
   }
 
   // The filter's weighted mean position and RMS distance from it.

@@ -60,6 +60,7 @@ class Checker {
     if (!failed() && !within(f, v)) fail(f);
     return v;
   }
+
  private:
   link::ByteReader r_;
   firmware::MissionCheck check_{};

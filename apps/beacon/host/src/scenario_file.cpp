@@ -5,6 +5,7 @@
 
 #include "io/input_error.hpp"
 #include "io/text_file.hpp"
+#include "sextant/firmware/mission_adapter.hpp"
 
 namespace sextant::beacon::host {
 namespace {
@@ -61,10 +62,22 @@ class Reader {
     return static_cast<int>(x);
   }
 
-  beacon::Point2 point(const json& v, const std::string& path) const {
+  // A number within the field's row of the limits table.
+  double number(const json& v, const std::string& path, beacon::MissionField f) const {
+    const beacon::FieldLimit& l = beacon::limit(f);
+    return number(v, path, l.lo, l.hi, l.lo_open);
+  }
+
+  // A point whose coordinates are within the field's row of the limits table.
+  beacon::Point2 point(const json& v, const std::string& path, beacon::MissionField f) const {
     if (!v.is_array() || v.size() != 2) fail(path, "a point [x, y]", v);
-    return {number(v[0], path + "[0]", -kMaxCoordinate, kMaxCoordinate),
-            number(v[1], path + "[1]", -kMaxCoordinate, kMaxCoordinate)};
+    return {number(v[0], path + "[0]", f), number(v[1], path + "[1]", f)};
+  }
+
+  // An array whose number of entries is within the count field's row.
+  const json& array(const json& v, const std::string& path, beacon::MissionField count) const {
+    const beacon::FieldLimit& l = beacon::limit(count);
+    return array(v, path, static_cast<std::size_t>(l.lo), static_cast<std::size_t>(l.hi));
   }
 
   const json& array(const json& v, const std::string& path, std::size_t min, std::size_t max) const {
@@ -73,7 +86,6 @@ class Reader {
     return v;
   }
 
- private:
   static std::string describe(double lo, double hi, bool lo_open) {
     std::ostringstream s;
     s << "a number ";
@@ -84,10 +96,13 @@ class Reader {
     }
     return s.str();
   }
+
+ private:
   std::string file_;
 };
 
 void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
+  using F = beacon::MissionField;
   beacon::Scenario& m = sc.scenario;
   beacon::BeaconParams& p = m.model;
   rd.object(doc, "(top level)");
@@ -95,14 +110,14 @@ void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
                {"beacons", "obstacles", "goal", "motion_noise_var", "observation_noise", "initial_belief", "true_start",
                 "actions", "steps", "goal_radius", "discount", "faults"});
   if (doc.contains("beacons")) {
-    const json& b = rd.array(doc["beacons"], "beacons", 1, beacon::kMaxBeacons);
+    const json& b = rd.array(doc["beacons"], "beacons", F::beacons);
     p.beacons.clear();
     for (std::size_t i = 0; i < b.size(); ++i) {
-      (void)p.beacons.push_back(rd.point(b[i], "beacons[" + std::to_string(i) + "]"));
+      (void)p.beacons.push_back(rd.point(b[i], "beacons[" + std::to_string(i) + "]", F::beacon));
     }
   }
   if (doc.contains("obstacles")) {
-    const json& o = rd.array(doc["obstacles"], "obstacles", 0, beacon::kMaxObstacles);
+    const json& o = rd.array(doc["obstacles"], "obstacles", F::obstacles);
     p.obstacles.clear();
     for (std::size_t i = 0; i < o.size(); ++i) {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
@@ -110,21 +125,22 @@ void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
       rd.only_keys(o[i], path, {"center", "radius", "penalty"});
       beacon::Obstacle ob;
       if (!o[i].contains("center")) rd.fail(path + ".center", "a point [x, y] (required)", nullptr);
-      ob.center = rd.point(o[i]["center"], path + ".center");
-      if (o[i].contains("radius")) ob.radius = rd.number(o[i]["radius"], path + ".radius", 0.0, 1e6, true);
-      if (o[i].contains("penalty")) ob.penalty = rd.number(o[i]["penalty"], path + ".penalty", 0.0, 1e9);
+      ob.center = rd.point(o[i]["center"], path + ".center", F::obstacle_center);
+      if (o[i].contains("radius")) ob.radius = rd.number(o[i]["radius"], path + ".radius", F::obstacle_radius);
+      if (o[i].contains("penalty")) ob.penalty = rd.number(o[i]["penalty"], path + ".penalty", F::obstacle_penalty);
       (void)p.obstacles.push_back(ob);
     }
   }
   if (doc.contains("goal")) {
     const json& g = rd.object(doc["goal"], "goal");
     rd.only_keys(g, "goal", {"position", "reward_scale", "epsilon"});
-    if (g.contains("position")) p.goal = rd.point(g["position"], "goal.position");
-    if (g.contains("reward_scale")) p.reward_scale = rd.number(g["reward_scale"], "goal.reward_scale", 0.0, 1e9);
-    if (g.contains("epsilon")) p.goal_epsilon = rd.number(g["epsilon"], "goal.epsilon", 1e-9, 1e6);
+    if (g.contains("position")) p.goal = rd.point(g["position"], "goal.position", F::goal_position);
+    if (g.contains("reward_scale"))
+      p.reward_scale = rd.number(g["reward_scale"], "goal.reward_scale", F::goal_reward_scale);
+    if (g.contains("epsilon")) p.goal_epsilon = rd.number(g["epsilon"], "goal.epsilon", F::goal_epsilon);
   }
   if (doc.contains("motion_noise_var")) {
-    p.motion_noise_var = rd.number(doc["motion_noise_var"], "motion_noise_var", 0.0, 100.0, true);
+    p.motion_noise_var = rd.number(doc["motion_noise_var"], "motion_noise_var", F::motion_noise_var);
   }
   if (doc.contains("observation_noise")) {
     const json& o = rd.object(doc["observation_noise"], "observation_noise");
@@ -145,12 +161,12 @@ void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
       }
     }
     if (o.contains("base_var"))
-      p.noise_base_var = rd.number(o["base_var"], "observation_noise.base_var", 0.0, 100.0, true);
+      p.noise_base_var = rd.number(o["base_var"], "observation_noise.base_var", F::noise_base_var);
   }
   if (doc.contains("initial_belief")) {
     const json& b = rd.object(doc["initial_belief"], "initial_belief");
     rd.only_keys(b, "initial_belief", {"mean", "cov"});
-    if (b.contains("mean")) m.initial_mean = rd.point(b["mean"], "initial_belief.mean");
+    if (b.contains("mean")) m.initial_mean = rd.point(b["mean"], "initial_belief.mean", F::initial_mean);
     if (b.contains("cov")) {
       const json& c = b["cov"];
       const std::string expected = "a symmetric positive definite 2x2 matrix [[a, b], [b, c]]";
@@ -162,24 +178,26 @@ void read_into(const json& doc, Reader& rd, ScenarioFile& sc) {
         for (int j = 0; j < 2; ++j) {
           m.initial_cov[i][j] =
               rd.number(c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)],
-                        "initial_belief.cov[" + std::to_string(i) + "][" + std::to_string(j) + "]", -1e6, 1e6);
+                        "initial_belief.cov[" + std::to_string(i) + "][" + std::to_string(j) + "]", F::initial_cov);
         }
       }
       double l[2][2];
       if (!beacon::cholesky2(m.initial_cov, l)) rd.fail("initial_belief.cov", expected, c);
     }
   }
-  if (doc.contains("true_start")) m.true_start = rd.point(doc["true_start"], "true_start");
+  if (doc.contains("true_start")) m.true_start = rd.point(doc["true_start"], "true_start", F::true_start);
   if (doc.contains("actions")) {
-    const json& a = rd.array(doc["actions"], "actions", 1, beacon::kMaxActions);
+    const json& a = rd.array(doc["actions"], "actions", F::actions);
     p.actions.clear();
     for (std::size_t i = 0; i < a.size(); ++i) {
-      (void)p.actions.push_back(rd.point(a[i], "actions[" + std::to_string(i) + "]"));
+      (void)p.actions.push_back(rd.point(a[i], "actions[" + std::to_string(i) + "]", F::action));
     }
   }
-  if (doc.contains("steps")) m.steps = rd.integer(doc["steps"], "steps", 1, kMaxSteps);
-  if (doc.contains("goal_radius")) m.goal_radius = rd.number(doc["goal_radius"], "goal_radius", 0.0, 1e6, true);
-  if (doc.contains("discount")) p.discount = rd.number(doc["discount"], "discount", 0.0, 1.0, true);
+  if (doc.contains("steps"))
+    m.steps = rd.integer(doc["steps"], "steps", static_cast<int>(beacon::limit(F::steps).lo),
+                         static_cast<int>(beacon::limit(F::steps).hi));
+  if (doc.contains("goal_radius")) m.goal_radius = rd.number(doc["goal_radius"], "goal_radius", F::goal_radius);
+  if (doc.contains("discount")) p.discount = rd.number(doc["discount"], "discount", F::discount);
   if (doc.contains("faults")) sc.faults = rd.object(doc["faults"], "faults");
 }
 
@@ -264,6 +282,32 @@ nlohmann::json scenario_to_json(const beacon::Scenario& m) {
   j["goal_radius"] = m.goal_radius;
   j["discount"] = p.discount;
   return j;
+}
+
+std::string mission_field_path(beacon::MissionField field, std::uint16_t index) {
+  std::string path = beacon::limit(field).name;
+  const std::size_t at = path.find("[]");
+  if (at != std::string::npos) {
+    path.replace(at, 2, index == sextant::firmware::kNoFieldIndex ? "[?]" : "[" + std::to_string(index) + "]");
+  }
+  return path;
+}
+
+std::string mission_field_range(beacon::MissionField field) {
+  using F = beacon::MissionField;
+  const beacon::FieldLimit& l = beacon::limit(field);
+  const std::string lo = std::to_string(static_cast<long long>(l.lo));
+  const std::string hi = std::to_string(static_cast<long long>(l.hi));
+  if (field == F::beacons || field == F::obstacles || field == F::actions) {
+    return "an array of " + lo + " to " + hi + " entries";
+  }
+  if (field == F::format) return "mission format " + lo;
+  if (field == F::size) return "exactly the bytes of one mission";
+  if (field == F::none) return "a valid scenario";
+  if (field == F::noise_law) return "one of \"grows-with-distance\", \"paper-literal\", \"constant\"";
+  if (l.integer) return "an integer in [" + lo + ", " + hi + "]";
+  const std::string range = Reader::describe(l.lo, l.hi, l.lo_open);
+  return field == F::initial_cov ? "a symmetric positive definite 2x2 matrix, entries " + range : range;
 }
 
 }  // namespace sextant::beacon::host

@@ -37,7 +37,7 @@ namespace sextant::link {
 
 inline constexpr std::size_t kMissionChunkHeader = 9;
 inline constexpr std::size_t kMissionChunkData = kMaxPayload - kMissionChunkHeader;  // 87
-// The largest mission an image stages (the beacon mission is at most 841 bytes).
+// The largest mission an image stages (the beacon mission is at most 840 bytes).
 inline constexpr std::size_t kMaxMissionBytes = 1024;
 inline constexpr std::size_t kMaxMissionChunks = (kMaxMissionBytes + kMissionChunkData - 1) / kMissionChunkData;
 inline constexpr std::uint16_t kNoIndex = 0xFFFFu;

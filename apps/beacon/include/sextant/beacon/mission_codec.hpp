@@ -24,9 +24,8 @@ namespace sextant::beacon {
 
 inline constexpr std::uint8_t kMissionFormat = 1;
 // The longest mission: every array at the table's count.
-inline constexpr std::size_t kMaxMissionBytes =
-    1 + 16 * kMaxBeacons + 1 + 32 * kMaxObstacles + 16 + 8 + 8 + 8 + 1 + 8 + 1 + 16 * kMaxActions + 8 + 16 + 32 + 16 +
-    4 + 8;
+inline constexpr std::size_t kMaxMissionBytes = 1 + 16 * kMaxBeacons + 1 + 32 * kMaxObstacles + 16 + 8 + 8 + 8 + 1 + 8 +
+                                                1 + 16 * kMaxActions + 8 + 16 + 32 + 16 + 4 + 8;
 static_assert(kMaxMissionBytes <= link::kMaxMissionBytes, "a beacon mission must fit the link's staging");
 
 // The bytes written (0 when `out` is too small).

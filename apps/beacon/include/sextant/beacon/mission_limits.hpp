@@ -20,11 +20,11 @@ inline constexpr int kMaxSteps = 1000;
 // (link::MissionAckMsg::field), so existing values never change.
 enum class MissionField : std::uint16_t {
   none = 0,
-  format = 1,            // the mission format version of the upload
-  size = 2,              // the upload's length: bytes missing or left over
-  beacons = 3,           // the number of beacons
-  beacon = 4,            // a beacon's position
-  obstacles = 5,         // the number of obstacles
+  format = 1,     // the mission format version of the upload
+  size = 2,       // the upload's length: bytes missing or left over
+  beacons = 3,    // the number of beacons
+  beacon = 4,     // a beacon's position
+  obstacles = 5,  // the number of obstacles
   obstacle_center = 6,
   obstacle_radius = 7,
   obstacle_penalty = 8,

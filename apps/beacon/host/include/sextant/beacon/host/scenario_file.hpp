@@ -6,9 +6,11 @@
 // "FILE: JSON.PATH: expected ..., got ..." (exit code 3). Unknown keys are
 // rejected by name; "faults" is reserved for the fault-injection issue.
 #include <cstddef>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sextant/beacon/mission_limits.hpp"
 #include "sextant/beacon/scenario.hpp"
 
 namespace sextant::beacon::host {
@@ -21,9 +23,11 @@ inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 // Arrays and objects nested in one another (a scenario needs 3; "faults" may
 // hold more).
 inline constexpr int kMaxScenarioNesting = 64;
-// Coordinates beyond this are surely a mistake (and would lose precision).
-inline constexpr double kMaxCoordinate = 1e6;
-inline constexpr int kMaxSteps = 1000;
+// The ranges of the fields themselves are the mission's limits table,
+// shared with the firmware's check of an uploaded mission
+// (sextant/beacon/mission_limits.hpp).
+using beacon::kMaxCoordinate;
+using beacon::kMaxSteps;
 
 struct ScenarioFile {
   beacon::Scenario scenario = beacon::default_scenario();
@@ -37,5 +41,12 @@ ScenarioFile read_scenario(const std::string& path);
 ScenarioFile parse_scenario(const std::string& text, const std::string& name);
 // The scenario as JSON (every key; reading it back gives the same scenario).
 nlohmann::json scenario_to_json(const beacon::Scenario& scenario);
+
+// A mission field as scenario files spell it, the element's index in place
+// of "[]" (e.g. "obstacles[2].radius"), and its range as the reader's
+// messages say it (e.g. "a number in (0, 1e+06]"): how the host names a field
+// the firmware refused (the id of a mission_ack).
+std::string mission_field_path(beacon::MissionField field, std::uint16_t index);
+std::string mission_field_range(beacon::MissionField field);
 
 }  // namespace sextant::beacon::host

@@ -7,6 +7,8 @@
 //   --target aarch64:    the Linux executable under qemu-aarch64, stdin/stdout;
 //   --target native:     the host build of the Linux executable, no emulator
 //                        (a quick check of the link path).
+// Before the hello, the scenario's mission is uploaded over the link
+// (link/mission_upload.hpp); the firmware flies it from that hello on.
 // Same JSON as `sextant run` (docs/cli.md).
 #include <fcntl.h>
 #include <poll.h>
@@ -27,11 +29,14 @@
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
 #include "problems.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/host/faults.hpp"
 #include "sextant/beacon/host/scenario_file.hpp"
 #include "sextant/beacon/host/sim_board.hpp"
+#include "sextant/beacon/mission_codec.hpp"
 #include "sextant/link/frame.hpp"
 #include "sextant/link/messages.hpp"
+#include "sextant/link/mission_upload.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -41,12 +46,14 @@ namespace fs = std::filesystem;
 // The firmware as a child process speaking the link over two pipes.
 class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
  public:
-  RemoteFirmware(std::vector<std::string> argv, std::string target, double timeout_s)
-      : argv_(std::move(argv)), target_(std::move(target)), timeout_s_(timeout_s) {}
+  // `mission`: the bytes of the mission codec, uploaded before the hello.
+  RemoteFirmware(std::vector<std::string> argv, std::string target, double timeout_s, std::vector<std::uint8_t> mission)
+      : argv_(std::move(argv)), target_(std::move(target)), timeout_s_(timeout_s), mission_(std::move(mission)) {}
   ~RemoteFirmware() override { kill_child(); }
 
   void start(std::uint64_t seed, std::uint32_t max_steps) override {
     spawn();
+    upload();
     send(link::HelloMsg{seed, max_steps});
     link::Frame f = wait_for(link::MessageType::hello_ack, "hello_ack");
     if (link::decode(f, ack_) != Status::ok) throw std::runtime_error("pil: malformed hello_ack from the firmware");
@@ -106,6 +113,25 @@ class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
   }
 
  private:
+  // Sends the mission in chunks and waits for the firmware's one answer.
+  void upload() {
+    const std::size_t chunks = link::mission_chunk_count(mission_.size());
+    if (chunks == 0) throw std::runtime_error("pil: the mission does not fit an upload");
+    for (std::size_t i = 0; i < chunks; ++i) send(link::mission_chunk(mission_, beacon::kMissionFormat, 1, i));
+    link::MissionAckMsg ack;
+    if (link::decode(wait_for(link::MessageType::mission_ack, "mission_ack"), ack) != Status::ok) {
+      throw std::runtime_error("pil: malformed mission_ack from the firmware");
+    }
+    if (ack.result == link::MissionResult::accepted) return;
+    std::string why = std::string("pil: the firmware refused the mission: ") + link::to_string(ack.result);
+    if (ack.result == link::MissionResult::rejected_field) {
+      const beacon::MissionField field = beacon::field_from_id(ack.field);
+      why += ": " + beacon::host::mission_field_path(field, ack.index) + ": expected " +
+             beacon::host::mission_field_range(field);
+    }
+    throw std::runtime_error(why);
+  }
+
   void spawn() {
     int in[2], out[2];
     if (::pipe(in) != 0 || ::pipe(out) != 0) throw std::runtime_error("pil: pipe failed");
@@ -199,6 +225,7 @@ class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
   std::vector<std::string> argv_;
   std::string target_;
   double timeout_s_;
+  std::vector<std::uint8_t> mission_;
   pid_t pid_ = -1;
   int to_child_ = -1;
   int from_child_ = -1;
@@ -276,19 +303,23 @@ int cmd_pil(int argc, char** argv) {
     (void)closed_loop_problem(problem, "pil");
     beacon::host::ScenarioFile file;
     if (!scenario_path.empty()) file = beacon::host::read_scenario(scenario_path);
-    // The images carry the built-in scenario (apps/beacon firmware_profiles.hpp, BeaconImage):
-    // a scenario may change only the faults and the number of steps.
-    nlohmann::json wanted = beacon::host::scenario_to_json(file.scenario);
-    nlohmann::json built_in = beacon::host::scenario_to_json(beacon::default_scenario());
-    wanted.erase("steps");
-    built_in.erase("steps");
-    if (wanted != built_in) {
-      std::fprintf(stderr,
-                   "sextant pil: %s: the firmware images carry the built-in default mission; under pil a scenario "
-                   "may set only \"faults\" and \"steps\"\n",
-                   scenario_path.c_str());
-      return kExitUsage;
+    // The images run the mcu profile, which holds fewer beacons and
+    // obstacles than a scenario file may have: refused here, before any upload.
+    const beacon::MissionCapacity& capacity = beacon::McuFirmware::kMissionCapacity;
+    if (const beacon::MissionField over = beacon::over_capacity(file.scenario, capacity);
+        over != beacon::MissionField::none) {
+      const std::size_t held = over == beacon::MissionField::beacons     ? capacity.beacons
+                               : over == beacon::MissionField::obstacles ? capacity.obstacles
+                                                                         : capacity.actions;
+      const std::size_t got = over == beacon::MissionField::beacons     ? file.scenario.model.beacons.size()
+                              : over == beacon::MissionField::obstacles ? file.scenario.model.obstacles.size()
+                                                                        : file.scenario.model.actions.size();
+      throw InputError(file.source + ": " + beacon::limit(over).name + ": expected at most " + std::to_string(held) +
+                       " entries (the capacity of the firmware images' " + beacon::McuFirmware::kName +
+                       " profile), got " + std::to_string(got));
     }
+    std::vector<std::uint8_t> mission(beacon::kMaxMissionBytes);
+    mission.resize(beacon::encode_mission(file.scenario, mission));
     beacon::host::LoopOptions options;
     options.seed = seed;
     options.steps = steps > 0 ? steps : file.scenario.steps;
@@ -302,7 +333,7 @@ int cmd_pil(int argc, char** argv) {
                                                : "host-debug") +
                        " && cmake --build --preset ...)");
     }
-    RemoteFirmware remote(emulator_command(target, firmware), target, timeout_s);
+    RemoteFirmware remote(emulator_command(target, firmware), target, timeout_s, std::move(mission));
     const beacon::host::LoopResult result = beacon::host::run_closed_loop(file.scenario, options, remote);
     const nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
     for (const std::string& line : result.logs) std::fprintf(stderr, "firmware: %s\n", line.c_str());

@@ -17,3 +17,13 @@ if(SEXTANT_TARGET STREQUAL "host")
            COMMAND firmware_fuzz_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/frame_decoder)
   set_tests_properties(firmware_fuzz_corpus_replay PROPERTIES LABELS firmware)
 endif()
+
+# The mission upload's fuzz corpus (tests/fuzz/fuzz_mission_upload.cpp), replayed the same way.
+if(SEXTANT_TARGET STREQUAL "host")
+  add_executable(firmware_fuzz_mission_upload_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_mission_upload.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
+  target_link_libraries(firmware_fuzz_mission_upload_replay PRIVATE sextant_app_beacon sextant_firmware sextant_warnings)
+  add_test(NAME firmware_fuzz_mission_upload_replay
+           COMMAND firmware_fuzz_mission_upload_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/mission_upload)
+  set_tests_properties(firmware_fuzz_mission_upload_replay PROPERTIES LABELS firmware)
+endif()

@@ -8,7 +8,7 @@
 # tests/fuzz/corpus/TARGET,
 # then merges into that corpus the new inputs that add coverage (-merge=1,
 # counting edges only).
-# TARGET is one of: frame_decoder cassandra scenario deploy_prior.
+# TARGET is one of: frame_decoder mission_upload cassandra scenario deploy_prior.
 # The run's output is kept in build/fuzz/TARGET.log; a crash, hang, leak or
 # sanitizer report leaves its input in build/fuzz/artifacts/TARGET/ and makes
 # the script exit non-zero (after the merge). Extra arguments after SECONDS
@@ -16,7 +16,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-targets="frame_decoder cassandra scenario deploy_prior"
+targets="frame_decoder mission_upload cassandra scenario deploy_prior"
 if [ $# -lt 2 ] || ! [[ " $targets " == *" $1 "* ]] || ! [[ "$2" =~ ^[0-9]+$ ]]; then
   echo "usage: toolchain/fuzz.sh TARGET SECONDS [libFuzzer options...]  (TARGET: ${targets// /, })" >&2
   exit 2

@@ -2,6 +2,8 @@
 # clang (Debian's clang-14 + libclang-rt-14-dev; toolchain/bootstrap.sh
 # --fuzz installs them). One target per reader:
 #   fuzz_frame_decoder  the link's frame decoder (firmware/src/link)
+#   fuzz_mission_upload the mission upload: chunk staging (firmware/src/link) and
+#                       the beacon mission's decoder (apps/beacon/src/mission_codec.cpp)
 #   fuzz_cassandra      the Cassandra .POMDP reader (sim_host/io/cassandra_*)
 #   fuzz_scenario       the beacon scenario JSON reader (apps/beacon/host/src/scenario_file.cpp)
 #   fuzz_deploy_prior   the prior covariance CSV reader (sim_host/io/deploy_prior.cpp)
@@ -25,6 +27,17 @@ target_include_directories(fuzz_frame_decoder PRIVATE ${root}/firmware/include $
 target_compile_options(fuzz_frame_decoder PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
 target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# The mission upload: embedded code, built like the frame decoder.
+add_executable(fuzz_mission_upload fuzz_mission_upload.cpp
+  ${root}/firmware/src/link/crc16.cpp ${root}/firmware/src/link/frame.cpp ${root}/firmware/src/link/messages.cpp
+  ${root}/firmware/src/link/mission_upload.cpp ${root}/apps/beacon/src/mission_codec.cpp
+  ${root}/apps/beacon/src/scenario.cpp ${root}/apps/beacon/src/beacon_model.cpp ${root}/core/src/panic.cpp)
+target_include_directories(fuzz_mission_upload PRIVATE ${root}/firmware/include ${root}/hal/include
+  ${root}/core/include ${root}/apps/beacon/include)
+target_compile_options(fuzz_mission_upload PRIVATE -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=all -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
+target_link_options(fuzz_mission_upload PRIVATE -fsanitize=fuzzer,address,undefined)
 
 # The host readers: compiled here from their sources (with exceptions and
 # RTTI, like sim_host) together with the few core sources they use.

@@ -142,3 +142,22 @@ TEST_CASE("scenario limits: a file larger than kMaxScenarioBytes is refused befo
   CHECK_THROWS_WITH_AS(parse_scenario(text, "big.json"), "big.json: file: expected at most 1048576 bytes, got 1048597",
                        sextant::cli::InputError);
 }
+
+TEST_CASE("a field the firmware refuses is named and ranged as the reader names and ranges it") {
+  using sextant::beacon::MissionField;
+  using sextant::beacon::host::mission_field_path;
+  using sextant::beacon::host::mission_field_range;
+  CHECK(mission_field_path(MissionField::obstacle_radius, 2) == "obstacles[2].radius");
+  CHECK(mission_field_path(MissionField::action, 0) == "actions[0]");
+  CHECK(mission_field_path(MissionField::discount, 0xFFFF) == "discount");
+  // The same words as the reader's message for the same field of a file.
+  const std::string radius = error_of("negative_radius.json");
+  CHECK(radius.find("obstacles[2].radius: expected " + mission_field_range(MissionField::obstacle_radius)) !=
+        std::string::npos);
+  const std::string discount = error_of("discount_above_one.json");
+  CHECK(discount.find("discount: expected " + mission_field_range(MissionField::discount)) != std::string::npos);
+  const std::string steps = error_of("zero_steps.json");
+  CHECK(steps.find("steps: expected " + mission_field_range(MissionField::steps)) != std::string::npos);
+  const std::string beacons = error_of("too_many_beacons.json");
+  CHECK(beacons.find("beacons: expected " + mission_field_range(MissionField::beacons)) != std::string::npos);
+}

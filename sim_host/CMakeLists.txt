@@ -27,6 +27,7 @@ add_library(sextant_host STATIC
   cli/problem_tabular.cpp
   cli/problem_tiger.cpp
   cli/problems.cpp
+  cli/remote_firmware.cpp
   cli/sparse_cli.cpp
   planning/exact_session.cpp
   planning/sparse_planners.cpp

@@ -12,13 +12,18 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_stats.hpp"
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
 #include "painted_stack.hpp"
+#include "remote_firmware.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/host/scenario_file.hpp"
 #include "sextant/beacon/host/sim_board.hpp"
@@ -35,6 +40,9 @@ struct SoakOptions {
   std::string planner = "adaptive";
   std::string scenario_path;
   beacon::host::FaultFlags faults;
+  std::string target = "host";  // host: in process; native, aarch64, mps2-an500: the image behind the link
+  std::string firmware_path;
+  double timeout_s = 120.0;
   bool json = false;
   int progress_every = 50;
 };
@@ -90,16 +98,24 @@ struct Progress {
   std::atomic<int> overruns{0};
 };
 
-SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultConfig& faults, const SoakOptions& o,
-                PaintedStackThread& thread, Progress& progress) {
+// The in-process firmware the soak flies on the host target.
+std::unique_ptr<beacon::host::FirmwareEndpoint> in_process_firmware(const beacon::host::ScenarioFile& sc,
+                                                                    const SoakOptions& o) {
   const bool mcu = o.profile == "mcu";
   firmware::MissionConfig config = mcu ? beacon::McuFirmware::config() : beacon::DefaultFirmware::config();
   config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
   const auto planner = o.planner == "full" ? beacon::host::PlannerKind::full : beacon::host::PlannerKind::adaptive;
-  auto fw = beacon::host::make_in_process_firmware(
+  return beacon::host::make_in_process_firmware(
       sc.scenario, mcu ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile, planner, config,
       true);
+}
 
+// Flies the missions on `fw`. The deadline counts only in process: behind
+// the link the images plan by their iteration budget, and the cycle's wall
+// time is the emulator's.
+SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultConfig& faults, const SoakOptions& o,
+                beacon::host::FirmwareEndpoint& fw, const PaintedStackThread& thread, Progress& progress) {
+  const bool in_process = o.target == "host";
   SoakTotals totals;
   std::uint64_t clock_us = 0;  // the robot's clock runs on from mission to mission
   heap_count::arm();
@@ -116,9 +132,9 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
       lo.on_cycle = [&](const beacon::host::CycleInfo& c) {
         const double ms = c.wall_s * 1000.0;
         totals.cycle_ms.push_back(ms);
-        if (ms > o.deadline_ms) ++totals.overruns;
+        if (in_process && ms > o.deadline_ms) ++totals.overruns;
       };
-      const beacon::host::LoopResult r = beacon::host::run_closed_loop(sc.scenario, lo, *fw);
+      const beacon::host::LoopResult r = beacon::host::run_closed_loop(sc.scenario, lo, fw);
       clock_us += static_cast<std::uint64_t>(lo.steps + 1) * lo.period_us;
       fig.seed = lo.seed;
       fig.total_reward = r.total_reward;
@@ -140,7 +156,7 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
     const std::size_t free1 = heap_count::deallocations();
     fig.heap_blocks_left = static_cast<long>(alloc1 - alloc0) - static_cast<long>(free1 - free0);
     fig.stack_high_water = thread.high_water();
-    if (const auto pool = fw->pool_use()) {
+    if (const auto pool = fw.pool_use()) {
       totals.has_pool = true;
       totals.pool_capacity = pool->capacity;
       fig.pool_high_water = pool->high_water;
@@ -177,7 +193,8 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   j["first_seed"] = o.seed;
   j["profile"] = o.profile;
   j["planner"] = o.planner;
-  j["deadline_ms"] = o.deadline_ms;
+  j["target"] = o.target;
+  j["deadline_ms"] = o.target == "host" ? nlohmann::json(o.deadline_ms) : nlohmann::json(nullptr);
   j["fault_mix"] = beacon::host::faults_to_json(faults);
   j["faults_injected"] = beacon::host::to_json(t.faults);
   j["goal_without_collision"] = successes;
@@ -189,10 +206,12 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   j["longest_hold_run"] = longest_hold_run;
   j["cycles"] = t.cycle_ms.size();
   j["cycle_ms"] = {{"median", median(t.cycle_ms)}, {"p99", quantile(t.cycle_ms, 0.99)}, {"max", cycle_max}};
-  j["deadline_overruns"] = t.overruns;
-  j["stack_high_water_bytes"] = {{"after_first_mission", first.stack_high_water},
-                                 {"after_last_mission", last.stack_high_water},
-                                 {"stack_bytes", 0}};
+  if (o.target == "host") {
+    j["deadline_overruns"] = t.overruns;
+    j["stack_high_water_bytes"] = {{"after_first_mission", first.stack_high_water},
+                                   {"after_last_mission", last.stack_high_water},
+                                   {"stack_bytes", 0}};
+  }
   if (t.has_pool) {
     j["pool_high_water_nodes"] = {{"after_first_mission", first.pool_high_water},
                                   {"after_last_mission", last.pool_high_water},
@@ -215,6 +234,17 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   return j;
 }
 
+// The M7 image's report at exit, "mps2-an500: stack used N of M bytes"
+// (firmware/boards/mps2_an500/no_heap.cpp): N and M.
+std::optional<std::pair<std::size_t, std::size_t>> image_stack_report(const std::string& text) {
+  const std::string key = "stack used ";
+  const std::size_t at = text.rfind(key);
+  if (at == std::string::npos) return std::nullopt;
+  unsigned long used = 0, reserve = 0;
+  if (std::sscanf(text.c_str() + at + key.size(), "%lu of %lu", &used, &reserve) != 2) return std::nullopt;
+  return std::make_pair(static_cast<std::size_t>(used), static_cast<std::size_t>(reserve));
+}
+
 }  // namespace
 
 int bench_soak(int argc, char** argv) {
@@ -235,6 +265,13 @@ int bench_soak(int argc, char** argv) {
   app.add_option("--scenario", o.scenario_path, "beacon scenario file (JSON); default: the built-in one");
   app.add_option("--progress-every", o.progress_every, "a progress line on stderr every this many missions (0: none)")
       ->check(CLI::Range(0, 1000000));
+  app.add_option("--target", o.target,
+                 "host (default: the firmware in this process) or native, aarch64, mps2-an500 (the image behind the "
+                 "link, kept running from mission to mission)")
+      ->check(CLI::IsMember({"host", "native", "aarch64", "mps2-an500"}));
+  app.add_option("--firmware", o.firmware_path, "the image for --target (default: the README build's)");
+  app.add_option("--timeout", o.timeout_s, "seconds to wait for each answer of the image")
+      ->check(finite_range(1.0, 3600.0));
   add_fault_flags(app, o.faults);
   app.add_flag("--json", o.json, "one JSON object on stdout");
   if (auto code = parse_arguments(app, argc, argv)) return *code;
@@ -245,6 +282,31 @@ int bench_soak(int argc, char** argv) {
     beacon::host::FaultConfig base = default_soak_faults();
     if (!sc.faults.is_null() && !sc.faults.empty()) base = beacon::host::faults_from_json(sc.faults, sc.source);
     const beacon::host::FaultConfig faults = beacon::host::apply_fault_flags(base, o.faults);
+
+    const bool in_process = o.target == "host";
+    if (!in_process) {
+      // The images fly what they were built with: the mcu profile's adaptive
+      // planner, by its iteration budget.
+      if (app.count("--deadline-ms") > 0)
+        throw UsageError("--deadline-ms: only --target host; the images plan by their iteration budget");
+      if (o.profile != "mcu") throw UsageError("--profile: the images run the mcu profile");
+      if (o.planner != "adaptive") throw UsageError("--planner: the images run the adaptive planner");
+    }
+    std::unique_ptr<beacon::host::FirmwareEndpoint> fw;
+    RemoteFirmware* remote = nullptr;
+    if (in_process) {
+      fw = in_process_firmware(sc, o);
+    } else {
+      RemoteOptions ro;
+      ro.timeout_s = o.timeout_s;
+      ro.keep_alive = true;
+      ro.capture_stderr = o.target == "mps2-an500";
+      const std::filesystem::path image = firmware_image(o.target, o.firmware_path);
+      auto r =
+          std::make_unique<RemoteFirmware>(emulator_command(o.target, image), o.target, mission_for_images(sc), ro);
+      remote = r.get();
+      fw = std::move(r);
+    }
 
     PaintedStackThread thread(std::size_t{8} << 20);
     SoakTotals totals;
@@ -258,16 +320,29 @@ int bench_soak(int argc, char** argv) {
       std::fprintf(stderr, "soak: %d/%d missions, %d reached the goal without collision, %d overruns\n", done,
                    o.missions, progress.successes.load(), progress.overruns.load());
     };
-    thread.run([&] { totals = soak(sc, faults, o, thread, progress); }, report_progress);
+    thread.run([&] { totals = soak(sc, faults, o, *fw, thread, progress); }, report_progress);
     nlohmann::json j = report(totals, o, faults);
-    j["stack_high_water_bytes"]["stack_bytes"] = thread.size();
+    if (in_process) {
+      j["stack_high_water_bytes"]["stack_bytes"] = thread.size();
+    } else {
+      remote->shutdown();
+      j["firmware"] = remote->describe();
+      if (const auto stack = image_stack_report(remote->child_stderr())) {
+        j["image_stack_used_bytes"] = {{"after_last_mission", stack->first}, {"reserve", stack->second}};
+      }
+    }
     if (o.json) {
       print_json(j);
       return kExitOk;
     }
-    std::printf("soak: %d missions (seeds %llu..%llu), %s profile, %s planner, deadline %.1f ms\n", o.missions,
+    std::printf("soak: %d missions (seeds %llu..%llu) on %s, %s profile, %s planner", o.missions,
                 static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed + o.missions - 1),
-                o.profile.c_str(), o.planner.c_str(), o.deadline_ms);
+                o.target.c_str(), o.profile.c_str(), o.planner.c_str());
+    if (in_process) {
+      std::printf(", deadline %.1f ms\n", o.deadline_ms);
+    } else {
+      std::printf(", by the images' iteration budget\n");
+    }
     std::printf("  goal without collision  %d/%d\n", j["goal_without_collision"].get<int>(), o.missions);
     std::printf("  collisions              %d\n", j["collisions"].get<int>());
     std::printf(
@@ -275,12 +350,22 @@ int bench_soak(int argc, char** argv) {
         "cycles\n",
         j["holds"].get<int>(), j["missions_with_holds"].get<int>(), j["resumes_after_hold"].get<int>(),
         j["missions_ended_holding"].get<int>(), j["longest_hold_run"].get<int>());
-    std::printf("  cycles                  %zu: median %.3f ms, p99 %.3f ms, max %.3f ms; overruns %d\n",
-                totals.cycle_ms.size(), j["cycle_ms"]["median"].get<double>(), j["cycle_ms"]["p99"].get<double>(),
-                j["cycle_ms"]["max"].get<double>(), totals.overruns);
-    std::printf("  stack high-water        %zu bytes after the first mission, %zu after the last\n",
-                j["stack_high_water_bytes"]["after_first_mission"].get<std::size_t>(),
-                j["stack_high_water_bytes"]["after_last_mission"].get<std::size_t>());
+    std::printf("  cycles                  %zu: median %.3f ms, p99 %.3f ms, max %.3f ms", totals.cycle_ms.size(),
+                j["cycle_ms"]["median"].get<double>(), j["cycle_ms"]["p99"].get<double>(),
+                j["cycle_ms"]["max"].get<double>());
+    if (in_process) {
+      std::printf("; overruns %d\n", totals.overruns);
+      std::printf("  stack high-water        %zu bytes after the first mission, %zu after the last\n",
+                  j["stack_high_water_bytes"]["after_first_mission"].get<std::size_t>(),
+                  j["stack_high_water_bytes"]["after_last_mission"].get<std::size_t>());
+    } else {
+      std::printf(" (wall clock, emulated)\n");
+    }
+    if (j.contains("image_stack_used_bytes")) {
+      std::printf("  image stack used        %zu of %zu bytes after the last mission\n",
+                  j["image_stack_used_bytes"]["after_last_mission"].get<std::size_t>(),
+                  j["image_stack_used_bytes"]["reserve"].get<std::size_t>());
+    }
     if (j.contains("pool_high_water_nodes")) {
       std::printf("  pool high-water         %zu nodes after the first mission, %zu after the last (capacity %zu)\n",
                   j["pool_high_water_nodes"]["after_first_mission"].get<std::size_t>(),

@@ -10,17 +10,8 @@
 // Before the hello, the scenario's mission is uploaded over the link
 // (link/mission_upload.hpp); the firmware flies it from that hello on.
 // Same JSON as `sextant run` (docs/cli.md).
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -29,250 +20,12 @@
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
 #include "problems.hpp"
-#include "sextant/beacon/firmware_profiles.hpp"
+#include "remote_firmware.hpp"
 #include "sextant/beacon/host/faults.hpp"
 #include "sextant/beacon/host/scenario_file.hpp"
 #include "sextant/beacon/host/sim_board.hpp"
-#include "sextant/beacon/mission_codec.hpp"
-#include "sextant/link/frame.hpp"
-#include "sextant/link/messages.hpp"
-#include "sextant/link/mission_upload.hpp"
 
 namespace sextant::cli {
-namespace {
-
-namespace fs = std::filesystem;
-
-// The firmware as a child process speaking the link over two pipes.
-class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
- public:
-  // `mission`: the bytes of the mission codec, uploaded before the hello.
-  RemoteFirmware(std::vector<std::string> argv, std::string target, double timeout_s, std::vector<std::uint8_t> mission)
-      : argv_(std::move(argv)), target_(std::move(target)), timeout_s_(timeout_s), mission_(std::move(mission)) {}
-  ~RemoteFirmware() override { kill_child(); }
-
-  void start(std::uint64_t seed, std::uint32_t max_steps) override {
-    spawn();
-    upload();
-    send(link::HelloMsg{seed, max_steps});
-    link::Frame f = wait_for(link::MessageType::hello_ack, "hello_ack");
-    if (link::decode(f, ack_) != Status::ok) throw std::runtime_error("pil: malformed hello_ack from the firmware");
-    if (ack_.protocol_version != link::kProtocolVersion) {
-      throw std::runtime_error("pil: firmware speaks link protocol " + std::to_string(ack_.protocol_version) +
-                               ", the host " + std::to_string(link::kProtocolVersion));
-    }
-  }
-
-  beacon::host::CycleOutput cycle(const link::TickMsg& tick) override {
-    pending_ = {};
-    send(tick);
-    for (;;) {
-      link::Frame f = wait_for(link::MessageType::command, "command");
-      link::CommandMsg cmd;
-      if (link::decode(f, cmd) != Status::ok) throw std::runtime_error("pil: malformed command from the firmware");
-      if (cmd.step != tick.step) continue;  // an answer to an older (repeated) tick
-      beacon::host::CycleOutput out = std::move(pending_);
-      out.command = cmd;
-      return out;
-    }
-  }
-
-  void stop() override {
-    std::array<std::uint8_t, link::kMaxFrameSize> buf{};
-    const std::size_t n = link::encode_shutdown(sequence_++, buf);
-    write_all(buf.data(), n);
-    ::close(to_child_);
-    to_child_ = -1;
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (::waitpid(pid_, &status, WNOHANG) == 0) {
-      if (std::chrono::steady_clock::now() > deadline) {
-        kill_child();
-        throw std::runtime_error("pil: the firmware did not exit after shutdown");
-      }
-      ::usleep(10000);
-    }
-    pid_ = -1;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      throw std::runtime_error("pil: the firmware ended with status " +
-                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)));
-    }
-  }
-
-  nlohmann::json describe() const override {
-    return {
-        {"profile", "mcu"},
-        {"planner", "adaptive"},
-        {"particles", ack_.particles},
-        {"obs_samples", ack_.obs_samples},
-        {"depth", ack_.depth},
-        {"workspace_bytes", ack_.workspace_bytes},
-        {"where", target_},
-        {"link",
-         {{"frames", stats_.frames}, {"crc_errors", stats_.crc_errors}, {"bytes_discarded", stats_.bytes_discarded}}}};
-  }
-
- private:
-  // Sends the mission in chunks and waits for the firmware's one answer.
-  void upload() {
-    const std::size_t chunks = link::mission_chunk_count(mission_.size());
-    if (chunks == 0) throw std::runtime_error("pil: the mission does not fit an upload");
-    for (std::size_t i = 0; i < chunks; ++i) send(link::mission_chunk(mission_, beacon::kMissionFormat, 1, i));
-    link::MissionAckMsg ack;
-    if (link::decode(wait_for(link::MessageType::mission_ack, "mission_ack"), ack) != Status::ok) {
-      throw std::runtime_error("pil: malformed mission_ack from the firmware");
-    }
-    if (ack.result == link::MissionResult::accepted) return;
-    std::string why = std::string("pil: the firmware refused the mission: ") + link::to_string(ack.result);
-    if (ack.result == link::MissionResult::rejected_field) {
-      const beacon::MissionField field = beacon::field_from_id(ack.field);
-      why += ": " + beacon::host::mission_field_path(field, ack.index) + ": expected " +
-             beacon::host::mission_field_range(field);
-    }
-    throw std::runtime_error(why);
-  }
-
-  void spawn() {
-    int in[2], out[2];
-    if (::pipe(in) != 0 || ::pipe(out) != 0) throw std::runtime_error("pil: pipe failed");
-    pid_ = ::fork();
-    if (pid_ < 0) throw std::runtime_error("pil: fork failed");
-    if (pid_ == 0) {
-      ::dup2(in[0], STDIN_FILENO);
-      ::dup2(out[1], STDOUT_FILENO);
-      ::close(in[0]);
-      ::close(in[1]);
-      ::close(out[0]);
-      ::close(out[1]);
-      std::vector<char*> args;
-      for (std::string& a : argv_) args.push_back(a.data());
-      args.push_back(nullptr);
-      ::execvp(args[0], args.data());
-      std::fprintf(stderr, "pil: cannot run %s: %s\n", args[0], std::strerror(errno));
-      ::_exit(127);
-    }
-    ::close(in[0]);
-    ::close(out[1]);
-    to_child_ = in[1];
-    from_child_ = out[0];
-    ::signal(SIGPIPE, SIG_IGN);
-  }
-
-  void kill_child() {
-    if (to_child_ >= 0) ::close(to_child_);
-    if (from_child_ >= 0) ::close(from_child_);
-    to_child_ = from_child_ = -1;
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-    }
-  }
-
-  template <typename Message>
-  void send(const Message& m) {
-    std::array<std::uint8_t, link::kMaxFrameSize> buf{};
-    const std::size_t n = link::encode_message(m, sequence_++, buf);
-    if (n == 0) throw std::runtime_error("pil: message does not fit a frame");
-    write_all(buf.data(), n);
-  }
-
-  void write_all(const std::uint8_t* data, std::size_t size) {
-    std::size_t done = 0;
-    while (done < size) {
-      const ssize_t n = ::write(to_child_, data + done, size - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw std::runtime_error("pil: the firmware stopped reading (it exited?)");
-      done += static_cast<std::size_t>(n);
-    }
-  }
-
-  // Reads frames until one of `type` arrives; telemetry and logs on the way
-  // are kept for the cycle's output. Fails after timeout_s without progress.
-  link::Frame wait_for(link::MessageType type, const char* what) {
-    std::array<std::uint8_t, 256> chunk{};
-    link::Frame f;
-    for (;;) {
-      while (decoder_.next(f)) {
-        stats_ = decoder_.stats();
-        if (f.type == static_cast<std::uint8_t>(type)) return f;
-        if (f.type == static_cast<std::uint8_t>(link::MessageType::telemetry)) {
-          hal::StepRecord r;
-          if (link::decode(f, r) == Status::ok) pending_.records.push_back(r);
-        } else if (f.type == static_cast<std::uint8_t>(link::MessageType::log)) {
-          link::LogMsg m;
-          if (link::decode(f, m) == Status::ok) pending_.logs.emplace_back(m.text.data());
-        }
-      }
-      pollfd p{from_child_, POLLIN, 0};
-      const int ready = ::poll(&p, 1, static_cast<int>(timeout_s_ * 1000.0));
-      if (ready == 0) {
-        throw std::runtime_error(std::string("pil: no ") + what + " from the firmware within " +
-                                 std::to_string(timeout_s_) + " s");
-      }
-      if (ready < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error("pil: poll failed");
-      }
-      const ssize_t n = ::read(from_child_, chunk.data(),
-                               std::min(chunk.size(), link::FrameDecoder::kBufferSize - decoder_.buffered()));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw std::runtime_error(std::string("pil: the firmware exited before sending its ") + what);
-      (void)decoder_.write(std::span<const std::uint8_t>(chunk.data(), static_cast<std::size_t>(n)));
-    }
-  }
-
-  std::vector<std::string> argv_;
-  std::string target_;
-  double timeout_s_;
-  std::vector<std::uint8_t> mission_;
-  pid_t pid_ = -1;
-  int to_child_ = -1;
-  int from_child_ = -1;
-  std::uint16_t sequence_ = 0;
-  link::FrameDecoder decoder_;
-  link::DecoderStats stats_{};
-  link::HelloAckMsg ack_{};
-  beacon::host::CycleOutput pending_;
-};
-
-// The build tree holding the `sextant` binary, and the image the README's
-// build makes for `target` next to it (build/<preset>/...).
-fs::path default_firmware(const std::string& target) {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path build_root = self.parent_path().parent_path();
-  if (target == "mps2-an500") return build_root / "cortex-m7" / "sextant_firmware_mps2_an500.elf";
-  if (target == "aarch64") return build_root / "aarch64" / "sextant_firmware_linux";
-  return self.parent_path() / "sextant_firmware_linux";
-}
-
-std::vector<std::string> emulator_command(const std::string& target, const fs::path& firmware) {
-  if (target == "mps2-an500") {
-    // UART0 is the link on stdio; semihosting (panic messages, exit code) on stderr.
-    return {"qemu-system-arm",
-            "-M",
-            "mps2-an500",
-            "-cpu",
-            "cortex-m7",
-            "-display",
-            "none",
-            "-monitor",
-            "none",
-            "-serial",
-            "stdio",
-            "-chardev",
-            "file,id=semihosting,path=/dev/stderr",
-            "-semihosting-config",
-            "enable=on,target=native,chardev=semihosting",
-            "-kernel",
-            firmware.string()};
-  }
-  if (target == "aarch64") return {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu", firmware.string()};
-  return {firmware.string()};
-}
-
-}  // namespace
 
 int cmd_pil(int argc, char** argv) {
   CLI::App app{"The mission with the firmware under emulation (processor in the loop)", "sextant pil"};
@@ -303,37 +56,16 @@ int cmd_pil(int argc, char** argv) {
     (void)closed_loop_problem(problem, "pil");
     beacon::host::ScenarioFile file;
     if (!scenario_path.empty()) file = beacon::host::read_scenario(scenario_path);
-    // The images run the mcu profile, which holds fewer beacons and
-    // obstacles than a scenario file may have: refused here, before any upload.
-    const beacon::MissionCapacity& capacity = beacon::McuFirmware::kMissionCapacity;
-    if (const beacon::MissionField over = beacon::over_capacity(file.scenario, capacity);
-        over != beacon::MissionField::none) {
-      const std::size_t held = over == beacon::MissionField::beacons     ? capacity.beacons
-                               : over == beacon::MissionField::obstacles ? capacity.obstacles
-                                                                         : capacity.actions;
-      const std::size_t got = over == beacon::MissionField::beacons     ? file.scenario.model.beacons.size()
-                              : over == beacon::MissionField::obstacles ? file.scenario.model.obstacles.size()
-                                                                        : file.scenario.model.actions.size();
-      throw InputError(file.source + ": " + beacon::limit(over).name + ": expected at most " + std::to_string(held) +
-                       " entries (the capacity of the firmware images' " + beacon::McuFirmware::kName +
-                       " profile), got " + std::to_string(got));
-    }
-    std::vector<std::uint8_t> mission(beacon::kMaxMissionBytes);
-    mission.resize(beacon::encode_mission(file.scenario, mission));
+    std::vector<std::uint8_t> mission = mission_for_images(file);
     beacon::host::LoopOptions options;
     options.seed = seed;
     options.steps = steps > 0 ? steps : file.scenario.steps;
     options.faults =
         beacon::host::apply_fault_flags(beacon::host::faults_from_json(file.faults, file.source), fault_flags);
-    const fs::path firmware = firmware_path.empty() ? default_firmware(target) : fs::path(firmware_path);
-    if (!fs::is_regular_file(firmware)) {
-      throw InputError(firmware.string() + ": firmware: expected the " + target + " image (build it: cmake --preset " +
-                       (target == "mps2-an500" ? "cortex-m7"
-                        : target == "aarch64"  ? "aarch64"
-                                               : "host-debug") +
-                       " && cmake --build --preset ...)");
-    }
-    RemoteFirmware remote(emulator_command(target, firmware), target, timeout_s, std::move(mission));
+    const std::filesystem::path firmware = firmware_image(target, firmware_path);
+    RemoteOptions remote_options;
+    remote_options.timeout_s = timeout_s;
+    RemoteFirmware remote(emulator_command(target, firmware), target, std::move(mission), remote_options);
     const beacon::host::LoopResult result = beacon::host::run_closed_loop(file.scenario, options, remote);
     const nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
     for (const std::string& line : result.logs) std::fprintf(stderr, "firmware: %s\n", line.c_str());

@@ -48,6 +48,29 @@ assert abs(soak["total_reward"] - run["total_reward"]) < 1e-9, (soak["total_rewa
 PY
 done
 
+# The same on a firmware image behind the link, kept running from mission to
+# mission (a new upload and hello each time): each mission flies as a fresh
+# `sextant pil` of its seed. The host build makes the native image.
+image="$(dirname "$SEXTANT")/sextant_firmware_linux"
+if [[ -x "$image" ]]; then
+  expect_exit 0 bench soak --target native --missions 3 --dropout 0 --outliers 0 --stuck 0 --delay 0 --nan 0 \
+    --progress-every 0 --json
+  cp "$SCRATCH/out" "$SCRATCH/soak_native.json"
+  for seed in 1 2 3; do
+    expect_exit 0 pil --target native --seed "$seed" --json
+    python3 - "$SCRATCH/soak_native.json" "$SCRATCH/out" "$seed" <<'PY' || fail "native soak mission $seed differs from pil"
+import json, sys
+soak = json.load(open(sys.argv[1]))["per_mission"][int(sys.argv[3]) - 1]
+pil = json.load(open(sys.argv[2]))
+assert soak["collisions"] == pil["collisions"] and abs(soak["total_reward"] - pil["total_reward"]) < 1e-9, (soak, pil)
+PY
+  done
+  expect_exit 2 bench soak --target native --deadline-ms 20
+  expect_contains "$SCRATCH/err" "--deadline-ms"
+else
+  echo "soak: no native image next to $SEXTANT; the behind-the-link part is skipped" >&2
+fi
+
 # Bad input is refused by name.
 expect_exit 2 bench soak --missions 0
 expect_contains "$SCRATCH/err" "--missions"

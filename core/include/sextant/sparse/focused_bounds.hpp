@@ -1,0 +1,49 @@
+#pragma once
+// The cheap bounds of the focused planner (docs/algorithm.md section 10): an
+// interval on the full sparse planner's value of a node it has not expanded,
+// valid for the very samples the full planner draws, not only in expectation.
+//
+// Every particle of a posterior below a propagated node p is one of p's
+// propagated particles (reweighting and resampling only choose among them),
+// and every weighted mean lies between the least and the greatest of the
+// values it averages. So the full planner's value of any child of p is
+// bracketed by the extremes over p's propagated particles of the next reward,
+// plus per-step bounds on the rewards further down. Those come from the
+// optional model hook below, or from max_abs_reward() when a model has none.
+#include <cmath>
+#include <limits>
+
+#include "sextant/model/generative_model.hpp"
+#include "sextant/model/knowledge.hpp"
+
+namespace sextant::sparse {
+
+// Optional model hook for the focused planner, in addition to
+// model/knowledge.hpp:
+//
+//   RewardReach reward_reach(const State& x, int steps, int blind_action) const;
+//       hi >= R(y, b) for every action b and every state y the model can reach
+//       from x in `steps` steps under any actions and any noise draw it can
+//       produce; lo <= R(y, b) for every b and every y it can reach from x by
+//       `steps` repetitions of `blind_action`. Per step, not summed: the
+//       planner takes the extremes over a node's particles step by step,
+//       which is what keeps them valid under the tree's reweighting (the
+//       maximum over the particles of a summed trajectory bound is not a bound
+//       on a reweighted tree's value).
+struct RewardReach {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+template <typename M>
+concept HasRewardReach = requires(const M& m, const typename M::State& x, int steps, int action) {
+  { m.reward_reach(x, steps, action) } -> std::convertible_to<RewardReach>;
+};
+
+// Widens a bound computed in floating point past the rounding of the full
+// planner's weighted means (a mean of equal values can round one ulp above
+// them): far more than the rounding, far less than any gap that matters.
+inline double widen_up(double v) { return std::isfinite(v) ? v + 1e-9 * (1.0 + std::fabs(v)) : v; }
+inline double widen_down(double v) { return std::isfinite(v) ? v - 1e-9 * (1.0 + std::fabs(v)) : v; }
+
+}  // namespace sextant::sparse

@@ -1,0 +1,479 @@
+#pragma once
+// The focused sparse planner (docs/algorithm.md section 10): best-first, on a
+// tree grown lazily, with bounds on the FULL sparse planner's values on the
+// same samples (full_planner.hpp), so that a certified action is the full
+// planner's argmax for the same C, N, d and seed.
+//
+// The tree is the full planner's tree: the same node keys, so the same draws,
+// and the engine's functions build every node the way the full planner does.
+// A posterior, once opened, holds r(b_u, a) and an interval [lb, ub] on the
+// full planner's Q_hat(u, a) for every action. A propagated node it has not
+// expanded is valued by the cheap bounds of focused_bounds.hpp; expanding it
+// builds its C children (or, at depth d - 1, evaluates its C leaves exactly).
+// The intervals of an expanded node are the full planner's own formula,
+// r + gamma * ((sum_j V_j) * (1/C)), over its children's bounds in the same
+// order: IEEE arithmetic is monotone in each operand, so the computed bounds
+// bracket the computed value, and once every child is exact they equal it bit
+// for bit.
+//
+// Each trial walks down from the root along the interval that decides it -
+// at the root the leader (highest lb) or its strongest rival (highest other
+// ub), whichever is wider; at a posterior the action with the highest ub; at
+// a propagated node the widest child - and expands the first unexpanded
+// propagated node it meets; the bounds are then recomputed on the way back
+// up. It stops when the leader's lb reaches every other action's ub (the
+// full planner's argmax takes the first of equal values: lb = ub certifies
+// against a later action only), when nothing is left to expand (the pool is
+// full) or when the deadline passes. Any stop returns the leader, its regret
+// bound and whether it is certified: a deadline never leaves the robot
+// without an action.
+#include <cstdint>
+#include <limits>
+
+#include "sextant/base/deadline.hpp"
+#include "sextant/base/pool.hpp"
+#include "sextant/sparse/focused_bounds.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/sparse_engine.hpp"
+
+namespace sextant::sparse {
+
+// What a focused session did, beyond SparseResult.
+struct FocusedStats {
+  std::uint64_t trials = 0;
+  std::uint64_t expanded_nodes = 0;       // propagated nodes expanded
+  std::uint64_t exact_leaf_nodes = 0;     // of those, at depth d - 1: their C leaves evaluated
+  std::uint64_t opened_posteriors = 0;    // posteriors built and bounded (the root included)
+};
+
+template <model::GenerativeModel Model, typename Profile>
+class FocusedSparsePlanner {
+  using Engine = SparseEngine<Model, Profile>;
+  static constexpr int kA = Profile::kMaxActions;
+
+ public:
+  using State = typename Model::State;
+  using Result = SparseResult<kA>;
+  static constexpr const char* kName = "focused";  // reports name the planner by this
+
+  // One planning session from `root`; no heap. The deadline is read before
+  // every trial and must be a named object (a temporary does not bind).
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline& deadline) {
+    const typename Engine::Session session(engine_);
+    Result result;
+    stats_ = {};
+    if (!engine_.begin(model, params, deadline) || root.size() == 0) {
+      result.status = Status::invalid_argument;
+      return result;
+    }
+    setup(model, params);
+    engine_.set_root(root);
+    root_ = pool_.allocate();
+    pool_[root_].key = kSparseRootKey;
+    engine_.prepare(0, kSparseRootKey);
+    level_valid_[0] = true;
+    level_key_[0] = kSparseRootKey;
+    open(0, root_);
+
+    result.num_actions = num_actions_;
+    result.outcome = Outcome::pool_exhausted;
+    result.status = Status::capacity_exceeded;
+    while (true) {
+      if (certified()) {
+        result.outcome = exact_tie() ? Outcome::tie : Outcome::separated;
+        result.status = Status::ok;
+        break;
+      }
+      if (deadline.expired()) {
+        result.outcome = Outcome::deadline;
+        result.status = Status::deadline_reached;
+        break;
+      }
+      if (!trial()) break;
+    }
+    fill(result, model, params);
+    return result;
+  }
+
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params) {
+    const NoDeadline none;
+    return plan(model, root, params, none);
+  }
+  template <std::size_t M>
+  Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
+              const Deadline&& deadline) = delete;
+
+  const FocusedStats& stats() const { return stats_; }
+  std::uint64_t weight_failures() const { return engine_.weight_failures(); }
+
+ private:
+  enum class Prop : std::uint8_t { cheap, expanded, stuck };
+
+  struct Node {
+    std::uint64_t key = 0;
+    double r[kA] = {};
+    double lb[kA] = {};
+    double ub[kA] = {};
+    double vlb = 0.0, vub = 0.0;  // max_a lb, max_a ub: the interval on V_hat(u)
+    std::uint32_t first_child[kA] = {};
+    Prop state[kA] = {};
+    std::uint8_t open = 0;  // bit a: (u, a) has something left to expand under a non-empty interval
+  };
+  static_assert(kA <= 8, "Node::open holds one bit per action");
+
+  void setup(const Model& model, const SparseParams& params) {
+    pool_.clear();
+    depth_ = params.depth;
+    num_actions_ = engine_.num_actions();
+    for (int k = 0; k <= Profile::kMaxDepth; ++k) {
+      level_valid_[k] = false;
+      prop_action_[k] = -1;
+    }
+    // Generic per-step bounds when the model has no reward_reach hook.
+    const double g = model.discount();
+    double sum = 0.0, power = 1.0;
+    for (int t = 0; t <= Profile::kMaxDepth; ++t) {
+      generic_future_[t] = sum * model.max_abs_reward();
+      power *= g;
+      sum += power;
+    }
+  }
+
+  // Bitwise-equal doubles (the bounds meet exactly once a subtree is exact).
+  static bool equal(double x, double y) { return !(x < y) && !(x > y); }
+
+  bool selectable(const Node& n) const { return n.open != 0 && n.vub > n.vlb; }
+
+  // --- the root decision ---------------------------------------------------
+
+  int leader() const {
+    const Node& n = pool_[root_];
+    int l = 0;
+    for (int a = 1; a < num_actions_; ++a) l = n.lb[a] > n.lb[l] ? a : l;
+    return l;
+  }
+  bool beats(int l, int a) const {
+    const Node& n = pool_[root_];
+    return n.lb[l] > n.ub[a] || (equal(n.lb[l], n.ub[a]) && l < a);
+  }
+  bool certified() const {
+    const int l = leader();
+    for (int a = 0; a < num_actions_; ++a) {
+      if (a != l && !beats(l, a)) return false;
+    }
+    return true;
+  }
+  bool exact_tie() const {
+    const Node& n = pool_[root_];
+    const int l = leader();
+    for (int a = 0; a < num_actions_; ++a) {
+      if (a != l && equal(n.ub[a], n.lb[l])) return true;
+    }
+    return false;
+  }
+
+  int root_choice() const {
+    const Node& n = pool_[root_];
+    const int l = leader();
+    int rival = -1;
+    for (int a = 0; a < num_actions_; ++a) {
+      if (a != l && !beats(l, a) && (rival < 0 || n.ub[a] > n.ub[rival])) rival = a;
+    }
+    const auto open = [&](int a) { return a >= 0 && ((n.open >> a) & 1u) != 0 && n.ub[a] > n.lb[a]; };
+    const auto gap = [&](int a) { return n.ub[a] - n.lb[a]; };
+    if (open(l) && (!open(rival) || gap(l) >= gap(rival))) return l;
+    if (open(rival)) return rival;
+    // Neither can move: any other action still in contention.
+    int best = -1;
+    for (int a = 0; a < num_actions_; ++a) {
+      if (a != l && !beats(l, a) && open(a) && (best < 0 || n.ub[a] > n.ub[best])) best = a;
+    }
+    return best;
+  }
+
+  int posterior_choice(const Node& n) const {
+    int best = -1;
+    for (int a = 0; a < num_actions_; ++a) {
+      if (((n.open >> a) & 1u) == 0 || !(n.ub[a] > n.lb[a])) continue;
+      if (best < 0 || n.ub[a] > n.ub[best] ||
+          (equal(n.ub[a], n.ub[best]) && n.ub[a] - n.lb[a] > n.ub[best] - n.lb[best]))
+        best = a;
+    }
+    return best;
+  }
+
+  int child_choice(const Node& n, int a) const {
+    int best = -1;
+    double widest = 0.0;
+    const int c = engine_.params().obs_samples;
+    for (int j = 0; j < c; ++j) {
+      const Node& child = pool_[Handle{n.first_child[a] + static_cast<std::uint32_t>(j)}];
+      if (!selectable(child)) continue;
+      const double w = child.vub - child.vlb;
+      if (best < 0 || w > widest) best = j, widest = w;
+    }
+    return best;
+  }
+
+  // --- one trial -----------------------------------------------------------
+
+  // Walks down and expands one propagated node; false when nothing at the
+  // root can move any more.
+  bool trial() {
+    int a = root_choice();
+    if (a < 0) return false;
+    ++stats_.trials;
+    Handle u = root_;
+    int k = 0;
+    while (true) {
+      path_node_[k] = u;
+      path_action_[k] = a;
+      Node& n = pool_[u];
+      if (n.state[a] == Prop::cheap) {
+        expand(k, u, a);
+        break;
+      }
+      const int j = child_choice(n, a);
+      SEXTANT_CHECK(j >= 0);
+      const Handle c{n.first_child[a] + static_cast<std::uint32_t>(j)};
+      enter_child(k, a, j, n.key, pool_[c].key);
+      u = c;
+      ++k;
+      a = posterior_choice(pool_[u]);
+      SEXTANT_CHECK(a >= 0);
+    }
+    for (int m = k; m >= 0; --m) {
+      recompute_prop(m, path_node_[m], path_action_[m]);
+      recompute_posterior(pool_[path_node_[m]]);
+    }
+    return true;
+  }
+
+  // --- the engine's levels, kept between trials ---------------------------
+
+  void ensure_prop(int k, int a) {
+    if (prop_action_[k] == a) return;
+    engine_.propagate_all(k, a);
+    if (k == depth_ - 1 && engine_.state_only()) engine_.cache_prop_rewards(k);
+    prop_action_[k] = a;
+  }
+
+  // Level k + 1 := child j of (u, a), u at level k; prepared.
+  void enter_child(int k, int a, int j, std::uint64_t key_u, std::uint64_t key_c) {
+    if (level_valid_[k + 1] && level_key_[k + 1] == key_c) return;
+    ensure_prop(k, a);
+    engine_.make_original_child(k, a, j, key_u);
+    engine_.prepare(k + 1, key_c);
+    level_valid_[k + 1] = true;
+    level_key_[k + 1] = key_c;
+    prop_action_[k + 1] = -1;
+    for (int m = k + 2; m <= depth_; ++m) level_valid_[m] = false;
+  }
+
+  // --- opening a posterior and expanding a propagated node ----------------
+
+  // Level k holds node h's posterior, prepared: its rewards and the cheap
+  // bound of every action.
+  void open(int k, Handle h) {
+    ++stats_.opened_posteriors;
+    Node& n = pool_[h];
+    engine_.rewards(k, n.r);
+    for (int a = 0; a < num_actions_; ++a) {
+      ensure_prop(k, a);
+      n.state[a] = Prop::cheap;
+      if (k == depth_ - 1 && engine_.use_leaf_expectation()) {
+        // The full planner's value itself costs no more than a bound here.
+        n.lb[a] = n.ub[a] = n.r[a] + engine_.discount() * engine_.propagated_expected_reward(k);
+        n.state[a] = Prop::expanded;
+      } else {
+        cheap_bound(k, n.r[a], n.lb[a], n.ub[a]);
+      }
+    }
+    recompute_posterior(n);
+  }
+
+  void expand(int k, Handle h, int a) {
+    Node& n = pool_[h];
+    if (k == depth_ - 1) {
+      ensure_prop(k, a);
+      double sum = 0.0;
+      for (int j = 0; j < engine_.params().obs_samples; ++j) sum += engine_.original_leaf(k, a, j, n.key).max;
+      n.lb[a] = n.ub[a] = n.r[a] + engine_.discount() * (sum * engine_.inv_c());
+      n.state[a] = Prop::expanded;
+      ++stats_.expanded_nodes;
+      ++stats_.exact_leaf_nodes;
+      return;
+    }
+    const int c = engine_.params().obs_samples;
+    if (pool_.capacity() - pool_.size() < static_cast<std::size_t>(c)) {
+      n.state[a] = Prop::stuck;
+      return;
+    }
+    for (int j = 0; j < c; ++j) {
+      const Handle child = pool_.allocate();
+      if (j == 0) n.first_child[a] = child.index;
+      SEXTANT_CHECK(child.index == n.first_child[a] + static_cast<std::uint32_t>(j));  // never released: contiguous
+      const std::uint64_t key = child_key(n.key, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
+      pool_[child].key = key;
+      enter_child(k, a, j, n.key, key);
+      open(k + 1, child);
+    }
+    n.state[a] = Prop::expanded;
+    ++stats_.expanded_nodes;
+  }
+
+  // [lb, ub] on the full planner's Q_hat(u, a) from (u, a)'s propagated
+  // particles (level k, propagated by a): focused_bounds.hpp.
+  void cheap_bound(int k, double r, double& lb, double& ub) {
+    const auto& l = engine_.level(k);
+    const Model& m = engine_.model();
+    const std::size_t n = l.prop_size;
+    const double g = engine_.discount();
+    double hi = -std::numeric_limits<double>::infinity();
+    double lo = -std::numeric_limits<double>::infinity();  // max over blind actions of the least value
+    if (k == depth_ - 1 && engine_.state_only()) {
+      // prop_reward holds R(x) + gamma h(x): exactly what a leaf averages.
+      double least = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < n; ++i) {
+        hi = l.prop_reward[i] > hi ? l.prop_reward[i] : hi;
+        least = l.prop_reward[i] < least ? l.prop_reward[i] : least;
+      }
+      lo = least;
+    } else {
+      const int steps = depth_ - 1 - k;  // reward steps below the child (0 at the leaves)
+      for (int b = 0; b < num_actions_; ++b) {
+        double least = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i) {
+          const double v = m.reward(l.prop[i], b);
+          hi = v > hi ? v : hi;
+          least = v < least ? v : least;
+        }
+        const double fut_lo = future(k, b, steps, false);
+        lo = least + fut_lo > lo ? least + fut_lo : lo;
+      }
+      hi += future(k, 0, steps, true);
+      if constexpr (model::HasTerminalValue<Model>) {
+        if (steps == 0) {
+          double hmax = -std::numeric_limits<double>::infinity(), hmin = std::numeric_limits<double>::infinity();
+          for (std::size_t i = 0; i < n; ++i) {
+            const double h = m.terminal_value(l.prop[i]);
+            hmax = h > hmax ? h : hmax;
+            hmin = h < hmin ? h : hmin;
+          }
+          hi += g * hmax;
+          lo += g * hmin;
+        }
+      }
+    }
+    const double scale = 1.0 + std::fabs(r) + std::fabs(g * hi) + std::fabs(g * lo);
+    ub = r + g * hi;
+    lb = r + g * lo;
+    if (std::isfinite(ub)) ub += 1e-9 * scale;
+    if (std::isfinite(lb)) lb -= 1e-9 * scale;
+  }
+
+  // Bound on sum_{t=1..steps} gamma^t R_t below a child of (k, .), from the
+  // propagated particles of level k: per step, the extreme over the particles
+  // of the model's reward_reach, or max_abs_reward without the hook; a
+  // terminal value beyond makes it unbounded (no hook bounds h).
+  double future(int k, int blind, int steps, bool upper) const {
+    if (steps == 0) return 0.0;
+    if constexpr (model::HasTerminalValue<Model>) {
+      return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    }
+    if constexpr (HasRewardReach<Model>) {
+      const auto& l = engine_.level(k);
+      const Model& m = engine_.model();
+      double sum = 0.0, power = 1.0;
+      for (int t = 1; t <= steps; ++t) {
+        power *= engine_.discount();
+        double e = upper ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < l.prop_size; ++i) {
+          const RewardReach rr = m.reward_reach(l.prop[i], t, blind);
+          e = upper ? (rr.hi > e ? rr.hi : e) : (rr.lo < e ? rr.lo : e);
+        }
+        sum += power * e;
+      }
+      return sum;
+    } else {
+      (void)k, (void)blind;
+      return upper ? generic_future_[steps] : -generic_future_[steps];
+    }
+  }
+
+  // --- the bounds on the way up -------------------------------------------
+
+  void recompute_prop(int k, Handle h, int a) {
+    Node& n = pool_[h];
+    if (n.state[a] != Prop::expanded || k == depth_ - 1) return;
+    double su = 0.0, sl = 0.0;
+    bool any_open = false;
+    const int c = engine_.params().obs_samples;
+    for (int j = 0; j < c; ++j) {
+      const Node& child = pool_[Handle{n.first_child[a] + static_cast<std::uint32_t>(j)}];
+      su += child.vub;
+      sl += child.vlb;
+      any_open = any_open || selectable(child);
+    }
+    n.ub[a] = n.r[a] + engine_.discount() * (su * engine_.inv_c());
+    n.lb[a] = n.r[a] + engine_.discount() * (sl * engine_.inv_c());
+    n.state[a] = Prop::expanded;
+    if (any_open) {
+      n.open |= static_cast<std::uint8_t>(1u << a);
+    } else {
+      n.open &= static_cast<std::uint8_t>(~(1u << a));
+    }
+  }
+
+  void recompute_posterior(Node& n) const {
+    n.vub = -std::numeric_limits<double>::infinity();
+    n.vlb = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < num_actions_; ++a) {
+      n.vub = n.ub[a] > n.vub ? n.ub[a] : n.vub;
+      n.vlb = n.lb[a] > n.vlb ? n.lb[a] : n.vlb;
+      if (n.state[a] == Prop::cheap) n.open |= static_cast<std::uint8_t>(1u << a);
+      if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && equal(n.ub[a], n.lb[a])))
+        n.open &= static_cast<std::uint8_t>(~(1u << a));
+    }
+  }
+
+  void fill(Result& result, const Model& model, const SparseParams& params) const {
+    const Node& n = pool_[root_];
+    const int l = leader();
+    result.action = l;
+    result.certified = certified();
+    double rival = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < num_actions_; ++a) {
+      result.ub[a] = n.ub[a];
+      result.lb[a] = n.lb[a];
+      result.q[a] = std::isfinite(n.ub[a]) && std::isfinite(n.lb[a]) ? 0.5 * (n.ub[a] + n.lb[a]) : n.lb[a];
+      if (a != l && n.ub[a] > rival) rival = n.ub[a];
+    }
+    result.regret_bound = num_actions_ > 1 ? rival - n.lb[l] : 0.0;
+    result.iterations = static_cast<int>(stats_.trials);
+    result.total_nodes = count_propagated_nodes(params.depth, params.obs_samples, num_actions_);
+    result.original_nodes = stats_.expanded_nodes;
+    result.stored_nodes = pool_.size();
+    result.pool_exhausted = result.outcome == Outcome::pool_exhausted;
+    result.guarantee = theorem3_guarantee(params.depth, params.obs_samples, num_actions_, model.max_abs_reward(),
+                                          model.discount(), params.guarantee_confidence);
+  }
+
+  Engine engine_;
+  Pool<Node, Profile::kMaxPoolNodes> pool_;
+  Handle root_{};
+  int depth_ = 1;
+  int num_actions_ = 1;
+  FocusedStats stats_{};
+  double generic_future_[Profile::kMaxDepth + 1] = {};
+  bool level_valid_[Profile::kMaxDepth + 1] = {};
+  std::uint64_t level_key_[Profile::kMaxDepth + 1] = {};
+  int prop_action_[Profile::kMaxDepth + 1] = {};
+  Handle path_node_[Profile::kMaxDepth + 1] = {};
+  int path_action_[Profile::kMaxDepth + 1] = {};
+};
+
+}  // namespace sextant::sparse

@@ -1,0 +1,176 @@
+// The focused planner's bounds are bounds on the full sparse planner's Q on
+// the same samples (same C, N, d and seed), so a certified action is the full
+// planner's argmax: checked on many seeded problems (beacon, random tabular
+// POMDPs, Tiger), with and without the leaf expectation, run to the end and
+// cut short by a deadline. Also: planning allocates nothing, with the default
+// and the MCU profile.
+#include <doctest/doctest.h>
+
+#include <memory>
+
+#include "alloc_guard.hpp"
+#include "on_mcu.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/pomdp/sample_b0.hpp"
+#include "sextant/pomdp/tabular_generative.hpp"
+#include "sextant/sparse/focused_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_default.hpp"
+#include "sextant/sparse/profile_mcu.hpp"
+#include "tabular_problem.hpp"
+#include "test_models.hpp"
+
+using namespace sextant;
+using namespace sextant::sparse;
+using beacon::BeaconModel;
+using beacon::Point2;
+
+namespace {
+
+// Expires after `polls` reads: a deadline in the middle of a session,
+// reproducible on every target.
+class CountdownDeadline final : public Deadline {
+ public:
+  explicit CountdownDeadline(int polls) : left_(polls) {}
+  bool expired() const override { return left_-- <= 0; }
+
+ private:
+  mutable int left_;
+};
+
+struct Tally {
+  int sessions = 0, certified = 0, deadline = 0;
+};
+
+// One session of each planner on the same samples; the invariants.
+template <typename Focused, typename Full, typename Model, typename Belief>
+void check_against_full(Focused& focused, Full& full, const Model& model, const Belief& root, const SparseParams& p,
+                        const Deadline& deadline, Tally& tally) {
+  const typename Full::Result f = full.plan(model, root, p);
+  REQUIRE(f.outcome == Outcome::complete);
+  typename Focused::Result r;
+  {
+    test::AllocationGuard guard;
+    r = focused.plan(model, root, p, deadline);
+    CHECK(guard.allocations() == 0);
+  }
+  REQUIRE(r.status != Status::invalid_argument);
+  ++tally.sessions;
+  tally.certified += r.certified ? 1 : 0;
+  tally.deadline += r.outcome == Outcome::deadline ? 1 : 0;
+  for (int a = 0; a < r.num_actions; ++a) {
+    INFO("seed " << p.seed << " d=" << p.depth << " action " << a << ": lb " << r.lb[a] << " q " << f.q[a] << " ub "
+                 << r.ub[a]);
+    CHECK(r.lb[a] <= f.q[a]);
+    CHECK(f.q[a] <= r.ub[a]);
+  }
+  if (r.certified) CHECK(r.action == f.action);
+  // A session that was not cut short ends certified: nothing else stops it
+  // while the pool has room.
+  if (r.outcome != Outcome::deadline && r.outcome != Outcome::pool_exhausted) CHECK(r.certified);
+  // The regret bound is the one the bounds give.
+  double rival = -1e300;
+  for (int a = 0; a < r.num_actions; ++a) {
+    if (a != r.action && r.ub[a] > rival) rival = r.ub[a];
+  }
+  if (r.num_actions > 1) CHECK(r.regret_bound == doctest::Approx(rival - r.lb[r.action]));
+}
+
+SparseParams params(int depth, int c, int n, std::uint64_t seed, bool leaf_expectation) {
+  SparseParams p;
+  p.depth = depth;
+  p.obs_samples = c;
+  p.particles = n;
+  p.seed = seed;
+  p.leaf_expectation = leaf_expectation;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("focused bounds bracket the full planner's Q on the same samples (beacon)" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile planners on the heap; the MCU case below runs there")) {
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model(mission.model);
+  auto focused = std::make_unique<FocusedSparsePlanner<BeaconModel, DefaultProfile>>();
+  auto full = std::make_unique<FullSparsePlanner<BeaconModel, DefaultProfile>>();
+  ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
+  const NoDeadline none;
+  Tally tally;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    REQUIRE(beacon::sample_initial_belief(mission, 12, seed, root) == Status::ok);
+    for (int depth = 1; depth <= 3; ++depth) {
+      for (bool le : {false, true}) {
+        check_against_full(*focused, *full, model, root, params(depth, 6, 12, 100 * seed + 7, le), none, tally);
+        const CountdownDeadline soon(static_cast<int>(seed % 5));
+        check_against_full(*focused, *full, model, root, params(depth, 6, 12, 100 * seed + 7, le), soon, tally);
+      }
+    }
+  }
+  MESSAGE("beacon: " << tally.certified << " of " << tally.sessions << " sessions certified, " << tally.deadline
+                     << " cut short by the deadline");
+  CHECK(tally.certified >= tally.sessions / 2);  // the certificate check above is not vacuous
+  CHECK(tally.deadline > 0);
+}
+
+TEST_CASE("focused bounds bracket the full planner's Q on random tabular POMDPs and on Tiger" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile planners on the heap")) {
+  auto focused = std::make_unique<FocusedSparsePlanner<TabularGenerative, DefaultProfile>>();
+  auto full = std::make_unique<FullSparsePlanner<TabularGenerative, DefaultProfile>>();
+  ParticleBelief<int, DefaultProfile::kMaxParticles> root;
+  const NoDeadline none;
+  Tally tally;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const test::TabularProblem<4, 2, 3> problem(seed, 0.9);
+    sample_root_from_b0(problem.storage.view(), 10, seed, root);
+    for (int depth = 1; depth <= 3; ++depth) {
+      check_against_full(*focused, *full, problem.model, root, params(depth, 5, 10, seed * 31, false), none, tally);
+      const CountdownDeadline soon(static_cast<int>(seed % 4));
+      check_against_full(*focused, *full, problem.model, root, params(depth, 5, 10, seed * 31, false), soon, tally);
+    }
+  }
+  MESSAGE("tabular: " << tally.certified << " of " << tally.sessions << " sessions certified");
+  CHECK(tally.certified > 0);
+
+  static TabularPomdpArrays<2, 3, 2> tiger;
+  test::make_tiger(tiger);
+  static AliasEntry alias[3 * 2 * 2 + 3 * 2 * 2];
+  static double log_obs[3 * 2 * 2];
+  static std::uint32_t scratch_i[2];
+  static double scratch_v[2];
+  TabularGenerative model;
+  REQUIRE(model.build(tiger.view(), alias, log_obs, scratch_i, scratch_v) == Status::ok);
+  Tally tiger_tally;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    sample_root_from_b0(tiger.view(), 8, seed, root);
+    for (int depth = 1; depth <= 3; ++depth) {
+      check_against_full(*focused, *full, model, root, params(depth, 4, 8, seed, false), none, tiger_tally);
+    }
+  }
+  MESSAGE("Tiger: " << tiger_tally.certified << " of " << tiger_tally.sessions << " sessions certified");
+  CHECK(tiger_tally.certified > 0);
+}
+
+TEST_CASE("the MCU-profile focused planner plans the default mission without heap") {
+  static FocusedSparsePlanner<BeaconModel, McuProfile> focused;  // static: as on the board
+  static FullSparsePlanner<BeaconModel, McuProfile> full;
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model(mission.model);
+  ParticleBelief<Point2, McuProfile::kMaxParticles> root;
+  REQUIRE(beacon::sample_initial_belief(mission, 32, 3, root) == Status::ok);
+  const NoDeadline none;
+  Tally tally;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    check_against_full(focused, full, model, root, params(3, 8, 32, seed, false), none, tally);
+  }
+  {
+    test::AllocationGuard guard;
+    (void)focused.plan(model, root, params(3, 16, 32, 5, false));
+    CHECK(guard.allocations() == 0);
+  }
+  MESSAGE("MCU: " << tally.certified << " of " << tally.sessions << " sessions certified, workspace "
+                  << sizeof(focused) << " bytes");
+  CHECK(sizeof(focused) < 256 * 1024);
+  SparseParams too_many = params(3, 17, 32, 1, false);
+  CHECK(focused.plan(model, root, too_many).status == Status::invalid_argument);
+}

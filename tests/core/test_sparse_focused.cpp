@@ -168,8 +168,8 @@ TEST_CASE("the MCU-profile focused planner plans the default mission without hea
     (void)focused.plan(model, root, params(3, 16, 32, 5, false));
     CHECK(guard.allocations() == 0);
   }
-  MESSAGE("MCU: " << tally.certified << " of " << tally.sessions << " sessions certified, workspace "
-                  << sizeof(focused) << " bytes");
+  MESSAGE("MCU: " << tally.certified << " of " << tally.sessions << " sessions certified, workspace " << sizeof(focused)
+                  << " bytes");
   CHECK(sizeof(focused) < 256 * 1024);
   SparseParams too_many = params(3, 17, 32, 1, false);
   CHECK(focused.plan(model, root, too_many).status == Status::invalid_argument);

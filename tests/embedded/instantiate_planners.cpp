@@ -16,6 +16,7 @@
 #include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/focused_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
@@ -41,6 +42,17 @@ void plan_all(const Model& model, const sparse::ParticleBelief<typename Model::S
   (void)adaptive.iterations();
   (void)adaptive.weight_failures();
   (void)adaptive.pool_high_water();
+}
+
+// Both entry points of the focused planner.
+template <class Model, class Profile, std::size_t RootSize>
+void plan_focused(const Model& model, const sparse::ParticleBelief<typename Model::State, RootSize>& root,
+                  const sparse::SparseParams& params, const Deadline& deadline,
+                  sparse::FocusedSparsePlanner<Model, Profile>& focused) {
+  (void)focused.plan(model, root, params);
+  (void)focused.plan(model, root, params, deadline);
+  (void)focused.stats();
+  (void)focused.weight_failures();
 }
 
 }  // namespace sextant::embedded_check
@@ -106,6 +118,30 @@ template class firmware::MissionLoop<beacon::MissionAdapter,
 template class firmware::MissionLoop<beacon::MissionAdapter,
                                      sparse::FullSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
                                      beacon::DefaultFirmware::kMaxFilterParticles>;
+// The focused planner: {beacon, tabular} x {default, MCU}, plan() and the mission loop.
+template class sparse::FocusedSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>;
+template class sparse::FocusedSparsePlanner<beacon::BeaconModel, sparse::McuProfile>;
+template class sparse::FocusedSparsePlanner<TabularGenerative, sparse::DefaultProfile>;
+template class sparse::FocusedSparsePlanner<TabularGenerative, sparse::McuProfile>;
+template void
+embedded_check::plan_focused<beacon::BeaconModel, sparse::DefaultProfile, sparse::DefaultProfile::kMaxParticles>(
+    const beacon::BeaconModel&, const sparse::ParticleBelief<beacon::Point2, sparse::DefaultProfile::kMaxParticles>&,
+    const sparse::SparseParams&, const Deadline&,
+    sparse::FocusedSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>&);
+template void embedded_check::plan_focused<beacon::BeaconModel, sparse::McuProfile, sparse::McuProfile::kMaxParticles>(
+    const beacon::BeaconModel&, const sparse::ParticleBelief<beacon::Point2, sparse::McuProfile::kMaxParticles>&,
+    const sparse::SparseParams&, const Deadline&,
+    sparse::FocusedSparsePlanner<beacon::BeaconModel, sparse::McuProfile>&);
+template void embedded_check::plan_focused<TabularGenerative, sparse::McuProfile, sparse::McuProfile::kMaxParticles>(
+    const TabularGenerative&,
+    const sparse::ParticleBelief<TabularGenerative::State, sparse::McuProfile::kMaxParticles>&,
+    const sparse::SparseParams&, const Deadline&, sparse::FocusedSparsePlanner<TabularGenerative, sparse::McuProfile>&);
+template class firmware::MissionLoop<beacon::MissionAdapter,
+                                     sparse::FocusedSparsePlanner<beacon::BeaconModel, sparse::McuProfile>,
+                                     beacon::McuFirmware::kMaxFilterParticles>;
+template class sparse::ReplanningLoop<beacon::BeaconModel,
+                                      sparse::FocusedSparsePlanner<beacon::BeaconModel, sparse::DefaultProfile>,
+                                      beacon::DefaultFirmware::kMaxFilterParticles>;
 template class firmware::LinkRunner<beacon::McuFirmware>;
 template class firmware::LinkRunner<beacon::DefaultFirmware>;
 

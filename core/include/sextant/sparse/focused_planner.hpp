@@ -41,9 +41,9 @@ namespace sextant::sparse {
 // What a focused session did, beyond SparseResult.
 struct FocusedStats {
   std::uint64_t trials = 0;
-  std::uint64_t expanded_nodes = 0;       // propagated nodes expanded
-  std::uint64_t exact_leaf_nodes = 0;     // of those, at depth d - 1: their C leaves evaluated
-  std::uint64_t opened_posteriors = 0;    // posteriors built and bounded (the root included)
+  std::uint64_t expanded_nodes = 0;     // propagated nodes expanded
+  std::uint64_t exact_leaf_nodes = 0;   // of those, at depth d - 1: their C leaves evaluated
+  std::uint64_t opened_posteriors = 0;  // posteriors built and bounded (the root included)
 };
 
 template <model::GenerativeModel Model, typename Profile>

@@ -50,8 +50,9 @@ struct RunChoice {
 
 int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
              const RunChoice& choice) {
-  const beacon::host::PlannerKind kind =
-      o.planner == "full" ? beacon::host::PlannerKind::full : beacon::host::PlannerKind::adaptive;
+  const beacon::host::PlannerKind kind = o.planner == "full"      ? beacon::host::PlannerKind::full
+                                         : o.planner == "focused" ? beacon::host::PlannerKind::focused
+                                                                  : beacon::host::PlannerKind::adaptive;
   // --profile mcu runs exactly what the firmware images run (their settings);
   // the default profile takes the planner flags.
   firmware::MissionConfig config = beacon::DefaultFirmware::config();

@@ -28,6 +28,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
   std::vector<sparse::IterationRecord<Profile::kMaxActions>> iterations;
   IterationClock clock;
   double time_s = 0.0;
+  nlohmann::json focused;  // the focused planner's counts
   planning::with_sparse_planner<Model, Profile>(*kind, [&]<typename Planner>() {
     auto planner = std::make_unique<Planner>();
     memory = sizeof(*planner);
@@ -44,6 +45,13 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
       heap = count.allocations();
     }
     time_s = clock.elapsed();
+    if constexpr (requires { planner->stats(); }) {
+      const sparse::FocusedStats& st = planner->stats();
+      focused = {{"nodes_expanded", st.expanded_nodes},
+                 {"exact_leaf_nodes", st.exact_leaf_nodes},
+                 {"opened_posteriors", st.opened_posteriors},
+                 {"trials", st.trials}};
+    }
     if constexpr (requires { planner->iterations(); }) {
       iterations.assign(planner->iterations().begin(), planner->iterations().end());
     }
@@ -57,6 +65,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
     nlohmann::json j = result_json(o.planner, result, iterations, clock.times, time_s, params);
     j["memory_bytes"] = memory;
     j["heap_allocations"] = heap;
+    for (const auto& [key, value] : focused.items()) j[key] = value;
     print_json(j);
   } else {
     std::cout << result_text(o.planner, result, iterations, clock.times, time_s, params) << "planner workspace "

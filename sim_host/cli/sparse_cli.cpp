@@ -119,10 +119,14 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
   } else {
     j["certified"] = r.certified;
     j["regret_bound"] = std::isfinite(r.regret_bound) ? nlohmann::json(r.regret_bound) : nlohmann::json(nullptr);
-    j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : to_string(params.lb_rule);
-    j["strategy"] = to_string(params.strategy);
-    j["initial_original_fraction"] = params.initial_original_fraction;
-    j["initial_original_depth"] = params.initial_original_depth;
+    if (planner == "focused") {
+      j["bounds"] = "on the full planner's Q on the same samples";
+    } else {
+      j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : to_string(params.lb_rule);
+      j["strategy"] = to_string(params.strategy);
+      j["initial_original_fraction"] = params.initial_original_fraction;
+      j["initial_original_depth"] = params.initial_original_depth;
+    }
     j["ub"] = numbers(r.ub, r.num_actions);
     j["lb"] = numbers(r.lb, r.num_actions);
     j["stored_nodes"] = r.stored_nodes;
@@ -157,10 +161,16 @@ std::string result_text(const std::string& planner, const SparseResult& r,
       s << "\n";
     }
   }
+  if (planner == "focused") {
+    s << "  bounds on the full planner's Q on the same samples (" << r.iterations << " trials):";
+    for (int a = 0; a < r.num_actions; ++a) s << " a" << a << " [" << r.lb[a] << ", " << r.ub[a] << "]";
+    s << "\n";
+  }
   s << "action " << r.action << "; outcome: " << sparse::to_string(r.outcome);
-  if (planner == "adaptive") {
+  if (planner == "adaptive" || planner == "focused") {
     s << "; " << (r.certified ? "certified" : "not certified") << ", regret bound " << r.regret_bound;
-    if (params.lb_rule == sparse::LbRule::paper) s << " (paper lb rule: not a certified bound)";
+    if (planner == "adaptive" && params.lb_rule == sparse::LbRule::paper)
+      s << " (paper lb rule: not a certified bound)";
   }
   s << "\n" << r.original_nodes << " of " << r.total_nodes << " propagated nodes original; " << time_s << " s\n";
   s << "Theorem 3: |error| <= " << r.guarantee.error_bound << " with probability >= " << r.guarantee.confidence

@@ -5,10 +5,12 @@
 namespace sextant::planning {
 
 std::span<const SparsePlannerInfo> sparse_planners() {
-  static constexpr std::array<SparsePlannerInfo, 2> table = {{
+  static constexpr std::array<SparsePlannerInfo, 3> table = {{
       {"full", SparsePlanner::full, "sparse sampling on the whole tree: estimates, no certificate"},
       {"adaptive", SparsePlanner::adaptive,
        "the adaptive observation topology: certified bounds, refined until one action wins"},
+      {"focused", SparsePlanner::focused,
+       "best-first on a lazily grown tree: bounds on the full planner's values on the same samples"},
   }};
   return table;
 }

@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/focused_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 
 namespace sextant::planning {
 
-enum class SparsePlanner { full, adaptive };
+enum class SparsePlanner { full, adaptive, focused };
 
 struct SparsePlannerInfo {
   std::string_view name;
@@ -40,6 +41,10 @@ template <typename Model, typename Profile>
 struct SparsePlannerType<Model, Profile, SparsePlanner::adaptive> {
   using type = sparse::AdaptiveSparsePlanner<Model, Profile>;
 };
+template <typename Model, typename Profile>
+struct SparsePlannerType<Model, Profile, SparsePlanner::focused> {
+  using type = sparse::FocusedSparsePlanner<Model, Profile>;
+};
 
 // Calls `f.template operator()<Planner>()` with the planner type that `kind`
 // names, for this model and profile; returns what it returns.
@@ -48,6 +53,8 @@ decltype(auto) with_sparse_planner(SparsePlanner kind, F&& f) {
   switch (kind) {
     case SparsePlanner::full:
       return f.template operator()<typename SparsePlannerType<Model, Profile, SparsePlanner::full>::type>();
+    case SparsePlanner::focused:
+      return f.template operator()<typename SparsePlannerType<Model, Profile, SparsePlanner::focused>::type>();
     case SparsePlanner::adaptive: break;
   }
   return f.template operator()<typename SparsePlannerType<Model, Profile, SparsePlanner::adaptive>::type>();

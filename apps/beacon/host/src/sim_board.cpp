@@ -10,6 +10,7 @@
 #include "sextant/beacon/host/world.hpp"
 #include "sextant/firmware/link_board.hpp"
 #include "sextant/firmware/mission_loop.hpp"
+#include "sextant/sparse/focused_planner.hpp"
 
 namespace sextant::beacon::host {
 
@@ -97,6 +98,9 @@ class InProcessFirmware final : public FirmwareEndpoint {
         out.iteration_ub.emplace_back(it.ub, it.ub + plan.num_actions);
         out.iteration_lb.emplace_back(it.lb, it.lb + plan.num_actions);
       }
+    } else if constexpr (requires { planner_->stats(); }) {  // focused: its final bounds
+      out.iteration_ub.emplace_back(plan.ub, plan.ub + plan.num_actions);
+      out.iteration_lb.emplace_back(plan.lb, plan.lb + plan.num_actions);
     } else {
       out.iteration_ub.emplace_back(plan.q, plan.q + plan.num_actions);
       out.iteration_lb.emplace_back(plan.q, plan.q + plan.num_actions);
@@ -128,6 +132,10 @@ std::unique_ptr<FirmwareEndpoint> make_for(const beacon::Scenario& mission, Plan
   if (planner == PlannerKind::full) {
     using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
     return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, config, realtime);
+  }
+  if (planner == PlannerKind::focused) {
+    using Focused = sparse::FocusedSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
+    return std::make_unique<InProcessFirmware<Firmware, Focused>>(mission, config, realtime);
   }
   return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, config, realtime);
 }

@@ -97,7 +97,7 @@ class FirmwareEndpoint {
   virtual nlohmann::json describe() const = 0;
 };
 
-enum class PlannerKind { full, adaptive };
+enum class PlannerKind { full, adaptive, focused };
 enum class ProfileKind { default_profile, mcu };
 
 // The mission loop in this process, on a SimBoard, with the profile's

@@ -7,6 +7,7 @@ find_package(CLI11 CONFIG QUIET)
 add_library(sextant_host STATIC
   cli/bench_deploy.cpp
   cli/bench_exact.cpp
+  cli/bench_focused.cpp
   cli/bench_sparse.cpp
   cli/cli_common.cpp
   cli/cmd_bench.cpp

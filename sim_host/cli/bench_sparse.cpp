@@ -16,6 +16,7 @@
 #include <iostream>
 #include <map>
 
+#include "bench_focused.hpp"
 #include "bench_stats.hpp"
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
@@ -190,7 +191,8 @@ nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
 int bench_sparse(int argc, char** argv) {
   CLI::App app{"Full vs adaptive sparse sampling: the paper's Experiments 2 and 3", "sextant bench sparse"};
   int seeds = 50, plain_seeds = 5, mission_seeds = 20, exp2_seeds = 5;
-  bool json = false, skip_exp2 = false, skip_mission = false;
+  bool json = false, skip_exp2 = false, skip_mission = false, skip_focused = false, only_focused = false;
+  FocusedBenchOptions focused;
   app.add_option("--seeds", seeds, "Experiment 3 first planning sessions")->check(CLI::Range(1, 10000));
   app.add_option("--plain-full-seeds", plain_seeds, "of those, how many also run the plain full planner (slow)")
       ->check(CLI::Range(0, 10000));
@@ -198,6 +200,14 @@ int bench_sparse(int argc, char** argv) {
   app.add_option("--exp2-seeds", exp2_seeds, "Experiment 2 random POMDPs per (K, N)")->check(CLI::Range(0, 1000));
   app.add_flag("--skip-exp2", skip_exp2, "skip Experiment 2");
   app.add_flag("--skip-mission", skip_mission, "skip the missions");
+  app.add_flag("--skip-focused", skip_focused, "skip the focused planner's rows");
+  app.add_flag("--only-focused", only_focused, "run only the focused planner's rows");
+  app.add_option("--focused-full-seeds", focused.full_seeds,
+                 "of the first sessions, how many the plain full planner checks the focused one on (slow)")
+      ->check(CLI::Range(0, 10000));
+  app.add_option("--focused-full-mission-seeds", focused.full_mission_seeds,
+                 "of the missions, how many the plain full planner replans at every step (slow)")
+      ->check(CLI::Range(0, 10000));
   app.add_flag("--json", json, "print one JSON object on stdout");
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant bench sparse", [&]() -> int {
@@ -208,7 +218,7 @@ int bench_sparse(int argc, char** argv) {
     };
 
     // --- Experiment 3: first planning session -----------------------------
-    {
+    if (!only_focused) {
       const beacon::host::ScenarioFile sc;
       const beacon::BeaconModel model(sc.scenario.model);
       // Allocated (and zeroed) once, as on the robot: sessions reuse the workspace.
@@ -310,8 +320,17 @@ int bench_sparse(int argc, char** argv) {
       }
     }
 
+    // --- The focused planner on Experiment 3 -----------------------------------
+    if (!skip_focused) {
+      focused.seeds = seeds;
+      focused.full_seeds = std::min(focused.full_seeds, seeds);
+      focused.mission_seeds = skip_mission ? 0 : mission_seeds;
+      focused.full_mission_seeds = std::min(focused.full_mission_seeds, focused.mission_seeds);
+      for (auto& row : bench_focused(focused)) rows.push_back(row);
+    }
+
     // --- Experiment 2: random tabular POMDPs ---------------------------------
-    if (!skip_exp2 && exp2_seeds > 0) {
+    if (!skip_exp2 && !only_focused && exp2_seeds > 0) {
       for (int size : {50, 90}) {
         Series paper_series, our_series, blind_series;
         std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size,

@@ -1,0 +1,188 @@
+// The focused planner's rows of `sextant bench sparse` (docs/benchmarks.md):
+// Experiment 3's first planning session and 10-step mission, against the full
+// planner with the same parameters and seeds. The focused planner's bounds are
+// bounds on that full planner's Q on the same samples, so every certified
+// session must choose the full planner's action; the rows count it.
+//
+// Times are the planning thread's CPU time, medians over seeds, as in
+// bench_sparse.cpp.
+#include "bench_focused.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "bench_stats.hpp"
+#include "io/cpu_clock.hpp"
+#include "sextant/beacon/host/scenario_file.hpp"
+#include "sextant/beacon/host/world.hpp"
+#include "sextant/sparse/focused_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/replanning_loop.hpp"
+
+namespace sextant::cli {
+namespace {
+
+using io::thread_cpu_seconds;
+using Focused = sparse::FocusedSparsePlanner<beacon::BeaconModel, Profile>;
+using Full = sparse::FullSparsePlanner<beacon::BeaconModel, Profile>;
+
+struct FocusedSeries {
+  std::vector<double> focused, full, expanded, regret;
+  int sessions = 0, certified = 0, checked = 0, certified_checked = 0, agree = 0, certified_agree = 0;
+  std::map<std::string, int> outcomes;
+
+  void add(const SparseResult& r, const sparse::FocusedStats& st, double seconds) {
+    focused.push_back(seconds);
+    expanded.push_back(static_cast<double>(st.expanded_nodes));
+    regret.push_back(r.regret_bound);
+    ++sessions;
+    certified += r.certified ? 1 : 0;
+    ++outcomes[sparse::to_string(r.outcome)];
+  }
+  void check(const SparseResult& r, const SparseResult& f, double full_seconds) {
+    full.push_back(full_seconds);
+    ++checked;
+    agree += r.action == f.action ? 1 : 0;
+    if (r.certified) {
+      ++certified_checked;
+      certified_agree += r.action == f.action ? 1 : 0;
+    }
+  }
+  nlohmann::json json(const std::string& name) const {
+    std::vector<double> sorted = focused;
+    std::sort(sorted.begin(), sorted.end());
+    const double mf = median(full), mo = median(focused);
+    return {{"name", name},
+            {"sessions", sessions},
+            {"median_focused_s", mo},
+            {"p90_focused_s", sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)]},
+            {"median_full_s", mf},
+            {"ratio_full_over_focused", mo > 0 && !full.empty() ? mf / mo : 0.0},
+            {"certified", certified},
+            {"certified_fraction", sessions > 0 ? static_cast<double>(certified) / sessions : 0.0},
+            {"checked_against_full", checked},
+            {"same_action", agree},
+            {"certified_checked", certified_checked},
+            {"certified_same_action", certified_agree},
+            {"median_nodes_expanded", median(expanded)},
+            {"median_regret_bound", median(regret)},
+            {"outcomes", outcomes}};
+  }
+};
+
+void print_focused_row(const nlohmann::json& r) {
+  std::fprintf(stderr,
+               "  %-58s sessions %3d  focused %8.4f s (p90 %.4f)  full %8.4f s  certified %d  "
+               "same action as full %d/%d (certified: %d/%d)\n",
+               r["name"].get<std::string>().c_str(), r["sessions"].get<int>(), r["median_focused_s"].get<double>(),
+               r["p90_focused_s"].get<double>(), r["median_full_s"].get<double>(), r["certified"].get<int>(),
+               r["same_action"].get<int>(), r["checked_against_full"].get<int>(), r["certified_same_action"].get<int>(),
+               r["certified_checked"].get<int>());
+  std::string ends;
+  for (const auto& [outcome, count] : r["outcomes"].items())
+    ends += " " + outcome + ": " + std::to_string(count.get<int>());
+  std::fprintf(stderr, "    focused outcomes:%s; median nodes expanded %.0f; median regret bound %.4g\n", ends.c_str(),
+               r["median_nodes_expanded"].get<double>(), r["median_regret_bound"].get<double>());
+}
+
+sparse::SparseParams exp3_params(std::uint64_t seed, bool leaf_expectation) {
+  sparse::SparseParams p;
+  p.depth = 3;
+  p.obs_samples = 50;
+  p.particles = 50;
+  p.seed = seed;
+  p.leaf_expectation = leaf_expectation;
+  return p;
+}
+
+}  // namespace
+
+nlohmann::json bench_focused(const FocusedBenchOptions& o) {
+  nlohmann::json rows = nlohmann::json::array();
+  const beacon::host::ScenarioFile sc;
+  const beacon::BeaconModel model(sc.scenario.model);
+  auto focused = std::make_unique<Focused>();
+  auto full = std::make_unique<Full>();
+  auto root = std::make_unique<sparse::ParticleBelief<beacon::Point2, Profile::kMaxParticles>>();
+
+  std::fprintf(stderr, "Focused planner, Experiment 3 first planning session (d=3, C=N=50), %d seeds...\n", o.seeds);
+  for (bool le : {false, true}) {
+    FocusedSeries series;
+    for (int s = 1; s <= o.seeds; ++s) {
+      (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
+      const sparse::SparseParams p = exp3_params(static_cast<std::uint64_t>(s), le);
+      double t0 = thread_cpu_seconds();
+      const SparseResult r = focused->plan(model, *root, p);
+      series.add(r, focused->stats(), thread_cpu_seconds() - t0);
+      if (s <= (le ? o.seeds : o.full_seeds)) {
+        t0 = thread_cpu_seconds();
+        const SparseResult f = full->plan(model, *root, p);
+        series.check(r, f, thread_cpu_seconds() - t0);
+      }
+    }
+    rows.push_back(series.json(le ? "exp3 first session: focused+le vs improved full"
+                                  : "exp3 first session: focused vs plain full"));
+    print_focused_row(rows.back());
+  }
+
+  if (o.mission_seeds > 0) {
+    std::fprintf(stderr, "Focused planner, 10-step missions, %d seeds...\n", o.mission_seeds);
+    for (bool le : {false, true}) {
+      FocusedSeries steps;
+      int reached = 0, collisions = 0;
+      std::vector<double> mission_time;
+      for (int s = 1; s <= o.mission_seeds; ++s) {
+        sparse::ReplanningLoop<beacon::BeaconModel, Focused, Profile::kMaxParticles> mission(
+            model, *focused, exp3_params(0, le), static_cast<std::uint64_t>(s));
+        (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
+        mission.start(*root);
+        beacon::host::BeaconWorld world(sc.scenario, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
+        beacon::Point2 reading;
+        bool have = false;
+        double total = 0.0;
+        for (int k = 0; k < sc.scenario.steps; ++k) {
+          const double t0 = thread_cpu_seconds();
+          const auto st = mission.step(have ? &reading : nullptr);
+          const double t1 = thread_cpu_seconds();
+          total += t1 - t0;
+          steps.add(st.plan, focused->stats(), t1 - t0);
+          if (s <= (le ? o.mission_seeds : o.full_mission_seeds)) {
+            // The same belief and the same session seed as the loop's (replanning_loop.hpp).
+            sparse::SparseParams p = exp3_params(0, le);
+            p.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
+            const double t2 = thread_cpu_seconds();
+            const SparseResult f = full->plan(model, mission.belief(), p);
+            steps.check(st.plan, f, thread_cpu_seconds() - t2);
+            if (f.action != st.action)
+              std::fprintf(stderr, "    mission %d step %d: focused %d (%s), full %d\n", s, k + 1, st.action,
+                           st.plan.certified ? "certified" : "not certified", f.action);
+          }
+          const beacon::host::WorldStep w = world.apply(st.action);
+          if (w.collided) ++collisions;
+          reading = w.reading;
+          have = true;
+          if (w.at_goal) {
+            ++reached;
+            break;
+          }
+        }
+        mission_time.push_back(total);
+      }
+      nlohmann::json r = steps.json(le ? "exp3 mission steps: focused+le vs improved full"
+                                       : "exp3 mission steps: focused vs plain full");
+      r["missions"] = o.mission_seeds;
+      r["reached_goal"] = reached;
+      r["collisions"] = collisions;
+      r["median_mission_focused_s"] = median(mission_time);
+      rows.push_back(r);
+      print_focused_row(r);
+      std::fprintf(stderr, "  missions: %d/%d reached the goal, %d collisions; median mission planning time %.3f s\n",
+                   reached, o.mission_seeds, collisions, median(mission_time));
+    }
+  }
+  return rows;
+}
+
+}  // namespace sextant::cli

@@ -1,0 +1,19 @@
+#pragma once
+// The focused planner's rows of `sextant bench sparse` (bench_focused.cpp).
+#include <nlohmann/json.hpp>
+
+#include "sparse_cli.hpp"
+
+namespace sextant::cli {
+
+struct FocusedBenchOptions {
+  int seeds = 50;              // first planning sessions
+  int full_seeds = 5;          // of those, how many the plain full planner checks (6-9 s each)
+  int mission_seeds = 20;      // 10-step missions
+  int full_mission_seeds = 2;  // of those, how many the plain full planner replans step by step
+};
+
+// One row per series, printed to stderr as it completes.
+nlohmann::json bench_focused(const FocusedBenchOptions& options);
+
+}  // namespace sextant::cli

@@ -10,6 +10,7 @@
 
 #include "alloc_guard.hpp"
 #include "on_mcu.hpp"
+#include "sextant/base/ziggurat.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
@@ -87,6 +88,15 @@ SparseParams params(int depth, int c, int n, std::uint64_t seed, bool leaf_expec
 }
 
 }  // namespace
+
+TEST_CASE("kNormalDrawBound bounds the ziggurat sampler's largest draw") {
+  // The tail's largest t comes from the largest u the sampler forms (1 - u = 2^-53).
+  const double u = ziggurat::unit(~std::uint64_t{0});
+  const double t = -ziggurat::detail::log(1.0 - u) / ziggurat::kTailStart;
+  MESSAGE("largest draw " << ziggurat::kTailStart + t);
+  CHECK(ziggurat::kTailStart + t < kNormalDrawBound);
+  CHECK(ziggurat::kTailStart + t > kNormalDrawBound - 0.01);  // and the bound is not loose
+}
 
 TEST_CASE("focused bounds bracket the full planner's Q on the same samples (beacon)" *
           SEXTANT_SKIP_ON_MCU("builds the DefaultProfile planners on the heap; the MCU case below runs there")) {

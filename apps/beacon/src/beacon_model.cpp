@@ -166,4 +166,32 @@ bool BeaconModel::in_obstacle(const State& x) const {
   return false;
 }
 
+sparse::RewardReach BeaconModel::reward_reach(const State& x, int steps, int blind_action) const {
+  const BeaconParams& p = *params_;
+  const double t = static_cast<double>(steps);
+  const double spread = t * motion_sigma_ * sparse::kNormalDrawBound;  // per axis
+  double longest = 0.0;
+  for (const Point2& m : p.actions) longest = std::fmax(longest, std::hypot(m.x, m.y));
+  // hi: the goal term at the least distance any state within reach can have;
+  // a negative penalty (a bonus) may apply anywhere.
+  const double reach = t * longest + spread * std::sqrt(2.0);
+  const double near = std::fmax(0.0, std::hypot(x.x - p.goal.x, x.y - p.goal.y) - reach);
+  double bonus = 0.0;
+  for (const Obstacle& o : p.obstacles) bonus += std::fmax(0.0, -o.penalty);
+  sparse::RewardReach r;
+  r.hi = p.reward_scale / (near + p.goal_epsilon) + bonus;
+  // lo: the box around x + steps * a: the goal term at its farthest corner,
+  // minus every penalty whose disc meets the box.
+  const Point2& a = p.actions[static_cast<std::size_t>(blind_action)];
+  const double cx = x.x + t * a.x, cy = x.y + t * a.y;
+  const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
+  r.lo = p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon);
+  for (const Obstacle& o : p.obstacles) {
+    const double dx = std::fmax(0.0, std::fabs(o.center.x - cx) - spread);
+    const double dy = std::fmax(0.0, std::fabs(o.center.y - cy) - spread);
+    if (std::hypot(dx, dy) <= o.radius * (1.0 + 1e-9)) r.lo -= std::fmax(0.0, o.penalty);
+  }
+  return r;
+}
+
 }  // namespace sextant::beacon

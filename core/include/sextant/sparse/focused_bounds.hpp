@@ -40,6 +40,15 @@ concept HasRewardReach = requires(const M& m, const typename M::State& x, int st
   { m.reward_reach(x, steps, action) } -> std::convertible_to<RewardReach>;
 };
 
+// The largest |z| of any standard normal the ziggurat sampler returns
+// (base/ziggurat.hpp, behind RandomStream::normal_pair and the batch draws):
+// its tail draws are r + t with t = -log(1 - u) / r and 1 - u >= 2^-53, so
+// |z| <= r + 53 ln 2 / r = 13.7078 (r = kTailStart); the other layers stay
+// below r. A model whose noise is a bounded multiple of such draws can give
+// reward_reach bounds that hold for every draw. tests/core/test_sparse_focused.cpp
+// recomputes the bound with the sampler's own log.
+inline constexpr double kNormalDrawBound = 13.71;
+
 // Widens a bound computed in floating point past the rounding of the full
 // planner's weighted means (a mean of equal values can round one ulp above
 // them): far more than the rounding, far less than any gap that matters.

@@ -379,7 +379,7 @@ class FocusedSparsePlanner {
   // propagated particles of level k: per step, the extreme over the particles
   // of the model's reward_reach, or max_abs_reward without the hook; a
   // terminal value beyond makes it unbounded (no hook bounds h).
-  double future(int k, int blind, int steps, bool upper) const {
+  double future(int k, int blind, int steps, bool upper) {
     if (steps == 0) return 0.0;
     if constexpr (model::HasTerminalValue<Model>) {
       return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();

@@ -12,6 +12,7 @@
 #include "sextant/base/random.hpp"
 #include "sextant/base/status.hpp"
 #include "sextant/sparse/draws.hpp"
+#include "sextant/sparse/focused_bounds.hpp"
 
 namespace sextant::beacon {
 
@@ -99,6 +100,14 @@ class BeaconModel {
   // state, the deepest level's bulk under a simplified node. Same values as
   // applying and rewarding one at a time; one vectorised pass instead.
   void successor_rewards(const State& x, int a, const Noise* noise, std::size_t n, double* out) const;
+
+  // The focused planner's hook (sparse/focused_bounds.hpp): the range of the
+  // reward over the states reachable from x in `steps` steps, for every noise
+  // draw (each axis moves at most sqrt(motion_noise_var) * kNormalDrawBound
+  // per step): hi under any actions (a disc around x), lo when `blind_action`
+  // is repeated (a box around x + steps * a). Loose by design: it only has to
+  // hold for every draw.
+  sparse::RewardReach reward_reach(const State& x, int steps, int blind_action) const;
 
   // The nearest beacon's index (0 when there are none) and its distance.
   int nearest_beacon(const State& x, double& distance) const;

@@ -8,6 +8,7 @@ find_package(Threads REQUIRED)  # the soak benchmark's painted-stack thread
 add_library(sextant_host STATIC
   cli/bench_deploy.cpp
   cli/bench_exact.cpp
+  cli/bench_focused.cpp
   cli/bench_soak.cpp
   cli/bench_sparse.cpp
   cli/cli_common.cpp

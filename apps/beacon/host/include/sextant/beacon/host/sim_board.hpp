@@ -106,7 +106,7 @@ class FirmwareEndpoint {
   virtual std::optional<PoolUse> pool_use() const { return std::nullopt; }
 };
 
-enum class PlannerKind { full, adaptive };
+enum class PlannerKind { full, adaptive, focused };
 enum class ProfileKind { default_profile, mcu };
 
 // The mission loop in this process, on a SimBoard, with the profile's

@@ -230,7 +230,8 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
                    {"heap_blocks_left", f.heap_blocks_left}});
   }
   j["per_mission"] = per;
-  j["machine_note"] = "wall-clock figures are this machine's; the deadline is real time";
+  j["machine_note"] = o.target == "host" ? "wall-clock figures are this machine's; the deadline is real time"
+                                          : "wall-clock figures are this machine's, through the emulator";
   return j;
 }
 
@@ -317,8 +318,10 @@ int bench_soak(int argc, char** argv) {
       if (o.progress_every <= 0 || done == reported) return;
       if (done / o.progress_every == reported / o.progress_every && done != o.missions) return;
       reported = done;
-      std::fprintf(stderr, "soak: %d/%d missions, %d reached the goal without collision, %d overruns\n", done,
-                   o.missions, progress.successes.load(), progress.overruns.load());
+      std::fprintf(stderr, "soak: %d/%d missions, %d reached the goal without collision", done, o.missions,
+                   progress.successes.load());
+      if (in_process) std::fprintf(stderr, ", %d overruns", progress.overruns.load());
+      std::fprintf(stderr, "\n");
     };
     thread.run([&] { totals = soak(sc, faults, o, *fw, thread, progress); }, report_progress);
     nlohmann::json j = report(totals, o, faults);

@@ -5,3 +5,4 @@
 # worlds, plots) sit in the application's host/ folder.
 add_subdirectory(tiger)
 add_subdirectory(beacon)
+add_subdirectory(lightdark)

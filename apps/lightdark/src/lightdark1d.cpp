@@ -1,0 +1,12 @@
+// Compiles the header-only LightDark1D under the embedded flags (no
+// exceptions, no RTTI) and checks it against the model concept there.
+#include "sextant/lightdark/lightdark1d.hpp"
+#include "sextant/model/knowledge.hpp"
+
+namespace sextant::lightdark {
+
+static_assert(model::GenerativeModel<LightDark1D>);
+static_assert(model::GenerativeModel<LightDark1DWithTerminalValue>);
+static_assert(model::HasTerminalValue<LightDark1DWithTerminalValue>);
+
+}  // namespace sextant::lightdark

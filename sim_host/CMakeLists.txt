@@ -8,6 +8,7 @@ add_library(sextant_host STATIC
   cli/bench_deploy.cpp
   cli/bench_exact.cpp
   cli/bench_sparse.cpp
+  cli/bench_suite.cpp
   cli/cli_common.cpp
   cli/cmd_bench.cpp
   cli/cmd_deploy.cpp
@@ -21,6 +22,7 @@ add_library(sextant_host STATIC
   cli/fault_flags.cpp
   cli/heap_counter.cpp
   cli/problem_beacon.cpp
+  cli/problem_lightdark.cpp
   cli/problem_tabular.cpp
   cli/problem_tiger.cpp
   cli/problems.cpp
@@ -31,6 +33,8 @@ add_library(sextant_host STATIC
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
                       sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
+# The light-dark problems (problem_lightdark.cpp).
+target_link_libraries(sextant_host PUBLIC sextant_app_lightdark)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -10,6 +10,7 @@ namespace sextant::cli {
 int bench_exact(int argc, char** argv);
 int bench_sparse(int argc, char** argv);
 int bench_deploy(int argc, char** argv);
+int bench_suite(int argc, char** argv);
 
 int cmd_bench(int argc, char** argv) {
   struct Bench {
@@ -21,6 +22,7 @@ int cmd_bench(int argc, char** argv) {
       {"exact", "full vs adaptive exact planner on random POMDPs (the paper's Experiment 1, scaled)", bench_exact},
       {"sparse", "full vs adaptive sparse sampling (Experiments 2 and 3)", bench_sparse},
       {"deploy", "naive vs conservative vs exact sensor deployment (the supplement's example)", bench_deploy},
+      {"suite", "closed-loop episodes of every problem under every planner and baseline, paired seeds", bench_suite},
   };
   const std::string_view what = argc >= 2 ? argv[1] : "";
   for (const auto& b : benches) {

@@ -5,6 +5,7 @@
 #include "plan_session.hpp"
 #include "problems.hpp"
 #include "sextant/tiger/tiger_model.hpp"
+#include "suite_runner.hpp"
 
 namespace sextant::cli {
 
@@ -36,6 +37,22 @@ int run_tiger(const ProblemInput& input, const SparseCliOptions& o, int steps) {
   static const tiger::TigerModel model;
   const auto uniform = [](const RandomStream& stream, std::uint32_t i) { return static_cast<int>(stream.below(i, 2)); };
   return run_model_mission("tiger", model, uniform, tiger::kTigerLeft, o, steps);
+}
+
+// The suite's Tiger: episodes of 20 steps from a tiger placed by the seed
+// (every opened door places it again), no end state; the return is the score.
+std::vector<SuiteRow> suite_tiger(const SuiteOptions& o) {
+  static const tiger::TigerModel model;
+  SuiteProblem<tiger::TigerModel> p;
+  p.name = "tiger";
+  p.model = &model;
+  p.sample_initial = [](const RandomStream& stream, std::uint32_t i) { return static_cast<int>(stream.below(i, 2)); };
+  p.depth = 2;
+  p.obs_samples = 10;
+  p.particles = 30;
+  p.max_iterations = 200;
+  p.max_steps = 20;
+  return run_suite_problem(p, o);
 }
 
 }  // namespace sextant::cli

@@ -7,13 +7,15 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 3> table = {{
+  static constexpr std::array<Problem, 4> table = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
        "--pomdp FILE (required)", false, plan_tabular, run_tabular},
       {"tiger", "the Tiger problem as a hand-written generative model (apps/tiger): listen or open a door",
-       "none (the model is fixed)", false, plan_tiger, run_tiger},
+       "none (the model is fixed)", false, plan_tiger, run_tiger, suite_tiger},
+      {"lightdark", "LightDark1D of POMDPModels.jl (apps/lightdark): localise in the light, walk home, declare",
+       "none (the model is fixed)", false, plan_lightdark, run_lightdark, suite_lightdark},
   }};
   return table;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sparse_cli.hpp"
+#include "suite_types.hpp"
 
 namespace sextant::cli {
 
@@ -29,6 +30,10 @@ struct Problem {
   // `sextant run` on a board whose world is the model (cli/model_run.hpp),
   // for `steps` cycles; nullptr when the problem has its own world (closed_loop).
   int (*run_model)(const ProblemInput& input, const SparseCliOptions& options, int steps) = nullptr;
+  // `sextant bench suite`: closed-loop episodes of every planner on the
+  // problem's model, one row per planner (suite_runner.hpp); nullptr keeps
+  // the problem out of the suite.
+  std::vector<SuiteRow> (*suite)(const SuiteOptions& options) = nullptr;
 };
 
 std::span<const Problem> problems();
@@ -49,5 +54,9 @@ int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
 int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
+std::vector<SuiteRow> suite_tiger(const SuiteOptions& options);
+int plan_lightdark(const ProblemInput& input, const SparseCliOptions& options);
+int run_lightdark(const ProblemInput& input, const SparseCliOptions& options, int steps);
+std::vector<SuiteRow> suite_lightdark(const SuiteOptions& options);
 
 }  // namespace sextant::cli

@@ -16,6 +16,7 @@ add_library(sextant_host_io STATIC
   text_file.cpp
   ../report/deploy_heatmap.cpp
   ../report/svg_bounds.cpp
-  ../report/svg_common.cpp)
+  ../report/svg_common.cpp
+  ../report/svg_suite.cpp)
 target_include_directories(sextant_host_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sextant_host_io PUBLIC sextant_core sextant_infospace nlohmann_json::nlohmann_json PRIVATE sextant_warnings)

@@ -20,7 +20,7 @@ using Belief = sparse::ParticleBelief<int, Profile::kMaxParticles>;
 namespace {
 Belief belief_of(int left, int right) {
   Belief b;
-  b.set_size(static_cast<std::size_t>(left + right));
+  b.set_size(static_cast<std::size_t>(left) + static_cast<std::size_t>(right));
   for (int i = 0; i < left + right; ++i) {
     b.state(static_cast<std::size_t>(i)) = i < left ? kTigerLeft : kTigerRight;
     b.set_log_weight(static_cast<std::size_t>(i), 0.0);

@@ -1,0 +1,98 @@
+// LightDark1D for `sextant plan`, `run` and `bench suite` (apps/lightdark,
+// docs/lightdark.md). `plan` and `run` plan on the model exactly as
+// POMDPModels.jl defines it; the suite also runs the adaptive planner, QMDP
+// and open-loop on the model with its terminal value (rows "...+h"): the same
+// problem, with the known-position value at the planners' frontier.
+#include "cli_common.hpp"
+#include "model_run.hpp"
+#include "plan_session.hpp"
+#include "problems.hpp"
+#include "sextant/lightdark/lightdark1d.hpp"
+#include "suite_runner.hpp"
+
+namespace sextant::cli {
+namespace {
+
+using lightdark::LightDark1D;
+using lightdark::LightDark1DWithTerminalValue;
+using lightdark::LightDarkState;
+
+void refuse_inputs(const ProblemInput& input) {
+  if (!input.pomdp.empty() || !input.scenario.empty()) {
+    throw UsageError("--problem lightdark: takes no --scenario or --pomdp (the model is fixed; see apps/lightdark)");
+  }
+}
+
+// Draw i of b0 = N(2, 3^2).
+LightDarkState draw_start(const RandomStream& stream, std::uint32_t i) {
+  return LightDarkState{lightdark::kStartMean + lightdark::kStartStd * stream.normal(i), 0, 0};
+}
+
+constexpr std::uint64_t kStartKey = 0x11D4A4Bull;
+
+}  // namespace
+
+int plan_lightdark(const ProblemInput& input, const SparseCliOptions& o) {
+  refuse_inputs(input);
+  static const LightDark1D model;
+  // b0: N draws from N(2, 3^2), equally weighted, from the seed.
+  sparse::ParticleBelief<LightDarkState, Profile::kMaxParticles> root;
+  const auto n = static_cast<std::size_t>(o.particles);
+  root.set_size(n);
+  const RandomStream stream(o.seed, kStartKey, Purpose::problem);
+  for (std::size_t i = 0; i < n; ++i) {
+    root.state(i) = draw_start(stream, static_cast<std::uint32_t>(i));
+    root.set_log_weight(i, 0.0);
+  }
+  (void)root.normalise();
+  return plan_session(model, root, o);
+}
+
+// The closed loop: the true start is a draw of b0 from the seed; the filter's
+// particles are other draws of it. The world keeps the end state once the
+// robot has declared, so the steps after it pay nothing.
+int run_lightdark(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  refuse_inputs(input);
+  static const LightDark1D model;
+  const LightDarkState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return run_model_mission("lightdark", model, draw_start, truth, o, steps);
+}
+
+namespace {
+
+template <typename Model>
+SuiteProblem<Model> suite_problem(const Model& model) {
+  SuiteProblem<Model> p;
+  p.name = "lightdark";
+  p.model = &model;
+  p.sample_initial = draw_start;
+  p.done = [](const LightDarkState& x) { return LightDark1D::done(x); };
+  p.success = [](const LightDarkState& x, int a) {
+    return a == lightdark::kDeclare && !LightDark1D::done(x) && LightDark1D::declared_home(x);
+  };
+  p.depth = 3;
+  p.obs_samples = 10;
+  p.particles = 50;
+  p.max_iterations = 200;
+  p.max_steps = 60;  // 0.9^60 < 0.002: a declaration later than that is worth less than 0.02
+  return p;
+}
+
+}  // namespace
+
+std::vector<SuiteRow> suite_lightdark(const SuiteOptions& o) {
+  static const LightDark1D plain;
+  static const LightDark1DWithTerminalValue with_h;
+  std::vector<SuiteRow> rows = run_suite_problem(suite_problem(plain), o);
+  // The adaptive planner and the baselines that use a frontier value (QMDP,
+  // open-loop) again, with the known-position value h there. The full
+  // planner is left out of this variant only to keep the suite short.
+  SuiteProblem<LightDark1DWithTerminalValue> h = suite_problem(with_h);
+  h.planner_suffix = "+h";
+  h.only_planners = {"adaptive", "qmdp", "open-loop"};
+  const std::vector<SuiteRow> more = run_suite_problem(h, o);
+  rows.insert(rows.end(), more.begin(), more.end());
+  return rows;
+}
+
+}  // namespace sextant::cli

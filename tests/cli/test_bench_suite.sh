@@ -1,0 +1,93 @@
+# `sextant bench suite` (docs/cli.md): its options are validated with exit 2
+# and a message naming the option; a tiny suite run prints one row per
+# problem and planner, in the table and in JSON, the same numbers for the
+# same seed and others for another seed; --out writes the charts.
+source "$(dirname "$0")/lib.sh"
+
+json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
+tiny=(--episodes 3 --depth 2 --obs-samples 4 --particles 10 --max-iterations 20 --max-steps 8)
+
+# Validation: each bad value is a usage error naming what is wrong.
+expect_exit 2 bench suite --problems nosuch
+expect_contains "$SCRATCH/err" "--problems"
+expect_contains "$SCRATCH/err" "nosuch"
+expect_exit 2 bench suite --problems beacon
+expect_contains "$SCRATCH/err" "not in the suite"
+expect_exit 2 bench suite --problems lightdark,
+expect_exit 2 bench suite --planners adaptive,nosuch
+expect_contains "$SCRATCH/err" "--planners"
+expect_exit 2 bench suite --episodes 0
+expect_contains "$SCRATCH/err" "--episodes"
+expect_exit 2 bench suite --budget-ms nan
+expect_contains "$SCRATCH/err" "--budget-ms"
+expect_exit 2 bench suite --budget-ms -1
+expect_exit 2 bench suite --depth 5
+expect_contains "$SCRATCH/err" "--depth"
+expect_exit 2 bench suite --particles 101
+expect_exit 2 bench suite --seed -1
+expect_contains "$SCRATCH/err" "--seed"
+expect_exit 0 bench suite --help
+expect_contains "$SCRATCH/out" "paired seeds"
+expect_exit 0 bench --help
+expect_contains "$SCRATCH/out" "suite"
+
+# A tiny run: every planner on both problems, as a table.
+expect_exit 0 bench suite "${tiny[@]}" --seed 5
+for planner in adaptive full qmdp open-loop random; do
+  expect_contains "$SCRATCH/out" "| lightdark | $planner |"
+  expect_contains "$SCRATCH/out" "| tiger | $planner |"
+done
+for planner in adaptive+h qmdp+h open-loop+h; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
+expect_contains "$SCRATCH/err" "suite: lightdark / adaptive: 3/3 episodes"
+
+# JSON: one row per problem and planner with the documented keys; success
+# only where the problem defines it; the same seed gives the same returns.
+expect_exit 0 bench suite "${tiny[@]}" --seed 5 --json
+cp "$SCRATCH/out" "$SCRATCH/first.json"
+python3 - "$SCRATCH/first.json" <<'PY' || fail "suite JSON"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+assert d["benchmark"] == "suite" and d["episodes"] == 3 and d["seed"] == 5, d
+rows = d["rows"]
+planners = ["adaptive", "full", "qmdp", "open-loop", "random"]
+assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
+    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h"]], rows
+keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "collisions", "mean_steps",
+        "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
+        "max_steps"}
+for r in rows:
+    assert set(r) == keys, set(r) ^ keys
+    assert r["episodes"] == 3 and r["ci95"] >= 0 and r["memory_bytes"] > 0
+    assert 0 <= r["median_step_s"] <= r["p99_step_s"]
+    assert r["collisions"] is None
+    if r["problem"] == "lightdark":
+        assert 0 <= r["success_rate"] <= 1 and 1 <= r["mean_steps"] <= 8
+        # Returns of light-dark lie in [-10, 10]: one declaration at most, discounted.
+        assert -10 <= r["mean_return"] <= 10
+    else:
+        assert r["success_rate"] is None and r["mean_steps"] == 8
+PY
+expect_exit 0 bench suite "${tiny[@]}" --seed 5 --json
+python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "the same seed gave other returns"
+import json, sys
+a = json.load(open(sys.argv[1]))["rows"]; b = json.load(open(sys.argv[2]))["rows"]
+assert [r["mean_return"] for r in a] == [r["mean_return"] for r in b]
+PY
+# Another seed gives other worlds.
+expect_exit 0 bench suite "${tiny[@]}" --seed 6 --json --problems tiger --planners random
+python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "--seed 6 gave the worlds of --seed 5"
+import json, sys
+a = [r for r in json.load(open(sys.argv[1]))["rows"] if r["problem"] == "tiger" and r["planner"] == "random"][0]
+b = json.load(open(sys.argv[2]))["rows"][0]
+assert a["mean_return"] != b["mean_return"], (a, b)
+PY
+
+# --problems and --planners select; --out writes one chart per problem.
+expect_exit 0 bench suite "${tiny[@]}" --seed 5 --problems lightdark --planners qmdp,random --out "$SCRATCH/charts" --json
+json_get '[r["planner"] for r in d["rows"]] == ["qmdp", "random", "qmdp+h"]' \
+  | grep -q True || fail "--problems/--planners selection"
+[[ -s "$SCRATCH/charts/suite_lightdark.svg" ]] || fail "no suite_lightdark.svg"
+expect_contains "$SCRATCH/charts/suite_lightdark.svg" "<svg"
+expect_contains "$SCRATCH/charts/suite_lightdark.svg" "qmdp"
+[[ ! -e "$SCRATCH/charts/suite_tiger.svg" ]] || fail "a chart for a problem not run"
+echo "cli_test_bench_suite: ok"

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 
 #include "sextant/lightdark/lightdark1d.hpp"
 #include "sextant/model/conformance.hpp"
@@ -65,7 +66,7 @@ TEST_CASE("LightDark1D: sigma(y) = |y - 5| / sqrt(2) + 0.01 and the Gaussian log
   for (const double y : {-2.0, 0.0, 4.9, 5.0, 7.0}) {
     for (const double z : {-1.0, 0.3, 5.0}) {
       const double s = light_sigma(y);
-      const double expected = -0.5 * ((z - y) / s) * ((z - y) / s) - std::log(s * std::sqrt(2.0 * M_PI));
+      const double expected = -0.5 * ((z - y) / s) * ((z - y) / s) - std::log(s * std::sqrt(2.0 * std::numbers::pi));
       CAPTURE(y);
       CAPTURE(z);
       CHECK(std::fabs(m.log_observation(z, at(y), kRight) - expected) < 1e-12 * (1.0 + std::fabs(expected)));

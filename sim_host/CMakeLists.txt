@@ -11,6 +11,7 @@ add_library(sextant_host STATIC
   cli/bench_focused.cpp
   cli/bench_soak.cpp
   cli/bench_sparse.cpp
+  cli/bench_suite.cpp
   cli/cli_common.cpp
   cli/cmd_bench.cpp
   cli/cmd_deploy.cpp
@@ -25,6 +26,7 @@ add_library(sextant_host STATIC
   cli/heap_counter.cpp
   cli/painted_stack.cpp
   cli/problem_beacon.cpp
+  cli/problem_lightdark.cpp
   cli/problem_tabular.cpp
   cli/problem_tiger.cpp
   cli/problems.cpp
@@ -36,6 +38,8 @@ add_library(sextant_host STATIC
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
                       sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json Threads::Threads PRIVATE sextant_warnings)
+# The light-dark problems (problem_lightdark.cpp).
+target_link_libraries(sextant_host PUBLIC sextant_app_lightdark)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -11,6 +11,7 @@ int bench_exact(int argc, char** argv);
 int bench_sparse(int argc, char** argv);
 int bench_deploy(int argc, char** argv);
 int bench_soak(int argc, char** argv);
+int bench_suite(int argc, char** argv);
 
 int cmd_bench(int argc, char** argv) {
   struct Bench {
@@ -23,6 +24,7 @@ int cmd_bench(int argc, char** argv) {
       {"sparse", "full vs adaptive sparse sampling (Experiments 2 and 3)", bench_sparse},
       {"deploy", "naive vs conservative vs exact sensor deployment (the supplement's example)", bench_deploy},
       {"soak", "many faulted missions in a row under a real deadline: does anything grow?", bench_soak},
+      {"suite", "closed-loop episodes of every problem under every planner and baseline, paired seeds", bench_suite},
   };
   const std::string_view what = argc >= 2 ? argv[1] : "";
   for (const auto& b : benches) {

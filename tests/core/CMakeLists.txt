@@ -21,14 +21,14 @@ if(SEXTANT_TARGET STREQUAL "host")
   set(limits_compile ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/core/include
       -I${PROJECT_SOURCE_DIR}/hal/include -I${PROJECT_SOURCE_DIR}/firmware/include
       -I${PROJECT_SOURCE_DIR}/apps/beacon/include)
-  add_test(NAME core_profile_limits_at_limit COMMAND ${limits_compile} -DSPARSE_PARTICLES=65536 -DSPARSE_ACTIONS=8
+  add_test(NAME core_profile_limits_at_limit COMMAND ${limits_compile} -DSPARSE_PARTICLES=65536 -DSPARSE_ACTIONS=16
            -DSPARSE_DEPTH=255 -DSPARSE_STORED_DEPTH=255 -DEXACT_ACTIONS=32767 -DEXACT_DEPTH=255
            -DFIRMWARE_ACTIONS=8 -DFIRMWARE_FILTER_PARTICLES=32 ${limits_source})
   set_tests_properties(core_profile_limits_at_limit PROPERTIES LABELS core)
   # name | definitions | what the compiler must say
   set(limit_cases
     "particles|-DSPARSE_PARTICLES=65537|kMaxParticles: SparseEngine::Level::pick is 16-bit"
-    "actions|-DSPARSE_ACTIONS=9|kMaxActions: AdaptiveSparsePlanner's beta_mask holds 8 actions"
+    "actions|-DSPARSE_ACTIONS=17|kMaxActions: AdaptiveSparsePlanner's beta_mask holds 16 actions"
     "depth|-DSPARSE_DEPTH=256|kMaxDepth: TreeNode::depth is 8-bit"
     "stored_depth|-DSPARSE_STORED_DEPTH=4|kMaxStoredDepth: at most kMaxDepth"
     "exact_actions|-DEXACT_ACTIONS=32768|kMaxActions: PropagatedNode::action is 16-bit"

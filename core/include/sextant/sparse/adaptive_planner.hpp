@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/fixed_vector.hpp"
@@ -39,7 +40,11 @@ namespace sextant::sparse {
 template <model::GenerativeModel Model, typename Profile>
 class AdaptiveSparsePlanner {
   static constexpr int kA = Profile::kMaxActions;
-  static_assert(fits_sparse_engine<Profile>());  // beta_mask: kA <= 8 (profile_limits.hpp)
+  static_assert(fits_sparse_engine<Profile>());  // beta_mask: kA <= 16 (profile_limits.hpp)
+  // One bit per action: a byte for the profiles of up to 8 actions (the node
+  // layout, and so the memory figures, of those profiles stay as they were),
+  // 16 bits for larger action sets such as RockSample's.
+  using ActionMask = std::conditional_t<(kA <= 8), std::uint8_t, std::uint16_t>;
 
  public:
   using State = typename Model::State;
@@ -53,7 +58,7 @@ class AdaptiveSparsePlanner {
     std::uint64_t key = 0;
     std::uint8_t depth = 0;
     std::uint8_t root_action = 0;
-    std::uint8_t beta_mask = 0;  // bit a: propagated node (this, a) is original
+    ActionMask beta_mask = 0;  // bit a: propagated node (this, a) is original
     bool informed = false;
     std::uint8_t parent_action = 0;
     double ub[kA] = {};
@@ -232,10 +237,10 @@ class AdaptiveSparsePlanner {
     return !(n.depth == engine_.params().depth - 1 && engine_.state_only());
   }
 
-  std::uint8_t initial_mask(std::uint64_t key, int depth) const {
-    std::uint8_t mask = 0;
+  ActionMask initial_mask(std::uint64_t key, int depth) const {
+    ActionMask mask = 0;
     for (int a = 0; a < engine_.num_actions(); ++a) {
-      if (initial_beta(key, a, depth)) mask = static_cast<std::uint8_t>(mask | (1u << a));
+      if (initial_beta(key, a, depth)) mask = static_cast<ActionMask>(mask | (1u << a));
     }
     return mask;
   }
@@ -474,8 +479,8 @@ class AdaptiveSparsePlanner {
     const Handle h{index};
     const int a = static_cast<int>(action);
     TreeNode& n = pool_[h];
-    const std::uint8_t old_mask = n.beta_mask;
-    n.beta_mask = static_cast<std::uint8_t>(n.beta_mask | (1u << a));
+    const ActionMask old_mask = n.beta_mask;
+    n.beta_mask = static_cast<ActionMask>(n.beta_mask | (1u << a));
     regenerate_path(h);
     engine_.prepare(n.depth, n.key);
     const Bounds q = propagated(n.depth, a, n.key, n.informed, h, true, n.r[a]);

@@ -15,9 +15,10 @@ namespace sextant::sparse {
 
 // SparseEngine::Level::pick holds particle indices as std::uint16_t.
 inline constexpr std::size_t kPickParticleLimit = std::size_t{std::numeric_limits<std::uint16_t>::max()} + 1;
-// AdaptiveSparsePlanner::TreeNode::beta_mask has one bit per action (std::uint8_t);
-// root_action and parent_action are std::uint8_t too.
-inline constexpr int kBetaMaskActionLimit = 8;
+// AdaptiveSparsePlanner::TreeNode::beta_mask has one bit per action (std::uint8_t
+// up to 8 actions, std::uint16_t above); root_action and parent_action are
+// std::uint8_t.
+inline constexpr int kBetaMaskActionLimit = 16;
 // AdaptiveSparsePlanner::TreeNode::depth is std::uint8_t.
 inline constexpr int kTreeNodeDepthLimit = std::numeric_limits<std::uint8_t>::max();
 // Stored nodes are addressed by 32-bit handles (Handle::kInvalid is reserved).
@@ -30,7 +31,7 @@ constexpr bool fits_sparse_engine() {
                 "kMaxParticles: SparseEngine::Level::pick is 16-bit, at most 65536 particles");
   static_assert(Profile::kMaxActions >= 1, "kMaxActions: a planner needs one action");
   static_assert(Profile::kMaxActions <= kBetaMaskActionLimit,
-                "kMaxActions: AdaptiveSparsePlanner's beta_mask holds 8 actions (one bit each)");
+                "kMaxActions: AdaptiveSparsePlanner's beta_mask holds 16 actions (one bit each)");
   static_assert(Profile::kMaxDepth >= 1, "kMaxDepth: the tree needs one observation level");
   static_assert(Profile::kMaxDepth <= kTreeNodeDepthLimit, "kMaxDepth: TreeNode::depth is 8-bit, at most 255");
   static_assert(Profile::kMaxStoredDepth >= 0 && Profile::kMaxStoredDepth <= Profile::kMaxDepth,

@@ -161,6 +161,26 @@ struct IgnoresIndex : TabularGenerative {
   State step(State x, int a, const RandomStream& s, std::uint32_t i) const { return apply(x, a, draw_noise(s, i)); }
 };
 
+// Tiger's frontier bounds done right: at most 10 (a door away from the tiger)
+// per step, and the value of listening forever (action 0, blind), exactly.
+double tiger_steps(int k, double per_step) {
+  double sum = 0.0, g = 1.0;
+  for (int t = 0; t < k; ++t, g *= 0.95) sum += g * per_step;
+  return sum;
+}
+struct TigerWithBounds : TabularGenerative {
+  double upper_bound(State, int k) const { return tiger_steps(k, 10.0); }
+  double lower_bound(State, int k) const { return tiger_steps(k, -1.0); }
+};
+// An upper bound below what one step can earn (opening the right door pays 10).
+struct UpperBoundTooSmall : TigerWithBounds {
+  double upper_bound(State, int k) const { return tiger_steps(k, 5.0); }
+};
+// A lower bound no blind policy reaches: listening costs 1 per step.
+struct LowerBoundTooLarge : TigerWithBounds {
+  double lower_bound(State, int k) const { return tiger_steps(k, -0.5); }
+};
+
 }  // namespace
 
 TEST_CASE("shipped models pass: BeaconModel on the default mission") {
@@ -194,6 +214,27 @@ TEST_CASE("shipped models pass: TabularGenerative on Tiger and on a seeded rando
     CHECK(r.ok());
     CHECK(r.comparisons > 1000);
   }
+}
+
+TEST_CASE("frontier bounds that keep their contract pass, with the blind action named or found") {
+  const TigerWithBounds m = tabular_tiger<TigerWithBounds>();
+  ConformanceReport r = check_tabular(m);
+  show(r);
+  CHECK(r.ok());
+  model::ConformanceOptions o;
+  o.blind_action = 0;  // listen
+  o.bound_steps = 6;
+  r = model::check_conformance(
+      m, 2, [](int i) { return i; }, o);
+  CHECK(r.ok());
+  o.blind_action = 1;  // opening the left door is no blind policy for -1 per step: -100 behind it
+  r = model::check_conformance(
+      m, 2, [](int i) { return i; }, o);
+  CHECK(r.failed == Conformance::lower_bound);
+  o.blind_action = 3;
+  r = model::check_conformance(
+      m, 2, [](int i) { return i; }, o);
+  CHECK(r.failed == Conformance::bad_input);
 }
 
 TEST_CASE("the options: chosen seeds and actions, and bad inputs are reported as such") {
@@ -290,6 +331,19 @@ TEST_CASE("broken models fail, each for its own reason") {
     show(r);
     CHECK(r.failed == Conformance::seeded);
     CHECK(std::strstr(r.message, "never with the seed") != nullptr);
+  }
+  SUBCASE("an upper bound below one step's reward") {
+    const ConformanceReport r = check_tabular(tabular_tiger<UpperBoundTooSmall>());
+    show(r);
+    CHECK(r.failed == Conformance::upper_bound);
+    CHECK(r.action != 0);  // a door (listening earns -1)
+  }
+  SUBCASE("a lower bound above every blind policy's value") {
+    const ConformanceReport r = check_tabular(tabular_tiger<LowerBoundTooLarge>());
+    show(r);
+    CHECK(r.failed == Conformance::lower_bound);
+    // Each door pays 10 in one state, but no one action pays -0.5 or more in both.
+    CHECK(std::strstr(r.message, "no single action") != nullptr);
   }
   SUBCASE("noise that ignores the draw index") {
     const ConformanceReport r = check_tabular(tabular_tiger<IgnoresIndex>());

@@ -32,7 +32,22 @@
 //                 action: if at least kVaryThreshold draws differ from the
 //                 draw before them in their stream, some draw must differ
 //                 from the same draw under another seed, and the reverse (a
-//                 model that ignores the seed, or the index).
+//                 model that ignores the seed, or the index);
+// then the frontier bound hooks (knowledge.hpp), where the model has them,
+// at every sampled state x and k = 1 .. bound_steps, on every checked action,
+// seed and draw (x' = step(x, a, s, i)):
+//   upper_bound   U(x, k) finite and U(x, k) >= R(x, a) + gamma U(x', k - 1)
+//                 for every action; U(x, 0) >= h(x) (0 without a terminal
+//                 value);
+//   lower_bound   L(x, k) finite, L(x, k) <= U(x, k) when both exist,
+//                 L(x, 0) <= h(x) (or 0), and L(x, k) <= R(x, a0) +
+//                 gamma L(x', k - 1) for the blind policy's action a0 under
+//                 every draw: options.blind_action, or when it is -1 some
+//                 one action that meets it at every sampled state, k, seed
+//                 and draw (a blind policy cannot depend on the state).
+//                 Both compare to a relative kBoundTolerance: an exact bound
+//                 meets its inequality with equality, and the two sides are
+//                 rounded along different paths.
 // The first failure ends the run.
 #include <bit>
 #include <cmath>
@@ -44,6 +59,7 @@
 #include "sextant/model/batch.hpp"
 #include "sextant/model/conformance_report.hpp"
 #include "sextant/model/generative_model.hpp"
+#include "sextant/model/knowledge.hpp"
 
 namespace sextant::model {
 
@@ -52,7 +68,12 @@ struct ConformanceOptions {
   std::span<const int> actions{};          // empty: every action
   std::uint32_t draws = 16;                // draw indices 0 .. draws - 1 per (state, action, seed)
   std::uint64_t key = 0x5EC7A47C0DEull;    // the node key of the streams
+  int bound_steps = 3;                     // the frontier bounds are checked for k = 1 .. bound_steps
+  int blind_action = -1;                   // the lower bound's blind action; -1: any one action that holds
 };
+
+// The relative slack of the frontier bound checks (upper_bound, lower_bound).
+inline constexpr double kBoundTolerance = 1e-9;
 
 // Differences below which "varies" is not concluded (seeded). Both counts
 // compare two independent draws (draw i with draw i - 1; draw i under two
@@ -100,6 +121,7 @@ class ConformanceRun {
     }
     if (!batch_hooks()) return report_;
     if (!seeded()) return report_;
+    if (!frontier_bounds()) return report_;
     detail::MessageWriter(report_.message).text("ok");
     return report_;
   }
@@ -357,6 +379,135 @@ class ConformanceRun {
     }
     text[len] = '\0';
     return fail(Conformance::seeded, text, si, a, false, 0, -1);
+  }
+
+  // h(x) where the model has a terminal value, else 0: the value of k = 0.
+  double terminal(const State& x) const {
+    if constexpr (HasTerminalValue<M>) {
+      return static_cast<double>(m_.terminal_value(x));
+    } else {
+      return 0.0;
+    }
+  }
+
+  static bool at_most(double a, double b) { return a <= b + kBoundTolerance * (1.0 + std::fabs(a) + std::fabs(b)); }
+
+  bool frontier_bounds() {
+    if constexpr (HasUpperBound<M> || HasLowerBound<M>) {
+      if (o_.blind_action >= m_.num_actions()) {
+        return fail(Conformance::bad_input, "blind_action outside [-1, num_actions())", -1, o_.blind_action, false, 0,
+                    -1);
+      }
+      for (int si = 0; si < num_states_; ++si) {
+        const State x = make_state_(si);
+        if constexpr (HasUpperBound<M>) {
+          if (!upper_at(si, x)) return false;
+        }
+        if constexpr (HasLowerBound<M>) {
+          if (!lower_at(si, x)) return false;
+        }
+      }
+      if constexpr (HasLowerBound<M>) {
+        if (o_.blind_action < 0 && !some_blind_action()) return false;
+      }
+    }
+    return true;
+  }
+
+  // Without a named blind action: one action must keep the lower bound's
+  // consistency at every sampled state and k.
+  bool some_blind_action() {
+    std::uint64_t seed = 0;
+    std::uint32_t index = 0;
+    for (int a = 0; a < m_.num_actions(); ++a) {
+      bool holds = true;
+      for (int si = 0; si < num_states_ && holds; ++si) {
+        const State x = make_state_(si);
+        for (int k = 1; k <= o_.bound_steps && holds; ++k) {
+          holds = lower_holds(x, a, k, static_cast<double>(m_.lower_bound(x, k)), &seed, &index);
+        }
+      }
+      if (holds) return true;
+    }
+    return fail(Conformance::lower_bound,
+                "no single action a0 has L(x, k) <= R(x, a0) + gamma L(x', k - 1) at every state, k and draw", -1, -1,
+                false, 0, -1);
+  }
+
+  bool upper_at(int si, const State& x) {
+    const double gamma = static_cast<double>(m_.discount());
+    if (!check(at_most(terminal(x), static_cast<double>(m_.upper_bound(x, 0))))) {
+      return fail(Conformance::upper_bound, "U(x, 0) below the terminal value h(x) (or 0 without one)", si, -1, false,
+                  0, 0);
+    }
+    for (int k = 1; k <= o_.bound_steps; ++k) {
+      const double u = static_cast<double>(m_.upper_bound(x, k));
+      if (!check(std::isfinite(u))) {
+        return fail(Conformance::upper_bound, "U(x, k) not finite", si, -1, false, 0, k);
+      }
+      for (int ka = 0; ka < num_actions_to_check(); ++ka) {
+        const int a = action(ka);
+        for (const std::uint64_t seed : seeds_) {
+          const RandomStream t = transition(seed);
+          for (std::uint32_t i = 0; i < o_.draws; ++i) {
+            const State next = m_.step(x, a, t, i);
+            const double backed =
+                static_cast<double>(m_.reward(x, a)) + gamma * static_cast<double>(m_.upper_bound(next, k - 1));
+            if (!check(at_most(backed, u))) {
+              return fail_at(Conformance::upper_bound,
+                             "U(x, k) < R(x, a) + gamma U(x', k - 1), x' = step(x, a, s, i), k = bound step", si, a,
+                             seed, i);
+            }
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  // Whether L(x, k) <= R(x, a) + gamma L(x', k - 1) at every seed and draw.
+  bool lower_holds(const State& x, int a, int k, double l, std::uint64_t* bad_seed, std::uint32_t* bad_index) {
+    const double gamma = static_cast<double>(m_.discount());
+    for (const std::uint64_t seed : seeds_) {
+      const RandomStream t = transition(seed);
+      for (std::uint32_t i = 0; i < o_.draws; ++i) {
+        const State next = m_.step(x, a, t, i);
+        const double backed =
+            static_cast<double>(m_.reward(x, a)) + gamma * static_cast<double>(m_.lower_bound(next, k - 1));
+        if (!check(at_most(l, backed))) {
+          *bad_seed = seed;
+          *bad_index = i;
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  bool lower_at(int si, const State& x) {
+    if (!check(at_most(static_cast<double>(m_.lower_bound(x, 0)), terminal(x)))) {
+      return fail(Conformance::lower_bound, "L(x, 0) above the terminal value h(x) (or 0 without one)", si, -1, false,
+                  0, 0);
+    }
+    for (int k = 1; k <= o_.bound_steps; ++k) {
+      const double l = static_cast<double>(m_.lower_bound(x, k));
+      if (!check(std::isfinite(l))) {
+        return fail(Conformance::lower_bound, "L(x, k) not finite", si, -1, false, 0, k);
+      }
+      if constexpr (HasUpperBound<M>) {
+        if (!check(at_most(l, static_cast<double>(m_.upper_bound(x, k))))) {
+          return fail(Conformance::lower_bound, "L(x, k) > U(x, k)", si, -1, false, 0, k);
+        }
+      }
+      std::uint64_t seed = 0;
+      std::uint32_t index = 0;
+      if (o_.blind_action >= 0 && !lower_holds(x, o_.blind_action, k, l, &seed, &index)) {
+        return fail_at(Conformance::lower_bound,
+                       "L(x, k) > R(x, a0) + gamma L(x', k - 1) for the blind action a0, x' = step(x, a0, s, i)", si,
+                       o_.blind_action, seed, index);
+      }
+    }
+    return true;
   }
 
   const M& m_;

@@ -4,4 +4,5 @@
 # target (docs/adding-a-model.md); host-only parts (scenario files, simulated
 # worlds, plots) sit in the application's host/ folder.
 add_subdirectory(tiger)
+add_subdirectory(rocksample)
 add_subdirectory(beacon)

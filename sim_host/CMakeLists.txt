@@ -22,6 +22,7 @@ add_library(sextant_host STATIC
   cli/heap_counter.cpp
   cli/problem_beacon.cpp
   cli/problem_tabular.cpp
+  cli/problem_rocksample.cpp
   cli/problem_tiger.cpp
   cli/problems.cpp
   cli/sparse_cli.cpp
@@ -30,6 +31,7 @@ add_library(sextant_host STATIC
   planning/tabular_setup.cpp)
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
+                      sextant_app_rocksample
                       sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)

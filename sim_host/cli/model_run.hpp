@@ -20,9 +20,14 @@
 
 namespace sextant::cli {
 
-template <model::GenerativeModel Model, typename InitialState>
+// P: the planner's and the filter's capacities (the default profile unless
+// the problem has its own); filter_particles: the filter's size, 0 for
+// --particles. A model with terminal(x) ends the mission when the true state
+// is terminal (nothing is left to earn there).
+template <model::GenerativeModel Model, typename InitialState, typename P = Profile>
 int run_model_mission(const std::string& problem, const Model& model, InitialState initial,
-                      const typename Model::State& truth, const SparseCliOptions& o, int steps) {
+                      const typename Model::State& truth, const SparseCliOptions& o, int steps,
+                      int filter_particles = 0) {
   if (o.deadline_ms > 0.0) {
     throw UsageError("--deadline-ms: the " + problem +
                      " mission runs on simulated time (its board's clock stands "
@@ -35,15 +40,15 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
   using Adapter = firmware::ModelAdapter<Model, InitialState>;
   firmware::MissionConfig config;
   config.planner = to_params(o);
-  config.filter_particles = o.particles;
+  config.filter_particles = filter_particles > 0 ? filter_particles : o.particles;
 
   std::vector<int> actions;
   double total = 0.0, discounted = 0.0, discount = 1.0, planning_s = 0.0;
   std::size_t memory = 0;
   std::uint32_t holds = 0, rejected = 0;
   bool started = true;
-  planning::with_sparse_planner<Model, Profile>(*kind, [&]<typename Planner>() {
-    using Loop = firmware::MissionLoop<Adapter, Planner, Profile::kMaxParticles>;
+  planning::with_sparse_planner<Model, P>(*kind, [&]<typename Planner>() {
+    using Loop = firmware::MissionLoop<Adapter, Planner, P::kMaxParticles>;
     Adapter adapter(model, initial);
     firmware::ModelWorldBoard<Model> board(model, truth, o.seed);
     board.set_log_sink([](hal::LogLevel, const char* line) { std::fprintf(stderr, "  firmware: %s\n", line); });
@@ -67,11 +72,14 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
       std::fprintf(stderr, "step %d/%d: %s %d, reward %.3f, cycle %.3f s (%s, %d iterations)\n", k + 1, steps,
                    w.acted ? "action" : "held", w.action, w.reward, cycle_s, hal::to_string(r.mode),
                    r.planned ? loop->last_plan().iterations : 0);
+      if constexpr (requires { model.terminal(w.truth); }) {
+        if (model.terminal(w.truth)) break;
+      }
     }
     holds = board.holds();
     rejected = loop->gate_counts().rejected();
   });
-  if (!started) throw UsageError("--particles: the filter holds 1 to " + std::to_string(Profile::kMaxParticles));
+  if (!started) throw UsageError("--particles: the filter holds 1 to " + std::to_string(P::kMaxParticles));
   if (o.json) {
     nlohmann::json j;
     j["problem"] = problem;

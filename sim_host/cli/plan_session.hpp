@@ -15,23 +15,24 @@
 
 namespace sextant::cli {
 
-template <typename Model>
-int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, Profile::kMaxParticles>& root,
+// P: the planner's capacities (the default profile unless the problem has its own).
+template <typename Model, typename P = Profile>
+int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, P::kMaxParticles>& root,
                  const SparseCliOptions& o) {
   const sparse::SparseParams params = to_params(o);
   const auto kind = planning::find_sparse_planner(o.planner);
   if (!kind) {
     throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
   }
-  SparseResult result;
+  sparse::SparseResult<P::kMaxActions> result;
   std::size_t memory = 0, heap = 0;
-  std::vector<sparse::IterationRecord<Profile::kMaxActions>> iterations;
+  std::vector<sparse::IterationRecord<P::kMaxActions>> iterations;
   IterationClock clock;
   double time_s = 0.0;
-  planning::with_sparse_planner<Model, Profile>(*kind, [&]<typename Planner>() {
+  planning::with_sparse_planner<Model, P>(*kind, [&]<typename Planner>() {
     auto planner = std::make_unique<Planner>();
     memory = sizeof(*planner);
-    clock.times.reserve(Profile::kMaxIterations + 1);
+    clock.times.reserve(P::kMaxIterations + 1);
     const SteadyDeadline deadline(o.deadline_ms);
     clock.start = std::chrono::steady_clock::now();
     {
@@ -50,17 +51,17 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
   });
   if (result.status == Status::invalid_argument) {
     std::fprintf(stderr, "sextant plan: the parameters do not fit the planner (e.g. more actions than %d)\n",
-                 Profile::kMaxActions);
+                 P::kMaxActions);
     return kExitUsage;
   }
   if (o.json) {
-    nlohmann::json j = result_json(o.planner, result, iterations, clock.times, time_s, params);
+    nlohmann::json j = result_json_for<P::kMaxActions>(o.planner, result, iterations, clock.times, time_s, params);
     j["memory_bytes"] = memory;
     j["heap_allocations"] = heap;
     print_json(j);
   } else {
-    std::cout << result_text(o.planner, result, iterations, clock.times, time_s, params) << "planner workspace "
-              << memory << " bytes; heap allocations during planning: " << heap << "\n";
+    std::cout << result_text_for<P::kMaxActions>(o.planner, result, iterations, clock.times, time_s, params)
+              << "planner workspace " << memory << " bytes; heap allocations during planning: " << heap << "\n";
   }
   return kExitOk;
 }

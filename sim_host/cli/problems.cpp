@@ -7,13 +7,17 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 3> table = {{
+  static constexpr std::array<Problem, 5> table = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
        "--pomdp FILE (required)", false, plan_tabular, run_tabular},
       {"tiger", "the Tiger problem as a hand-written generative model (apps/tiger): listen or open a door",
        "none (the model is fixed)", false, plan_tiger, run_tiger},
+      {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
+       "none (the standard map)", false, plan_rocksample, run_rocksample},
+      {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",
+       false, plan_rocksample11, run_rocksample11},
   }};
   return table;
 }

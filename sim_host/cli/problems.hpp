@@ -47,7 +47,11 @@ const Problem& closed_loop_problem(const std::string& name, const char* command,
 int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample11(const ProblemInput& input, const SparseCliOptions& options);
 int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample11(const ProblemInput& input, const SparseCliOptions& options, int steps);
 
 }  // namespace sextant::cli

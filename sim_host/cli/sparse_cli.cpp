@@ -93,9 +93,10 @@ nlohmann::json numbers(const double* v, int n) {
 }
 }  // namespace
 
-nlohmann::json result_json(const std::string& planner, const SparseResult& r,
-                           std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
-                           const std::vector<double>& times, double time_s, const sparse::SparseParams& params) {
+template <int A>
+nlohmann::json result_json_for(const std::string& planner, const sparse::SparseResult<A>& r,
+                               std::span<const sparse::IterationRecord<A>> iterations, const std::vector<double>& times,
+                               double time_s, const sparse::SparseParams& params) {
   nlohmann::json j;
   j["planner"] = planner;
   j["action"] = r.action;
@@ -139,9 +140,10 @@ nlohmann::json result_json(const std::string& planner, const SparseResult& r,
   return j;
 }
 
-std::string result_text(const std::string& planner, const SparseResult& r,
-                        std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
-                        const std::vector<double>& times, double time_s, const sparse::SparseParams& params) {
+template <int A>
+std::string result_text_for(const std::string& planner, const sparse::SparseResult<A>& r,
+                            std::span<const sparse::IterationRecord<A>> iterations, const std::vector<double>& times,
+                            double time_s, const sparse::SparseParams& params) {
   std::ostringstream s;
   s.precision(6);
   s << planner << " sparse sampling: d=" << params.depth << " C=" << params.obs_samples << " N=" << params.particles
@@ -167,5 +169,20 @@ std::string result_text(const std::string& planner, const SparseResult& r,
     << " (lambda " << r.guarantee.lambda << ", V_max " << r.guarantee.v_max << ")\n";
   return s.str();
 }
+
+template nlohmann::json result_json_for<Profile::kMaxActions>(
+    const std::string&, const sparse::SparseResult<Profile::kMaxActions>&,
+    std::span<const sparse::IterationRecord<Profile::kMaxActions>>, const std::vector<double>&, double,
+    const sparse::SparseParams&);
+template std::string result_text_for<Profile::kMaxActions>(
+    const std::string&, const sparse::SparseResult<Profile::kMaxActions>&,
+    std::span<const sparse::IterationRecord<Profile::kMaxActions>>, const std::vector<double>&, double,
+    const sparse::SparseParams&);
+template nlohmann::json result_json_for<16>(const std::string&, const sparse::SparseResult<16>&,
+                                            std::span<const sparse::IterationRecord<16>>, const std::vector<double>&,
+                                            double, const sparse::SparseParams&);
+template std::string result_text_for<16>(const std::string&, const sparse::SparseResult<16>&,
+                                         std::span<const sparse::IterationRecord<16>>, const std::vector<double>&,
+                                         double, const sparse::SparseParams&);
 
 }  // namespace sextant::cli

@@ -62,14 +62,33 @@ struct IterationClock final : IterationObserver {
   double elapsed() const;
 };
 
-// docs/cli.md's JSON for a full or adaptive result (plus outcome and guarantee keys).
-nlohmann::json result_json(const std::string& planner, const SparseResult& r,
-                           std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
-                           const std::vector<double>& iteration_times, double time_s,
-                           const sparse::SparseParams& params);
+// docs/cli.md's JSON for a full or adaptive result (plus outcome and guarantee
+// keys), for a profile of A actions (instantiated for the default profile and
+// for 16 actions, RockSample's profile).
+template <int A>
+nlohmann::json result_json_for(const std::string& planner, const sparse::SparseResult<A>& r,
+                               std::span<const sparse::IterationRecord<A>> iterations,
+                               const std::vector<double>& iteration_times, double time_s,
+                               const sparse::SparseParams& params);
 // The readable form of the same.
-std::string result_text(const std::string& planner, const SparseResult& r,
-                        std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
-                        const std::vector<double>& iteration_times, double time_s, const sparse::SparseParams& params);
+template <int A>
+std::string result_text_for(const std::string& planner, const sparse::SparseResult<A>& r,
+                            std::span<const sparse::IterationRecord<A>> iterations,
+                            const std::vector<double>& iteration_times, double time_s,
+                            const sparse::SparseParams& params);
+
+// The same for the default profile.
+inline nlohmann::json result_json(const std::string& planner, const SparseResult& r,
+                                  std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
+                                  const std::vector<double>& iteration_times, double time_s,
+                                  const sparse::SparseParams& params) {
+  return result_json_for<Profile::kMaxActions>(planner, r, iterations, iteration_times, time_s, params);
+}
+inline std::string result_text(const std::string& planner, const SparseResult& r,
+                               std::span<const sparse::IterationRecord<Profile::kMaxActions>> iterations,
+                               const std::vector<double>& iteration_times, double time_s,
+                               const sparse::SparseParams& params) {
+  return result_text_for<Profile::kMaxActions>(planner, r, iterations, iteration_times, time_s, params);
+}
 
 }  // namespace sextant::cli

@@ -84,7 +84,7 @@ TEST_CASE("a fixed action sequence earns exactly its rewards") {
   // sample it again (now bad: -10), east four times to the east column and
   // once more to exit (+10), then anything (0: the exit is absorbing).
   const int plan[] = {kWest, kEast, kEast, kSouth, kSouth, kSouth, kSample, kSample,
-                      kEast, kEast, kEast, kEast, kEast, kNorth, kSample};
+                      kEast, kEast, kEast, kEast,  kEast,  kNorth, kSample};
   State x = m.start(0xFF);
   double total = 0.0;
   for (int t = 0; t < static_cast<int>(sizeof(plan) / sizeof(plan[0])); ++t) {
@@ -150,14 +150,20 @@ TEST_CASE("the hindsight value equals an exhaustive search over tours, and the b
     for (int c = -1; c < 8; ++c) {
       const Cell cell = c < 0 ? m.map().start : m.map().rocks[c];
       const State x{cell.x, cell.y, static_cast<std::uint16_t>(good)};
-      CHECK(m.terminal_value(x) == doctest::Approx(brute_force(m, cell.x, cell.y, good)).epsilon(1e-12));
+      CHECK(m.known_value(x) == doctest::Approx(brute_force(m, cell.x, cell.y, good)).epsilon(1e-12));
       // Equal where walking east is the best tour, up to the rounding of two
       // products taken in another order.
       for (int k = 0; k < 12; ++k) CHECK(m.lower_bound(x, k) <= m.upper_bound(x, k) * (1.0 + 1e-14));
     }
   }
   // No good rock: the best is to exit, 6 moves east and the exit at t = 6.
-  CHECK(m.terminal_value(m.start(0)) == doctest::Approx(10.0 * gamma_pow(6)).epsilon(1e-14));
+  CHECK(m.known_value(m.start(0)) == doctest::Approx(10.0 * gamma_pow(6)).epsilon(1e-14));
+  // h is W less the best rock-independent reward, after the last decision:
+  // 10 gamma^6 / gamma at the start; in the east column the exit's 10 is
+  // taken out (W - 10 = 0 with no good rock left).
+  CHECK(m.terminal_value(m.start(0)) == doctest::Approx(10.0 * gamma_pow(5)).epsilon(1e-14));
+  CHECK(m.terminal_value(State{6, 2, 0}) == 0.0);
+  CHECK(m.terminal_value(State{6, 3, 0x08}) == doctest::Approx((10.0 + kGamma * 10.0 - 10.0) / kGamma).epsilon(1e-14));
   // Walking east pays the exit within 7 steps, and nothing is left after it.
   CHECK(m.lower_bound(m.start(0xFF), 7) == doctest::Approx(10.0 * gamma_pow(6)).epsilon(1e-14));
   CHECK(m.lower_bound(m.start(0xFF), 0) == m.terminal_value(m.start(0xFF)));
@@ -169,7 +175,7 @@ TEST_CASE("the hindsight value equals an exhaustive search over tours, and the b
   const RockSample1111& b = rs1111();
   for (const std::uint32_t good : {0x000u, 0x401u, 0x0F0u, 0x10Au}) {
     const State x = b.start(static_cast<std::uint16_t>(good));
-    CHECK(b.terminal_value(x) == doctest::Approx(brute_force(b, 0, 5, good)).epsilon(1e-12));
+    CHECK(b.known_value(x) == doctest::Approx(brute_force(b, 0, 5, good)).epsilon(1e-12));
   }
 }
 
@@ -201,4 +207,23 @@ TEST_CASE("the conformance kit, with the frontier bounds") {
   o.blind_action = kNorth;
   const model::ConformanceReport north = model::check_conformance(m, std::span<const State>(states, n), o);
   CHECK(north.failed == model::Conformance::lower_bound);
+  // With the rollout leaf (always east) the same hooks keep their contract.
+  static const RockSample78 east(kMap78, Frontier::east);
+  o.blind_action = kEast;
+  const model::ConformanceReport e = model::check_conformance(east, std::span<const State>(states, n), o);
+  MESSAGE(e.message << " (" << e.comparisons << " comparisons)");
+  CHECK(e.ok());
+}
+
+TEST_CASE("the rollout leaf: h is always-east's value after one east step, and 0 in the east column") {
+  static const RockSample78 m(kMap78, Frontier::east);
+  for (const State x : {m.start(0xFF), State{4, 1, 0x0F}}) {
+    const int moves = 6 - x.x;
+    CHECK(m.east_value(x) == doctest::Approx(10.0 * gamma_pow(moves)).epsilon(1e-14));
+    CHECK(m.terminal_value(x) == doctest::Approx(10.0 * gamma_pow(moves - 1)).epsilon(1e-14));
+    // k east steps and then h: the exit's 10 gamma^m once the exit is within reach.
+    CHECK(m.lower_bound(x, moves + 1) == doctest::Approx(10.0 * gamma_pow(moves)).epsilon(1e-14));
+    CHECK(m.upper_bound(x, 3) == rs78().known_value(x) / kGamma);
+  }
+  CHECK(m.terminal_value(State{6, 6, 0x00}) == 0.0);
 }

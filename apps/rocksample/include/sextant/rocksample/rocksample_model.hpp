@@ -19,15 +19,31 @@
 // over the rocks only.
 //
 // The frontier hooks (model/knowledge.hpp):
-//   - terminal_value(x): the value with the rocks known (hindsight), exactly:
-//     the best tour that samples good rocks in some order and then exits,
-//     from a table computed once over subsets of rocks. It is at least V*(x)
-//     for every state, an admissible h;
-//   - upper_bound(x, k) = terminal_value(x): the table is the fully observable
-//     problem's value, so it satisfies V(x) >= R(x, a) + gamma V(x') for every
-//     action, and bounds any k steps followed by h;
-//   - lower_bound(x, k): the blind policy "always east" (k steps of it, then
-//     h), exactly: it never needs to know the rocks.
+//   - V_known(x), the value with the rocks known (hindsight), exactly: the
+//     best tour that samples good rocks in some order and then exits, from a
+//     table computed once over subsets of rocks. It is at least V*(x) for
+//     every state;
+//   - V_east(x), the value of the blind policy "always east": 10 gamma^m, m
+//     the moves to the east column. A policy the robot can run, so at most
+//     V*(x);
+//   - terminal_value(x) = h(x) = (W(x) - r0(x)) / gamma, W = V_known
+//     (Frontier::hindsight, the default) or V_east (Frontier::east), chosen
+//     at construction, and r0(x) the best reward that does not depend on the
+//     rocks (10 in the east column: the exit; else 0). The planners' leaf is
+//     max_a r(b_d, a) + gamma E[h(x)], h counted after the last decision
+//     (knowledge.hpp): with W itself the exit's +10 would be counted twice
+//     in the east column (the exit, then W as if still there) and a robot
+//     there would put off the exit forever. With this h the leaf is
+//     E[W] + max(0, max_a r(b_d, a) - r0): at least E[V_known] for the
+//     hindsight leaf, so admissible; for the east leaf it is always-east's
+//     value, except where sampling a likely-good rock is the leaf's best
+//     action (then above "sample, then east" by 10 gamma^m (1 - gamma)), so
+//     a rollout estimate rather than a strict lower bound;
+//   - upper_bound(x, k) = V_known(x) / gamma: the fully observable value
+//     satisfies V(x) >= R(x, a) + gamma V(x') for every action, and every
+//     action with R < 0 leaves x where it is, so V / gamma >= R + V(x')
+//     too; it bounds any k steps followed by either h;
+//   - lower_bound(x, k): k steps of "always east", then h, exactly.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -59,6 +75,9 @@ inline constexpr double kIllegal = -100.0;  // a move into a wall, or sampling w
 inline constexpr double kHalfEfficiencyDistance = 20.0;
 inline constexpr double kDiscount = 0.95;
 
+// What terminal_value(x) is (see the header comment).
+enum class Frontier : std::uint8_t { hindsight, east };
+
 // x == kExited: the robot has left the grid (the absorbing terminal state).
 inline constexpr std::uint8_t kExited = 0xFF;
 
@@ -85,7 +104,8 @@ class RockSampleModel {
   static constexpr int kActions = kFirstCheck + K;
   static constexpr int kMaxSize = 16;
 
-  explicit RockSampleModel(const RockMap<K>& map) : map_(map) {
+  explicit RockSampleModel(const RockMap<K>& map, Frontier frontier = Frontier::hindsight)
+      : map_(map), frontier_(frontier) {
     for (auto& row : rock_at_) row.fill(-1);
     for (int i = 0; i < K; ++i) rock_at_[map.rocks[i].x][map.rocks[i].y] = static_cast<std::int8_t>(i);
     double p = 1.0;
@@ -131,9 +151,7 @@ class RockSampleModel {
       case kSouth:
         if (x.y >= 1) next.y = static_cast<std::uint8_t>(x.y - 1);
         break;
-      case kEast:
-        next.x = x.x + 1 < n ? static_cast<std::uint8_t>(x.x + 1) : kExited;
-        break;
+      case kEast: next.x = x.x + 1 < n ? static_cast<std::uint8_t>(x.x + 1) : kExited; break;
       case kWest:
         if (x.x >= 1) next.x = static_cast<std::uint8_t>(x.x - 1);
         break;
@@ -194,13 +212,20 @@ class RockSampleModel {
     return correct_[distance(x.x, map_.rocks[rock].x)][distance(x.y, map_.rocks[rock].y)];
   }
 
-  // h(x): the value with the rocks known (see the header comment).
+  Frontier frontier() const { return frontier_; }
+
+  // V_known(x) and V_east(x) (see the header comment); 0 once exited.
+  double known_value(const State& x) const { return terminal(x) ? 0.0 : hindsight(x.x, x.y, x.rocks); }
+  double east_value(const State& x) const { return terminal(x) ? 0.0 : gamma_pow_[map_.size - 1 - x.x] * kExitReward; }
+
   double terminal_value(const State& x) const {
     if (terminal(x)) return 0.0;
-    return hindsight(x.x, x.y, x.rocks);
+    const double w = frontier_ == Frontier::east ? east_value(x) : known_value(x);
+    const double r0 = x.x + 1 == map_.size ? kExitReward : 0.0;
+    return (w - r0) / kDiscount;
   }
 
-  double upper_bound(const State& x, int /*steps_to_go*/) const { return terminal_value(x); }
+  double upper_bound(const State& x, int /*steps_to_go*/) const { return known_value(x) / kDiscount; }
 
   // "Always east": m = n - 1 - x moves reach the east column, move m + 1
   // exits with +10 at time m. Within k steps that pays gamma^m 10; otherwise
@@ -211,7 +236,8 @@ class RockSampleModel {
     const int m = map_.size - 1 - x.x;
     if (steps_to_go > m) return gamma_pow_[m] * kExitReward;
     const int k = steps_to_go < 0 ? 0 : steps_to_go;
-    return gamma_pow_[k] * hindsight(x.x + k, x.y, x.rocks);
+    const State ahead{static_cast<std::uint8_t>(x.x + k), x.y, x.rocks};
+    return gamma_pow_[k] * terminal_value(ahead);
   }
 
  private:
@@ -231,8 +257,8 @@ class RockSampleModel {
       if (((good_rocks >> i) & 1u) == 0) continue;
       const int d = distance(x, map_.rocks[i].x) + distance(y, map_.rocks[i].y);
       const double v =
-          gamma_pow_[d] * (kGoodSample + kDiscount * at_rock_[static_cast<std::size_t>(i) * kSubsets +
-                                                                (good_rocks & ~(1u << i))]);
+          gamma_pow_[d] *
+          (kGoodSample + kDiscount * at_rock_[static_cast<std::size_t>(i) * kSubsets + (good_rocks & ~(1u << i))]);
       best = v > best ? v : best;
     }
     return best;
@@ -250,6 +276,7 @@ class RockSampleModel {
   }
 
   RockMap<K> map_;
+  Frontier frontier_;
   std::array<std::array<std::int8_t, kMaxSize>, kMaxSize> rock_at_{};
   std::array<double, 2 * kMaxSize + 1> gamma_pow_{};
   std::array<std::array<double, kMaxSize>, kMaxSize> correct_{};

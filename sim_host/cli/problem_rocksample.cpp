@@ -58,28 +58,46 @@ int run_on(const Model& model, const ProblemInput& input, const char* name, cons
                                                                               steps, static_cast<int>(kConfigs));
 }
 
-const rocksample::RockSample78& model78() {
-  static const rocksample::RockSample78 model(rocksample::kMap78);
-  return model;
+// The leaf value h: the hindsight value (admissible) or always-east's (a
+// rollout lower bound); apps/rocksample/include/sextant/rocksample/rocksample_model.hpp.
+const rocksample::RockSample78& model78(rocksample::Frontier frontier) {
+  static const rocksample::RockSample78 hindsight(rocksample::kMap78, rocksample::Frontier::hindsight);
+  static const rocksample::RockSample78 east(rocksample::kMap78, rocksample::Frontier::east);
+  return frontier == rocksample::Frontier::east ? east : hindsight;
 }
-const rocksample::RockSample1111& model1111() {
-  static const rocksample::RockSample1111 model(rocksample::kMap1111);
-  return model;
+const rocksample::RockSample1111& model1111(rocksample::Frontier frontier) {
+  static const rocksample::RockSample1111 hindsight(rocksample::kMap1111, rocksample::Frontier::hindsight);
+  static const rocksample::RockSample1111 east(rocksample::kMap1111, rocksample::Frontier::east);
+  return frontier == rocksample::Frontier::east ? east : hindsight;
 }
+constexpr auto kHindsight = rocksample::Frontier::hindsight;
+constexpr auto kEast = rocksample::Frontier::east;
 
 }  // namespace
 
 int plan_rocksample(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on(model78(), input, "rocksample", o);
+  return plan_on(model78(kHindsight), input, "rocksample", o);
 }
 int plan_rocksample11(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on(model1111(), input, "rocksample11", o);
+  return plan_on(model1111(kHindsight), input, "rocksample11", o);
 }
 int run_rocksample(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on(model78(), input, "rocksample", o, steps);
+  return run_on(model78(kHindsight), input, "rocksample", o, steps);
 }
 int run_rocksample11(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on(model1111(), input, "rocksample11", o, steps);
+  return run_on(model1111(kHindsight), input, "rocksample11", o, steps);
+}
+int plan_rocksample_east(const ProblemInput& input, const SparseCliOptions& o) {
+  return plan_on(model78(kEast), input, "rocksample-east", o);
+}
+int plan_rocksample11_east(const ProblemInput& input, const SparseCliOptions& o) {
+  return plan_on(model1111(kEast), input, "rocksample11-east", o);
+}
+int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  return run_on(model78(kEast), input, "rocksample-east", o, steps);
+}
+int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  return run_on(model1111(kEast), input, "rocksample11-east", o, steps);
 }
 
 }  // namespace sextant::cli

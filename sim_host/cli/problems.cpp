@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 5> table = {{
+  static constexpr std::array<Problem, 7> table = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -18,6 +18,10 @@ std::span<const Problem> problems() {
        "none (the standard map)", false, plan_rocksample, run_rocksample},
       {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",
        false, plan_rocksample11, run_rocksample11},
+      {"rocksample-east", "RockSample(7, 8) with always-east's value at the leaves instead of the hindsight value",
+       "none (the standard map)", false, plan_rocksample_east, run_rocksample_east},
+      {"rocksample11-east", "RockSample(11, 11) with always-east's value at the leaves", "none (the standard map)",
+       false, plan_rocksample11_east, run_rocksample11_east},
   }};
   return table;
 }

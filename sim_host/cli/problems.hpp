@@ -49,9 +49,13 @@ int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample11(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample_east(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options);
 int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample11(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
 
 }  // namespace sextant::cli

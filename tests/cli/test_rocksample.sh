@@ -1,0 +1,46 @@
+# RockSample through the command line (docs/rocksample.md): `plan --problem
+# rocksample` and `rocksample11` plan with every action of the standard maps
+# (13 and 16, more than the default profile holds), the walls and sampling
+# off a rock show as -100 in the estimates, `run` flies the mission with the
+# same actions for the same seed, and inputs RockSample does not read are
+# usage errors.
+source "$(dirname "$0")/lib.sh"
+
+json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
+small=(--depth 1 --obs-samples 2 --particles 20 --seed 2)
+
+expect_exit 0 problems
+for name in rocksample rocksample11 rocksample-east rocksample11-east; do expect_contains "$SCRATCH/out" "$name"; done
+
+# From the start (0, 3): west is the wall (-100), sample has no rock (-100);
+# the other actions are worth the leaf value, far above.
+expect_exit 0 plan --problem rocksample --planner full "${small[@]}" --json
+json_get 'len(d["q"]) == 13' | grep -q True || fail "rocksample: 13 actions expected, q = $(json_get 'd["q"]')"
+json_get 'd["q"][3] < min(d["q"][0], d["q"][2]) - 90 and d["q"][4] < d["q"][2] - 90' | grep -q True \
+  || fail "rocksample: the wall and the empty sample should cost 100: $(json_get 'd["q"]')"
+[[ "$(json_get 'd["heap_allocations"]')" == 0 ]] || fail "rocksample: planning allocated"
+expect_exit 0 plan --problem rocksample --planner adaptive "${small[@]}" --json
+json_get 'len(d["ub"]) == 13 and d["action"] not in (3, 4)' | grep -q True \
+  || fail "rocksample adaptive: $(json_get 'd["action"], d["ub"]')"
+expect_exit 0 plan --problem rocksample11 --planner full "${small[@]}" --json
+json_get 'len(d["q"]) == 16' | grep -q True || fail "rocksample11: 16 actions expected"
+
+# The mission: the same seed gives the same actions; it never runs past the exit.
+run_args=(run --problem rocksample-east --planner full --depth 2 --obs-samples 2 --particles 20 --steps 20 --seed 4 --json)
+expect_exit 0 "${run_args[@]}"
+cp "$SCRATCH/out" "$SCRATCH/first.json"
+expect_exit 0 "${run_args[@]}"
+python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "rocksample run: not repeatable, or past the exit"
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+assert a["problem"] == "rocksample-east" and 1 <= a["steps"] <= 20
+# An episode that earned the exit's +10 ended with it.
+if a["steps"] < 20:
+    assert a["actions"][-1] == 2, a["actions"]
+PY
+
+# Usage errors.
+expect_exit 2 plan --problem rocksample --planner full --pomdp "$SEXTANT_SOURCE_DIR/examples/tiger.pomdp"
+expect_exit 2 run --problem rocksample --scenario "$SEXTANT_SOURCE_DIR/examples/tiger.pomdp"
+expect_exit 2 run --problem rocksample --deadline-ms 100

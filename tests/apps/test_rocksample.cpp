@@ -177,6 +177,8 @@ TEST_CASE("the hindsight value equals an exhaustive search over tours, and the b
     const State x = b.start(static_cast<std::uint16_t>(good));
     CHECK(b.known_value(x) == doctest::Approx(brute_force(b, 0, 5, good)).epsilon(1e-12));
   }
+  // Always east from (0, 5): 10 moves, the exit at t = 10.
+  CHECK(b.lower_bound(b.start(0x7FF), 11) == doctest::Approx(10.0 * gamma_pow(10)).epsilon(1e-14));
 }
 
 TEST_CASE("the conformance kit, with the frontier bounds") {

@@ -216,7 +216,7 @@ class RockSampleModel {
 
   // V_known(x) and V_east(x) (see the header comment); 0 once exited.
   double known_value(const State& x) const { return terminal(x) ? 0.0 : hindsight(x.x, x.y, x.rocks); }
-  double east_value(const State& x) const { return terminal(x) ? 0.0 : gamma_pow_[map_.size - 1 - x.x] * kExitReward; }
+  double east_value(const State& x) const { return terminal(x) ? 0.0 : gamma_to(map_.size - 1 - x.x) * kExitReward; }
 
   double terminal_value(const State& x) const {
     if (terminal(x)) return 0.0;
@@ -234,10 +234,10 @@ class RockSampleModel {
   double lower_bound(const State& x, int steps_to_go) const {
     if (terminal(x)) return 0.0;
     const int m = map_.size - 1 - x.x;
-    if (steps_to_go > m) return gamma_pow_[m] * kExitReward;
+    if (steps_to_go > m) return gamma_to(m) * kExitReward;
     const int k = steps_to_go < 0 ? 0 : steps_to_go;
     const State ahead{static_cast<std::uint8_t>(x.x + k), x.y, x.rocks};
-    return gamma_pow_[k] * terminal_value(ahead);
+    return gamma_to(k) * terminal_value(ahead);
   }
 
  private:
@@ -246,18 +246,25 @@ class RockSampleModel {
 
   static int distance(int a, int b) { return a > b ? a - b : b - a; }
 
+  // gamma^d from the table; d is at most 2 (n - 1) for the states of the
+  // grid, and the clamp keeps a state off the grid from reading past it.
+  double gamma_to(int d) const {
+    constexpr int kLast = 2 * kMaxSize;
+    return gamma_pow_[static_cast<std::size_t>(d < 0 ? 0 : (d > kLast ? kLast : d))];
+  }
+
   // V(cell, S): the best discounted return from `cell` with the good rocks S
   // known: exit (east, n - 1 - x moves then the exit at that time), or go to a
   // good rock i (d_i moves, the sample at time d_i) and continue from its
   // cell with S \ {i}. Moves are free on an empty grid, so the shortest way
   // is the Manhattan distance.
   double hindsight(int x, int y, std::uint32_t good_rocks) const {
-    double best = gamma_pow_[map_.size - 1 - x] * kExitReward;
+    double best = gamma_to(map_.size - 1 - x) * kExitReward;
     for (int i = 0; i < K; ++i) {
       if (((good_rocks >> i) & 1u) == 0) continue;
       const int d = distance(x, map_.rocks[i].x) + distance(y, map_.rocks[i].y);
       const double v =
-          gamma_pow_[d] *
+          gamma_to(d) *
           (kGoodSample + kDiscount * at_rock_[static_cast<std::size_t>(i) * kSubsets + (good_rocks & ~(1u << i))]);
       best = v > best ? v : best;
     }

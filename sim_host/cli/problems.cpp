@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 4> table = {{
+  static constexpr std::array<Problem, 8> table = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -16,6 +16,14 @@ std::span<const Problem> problems() {
        "none (the model is fixed)", false, plan_tiger, run_tiger, suite_tiger},
       {"lightdark", "LightDark1D of POMDPModels.jl (apps/lightdark): localise in the light, walk home, declare",
        "none (the model is fixed)", false, plan_lightdark, run_lightdark, suite_lightdark},
+      {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
+       "none (the standard map)", false, plan_rocksample, run_rocksample},
+      {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",
+       false, plan_rocksample11, run_rocksample11},
+      {"rocksample-east", "RockSample(7, 8) with always-east's value at the leaves instead of the hindsight value",
+       "none (the standard map)", false, plan_rocksample_east, run_rocksample_east},
+      {"rocksample11-east", "RockSample(11, 11) with always-east's value at the leaves", "none (the standard map)",
+       false, plan_rocksample11_east, run_rocksample11_east},
   }};
   return table;
 }

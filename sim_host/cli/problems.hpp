@@ -52,11 +52,19 @@ const Problem& closed_loop_problem(const std::string& name, const char* command,
 int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample11(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample_east(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options);
 int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_tiger(const SuiteOptions& options);
 int plan_lightdark(const ProblemInput& input, const SparseCliOptions& options);
 int run_lightdark(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_lightdark(const SuiteOptions& options);
+int run_rocksample(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample11(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
 
 }  // namespace sextant::cli

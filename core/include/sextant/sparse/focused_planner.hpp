@@ -29,6 +29,7 @@
 // without an action.
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/pool.hpp"
@@ -50,6 +51,9 @@ template <model::GenerativeModel Model, typename Profile>
 class FocusedSparsePlanner {
   using Engine = SparseEngine<Model, Profile>;
   static constexpr int kA = Profile::kMaxActions;
+  // One bit per action: a byte for profiles of up to 8 actions (their node
+  // size unchanged), 16 bits beyond (RockSample).
+  using ActionMask = std::conditional_t<(kA <= 8), std::uint8_t, std::uint16_t>;
 
  public:
   using State = typename Model::State;
@@ -120,9 +124,9 @@ class FocusedSparsePlanner {
     double vlb = 0.0, vub = 0.0;  // max_a lb, max_a ub: the interval on V_hat(u)
     std::uint32_t first_child[kA] = {};
     Prop state[kA] = {};
-    std::uint8_t open = 0;  // bit a: (u, a) has something left to expand under a non-empty interval
+    ActionMask open = 0;  // bit a: (u, a) has something left to expand under a non-empty interval
   };
-  static_assert(kA <= 8, "Node::open holds one bit per action");
+  static_assert(kA <= 16, "Node::open holds one bit per action");
 
   void setup(const Model& model, const SparseParams& params) {
     pool_.clear();
@@ -422,9 +426,9 @@ class FocusedSparsePlanner {
     n.lb[a] = n.r[a] + engine_.discount() * (sl * engine_.inv_c());
     n.state[a] = Prop::expanded;
     if (any_open) {
-      n.open |= static_cast<std::uint8_t>(1u << a);
+      n.open = static_cast<ActionMask>(n.open | (1u << a));
     } else {
-      n.open &= static_cast<std::uint8_t>(~(1u << a));
+      n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }
   }
 
@@ -434,9 +438,9 @@ class FocusedSparsePlanner {
     for (int a = 0; a < num_actions_; ++a) {
       n.vub = n.ub[a] > n.vub ? n.ub[a] : n.vub;
       n.vlb = n.lb[a] > n.vlb ? n.lb[a] : n.vlb;
-      if (n.state[a] == Prop::cheap) n.open |= static_cast<std::uint8_t>(1u << a);
+      if (n.state[a] == Prop::cheap) n.open = static_cast<ActionMask>(n.open | (1u << a));
       if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && equal(n.ub[a], n.lb[a])))
-        n.open &= static_cast<std::uint8_t>(~(1u << a));
+        n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }
   }
 

@@ -19,3 +19,16 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7")
   target_link_libraries(sextant_test_board INTERFACE sextant_mps2_an500_test_runtime)
 endif()
 
+
+# The Linux boards' executor: a fixed pool of worker threads (pthreads), made
+# before planning (firmware/threads). Not built for the MCU, whose boards run
+# the planners' tasks serially.
+if(SEXTANT_TARGET STREQUAL "host" OR SEXTANT_TARGET STREQUAL "aarch64")
+  find_package(Threads REQUIRED)
+  add_library(sextant_threads STATIC threads/src/thread_pool.cpp)
+  target_include_directories(sextant_threads PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/threads/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(sextant_threads PUBLIC sextant_core Threads::Threads
+                        PRIVATE sextant_warnings sextant_embedded_flags)
+endif()

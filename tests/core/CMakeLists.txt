@@ -5,7 +5,13 @@
 file(GLOB SEXTANT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SEXTANT_CORE_TESTS})
   get_filename_component(stem ${source} NAME_WE)
-  if(stem MATCHES "^test_infospace")
+  if(stem STREQUAL "test_thread_count_equality")
+    # The Linux targets' thread pool (firmware/threads) against the serial
+    # planners; the MCU has no threads.
+    if(TARGET sextant_threads)
+      sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core sextant_threads LABELS core)
+    endif()
+  elseif(stem MATCHES "^test_infospace")
     sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_infospace LABELS core)
   else()
     sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core LABELS core)

@@ -33,6 +33,7 @@
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
+#include "sextant/sparse/workers.hpp"
 
 namespace sextant::sparse {
 
@@ -40,6 +41,8 @@ template <model::GenerativeModel Model, typename Profile>
 class AdaptiveSparsePlanner {
   static constexpr int kA = Profile::kMaxActions;
   static_assert(fits_sparse_engine<Profile>());  // beta_mask: kA <= 8 (profile_limits.hpp)
+  using Engine = SparseEngine<Model, Profile>;
+  struct Bounds;
 
  public:
   using State = typename Model::State;
@@ -68,16 +71,25 @@ class AdaptiveSparsePlanner {
     double g[kA] = {};                // lb rule blind: the value of repeating action a from this node
   };
 
-  // One planning session from `root`. The deadline is read only during the
+  // The parallel workspace (sparse/workers.hpp): the C children of the
+  // propagated node a session evaluates from its top (each root action at
+  // iteration 0, each switched node later) are the tasks, summed in child
+  // order as the serial loop does.
+  using Workers = SparseWorkers<Engine, Bounds, static_cast<std::size_t>(Profile::kMaxObsSamples)>;
+
+  // One planning session from `root`. With `workers` (attached to an
+  // executor) the subtrees below each evaluated node are tasks on its
+  // workers; the result is the same. The deadline is read only during the
   // call, and must be a named object: a temporary deadline does not bind (the
   // overload without one runs to completion). The observer (may be null) sees
   // every iteration, iteration 0 being the initial topology.
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline& deadline, IterationObserver* observer = nullptr) {
+              const Deadline& deadline, IterationObserver* observer = nullptr, Workers* workers = nullptr) {
     const typename SparseEngine<Model, Profile>::Session session(engine_);
     Result result;
     records_.clear();
+    Workers* const parallel = workers != nullptr && workers->attached() ? workers : nullptr;
     if (!engine_.begin(model, params, deadline) || root.size() == 0 || params.switch_per_iteration < 1 ||
         params.max_iterations < 0 || params.stored_depth < 0 || params.initial_original_depth < 0 ||
         !(params.initial_original_fraction >= 0.0) || !(params.initial_original_fraction <= 1.0)) {
@@ -105,7 +117,7 @@ class AdaptiveSparsePlanner {
 
     // Iteration 0: the initial topology.
     poll_deadline_ = true;
-    const Bounds root_bounds = posterior(0, kSparseRootKey, false, Handle{0});
+    const Bounds root_bounds = posterior(engine_, 0, kSparseRootKey, false, Handle{0}, parallel);
     poll_deadline_ = false;
     if (engine_.aborted()) {
       result.status = Status::deadline_reached;
@@ -154,7 +166,8 @@ class AdaptiveSparsePlanner {
       // millions of nodes), so the deadline is also polled inside it.
       poll_deadline_ = true;
       std::size_t committed = 0;
-      while (committed < chosen && switch_to_original(candidates_[committed].node, candidates_[committed].action)) {
+      while (committed < chosen &&
+             switch_to_original(candidates_[committed].node, candidates_[committed].action, parallel)) {
         ++committed;
       }
       poll_deadline_ = false;
@@ -194,7 +207,7 @@ class AdaptiveSparsePlanner {
   }
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline&& deadline, IterationObserver* observer = nullptr) = delete;
+              const Deadline&& deadline, IterationObserver* observer = nullptr, Workers* workers = nullptr) = delete;
 
   // Root bounds of iteration 0, 1, ... of the last session.
   std::span<const Record> iterations() const { return records_.span(); }
@@ -326,17 +339,19 @@ class AdaptiveSparsePlanner {
     return engine_.params().lb_rule == LbRule::paper ? !beta : (informed_u || !beta);
   }
 
-  // The posterior at depth k < d, whose belief is in the engine's level k.
-  Bounds posterior(int k, std::uint64_t key, bool informed, Handle h) {
-    if (poll_deadline_ && engine_.check_deadline(k)) return {};
-    engine_.prepare(k, key);
+  // The posterior at depth k < d, whose belief is in e's level k (e: the
+  // planner's engine, or a worker's inside a task; `workers`: where the
+  // children of its propagated nodes go, null inside a task).
+  Bounds posterior(Engine& e, int k, std::uint64_t key, bool informed, Handle h, Workers* workers) {
+    if (poll_deadline_ && e.check_deadline(k)) return {};
+    e.prepare(k, key);
     double r[kA] = {}, ub[kA] = {}, lb[kA] = {}, g[kA] = {};
-    engine_.rewards(k, r);
+    e.rewards(k, r);
     const int num_actions = engine_.num_actions();
     std::uint64_t original = 0;
     for (int a = 0; a < num_actions; ++a) {
       const bool beta = h.valid() ? ((pool_[h].beta_mask >> a) & 1u) != 0 : initial_beta(key, a, k);
-      const Bounds q = propagated(k, a, key, informed, h, beta, r[a]);
+      const Bounds q = propagated(e, k, a, key, informed, h, beta, r[a], workers);
       ub[a] = q.ub;
       lb[a] = q.lb;
       g[a] = q.repeat;
@@ -359,13 +374,16 @@ class AdaptiveSparsePlanner {
       n.informed = informed;
       n.v_ub = v.ub;
       n.v_lb = v.lb;
-      refresh_scores(h.index);
+      // Inside a task the scores wait for the batch's end (refresh_subtree):
+      // the candidates' blocks are shared by neighbouring nodes.
+      if (&e == &engine_) refresh_scores(h.index);
     }
     return v;
   }
 
-  // Q bounds of propagated node (u, a) at depth k; u's belief is in level k.
-  Bounds propagated(int k, int a, std::uint64_t key_u, bool informed_u, Handle h_u, bool beta, double r) {
+  // Q bounds of propagated node (u, a) at depth k; u's belief is in e's level k.
+  Bounds propagated(Engine& e, int k, int a, std::uint64_t key_u, bool informed_u, Handle h_u, bool beta, double r,
+                    Workers* workers) {
     const SparseParams& p = engine_.params();
     const double gamma = engine_.discount();
     const bool informed_children = child_informed(informed_u, beta);
@@ -373,25 +391,25 @@ class AdaptiveSparsePlanner {
     const int num_actions = engine_.num_actions();
     Bounds q;
     q.original = beta ? 1 : 0;
-    if (beta) engine_.propagate_all(k, a);
+    if (beta) e.propagate_all(k, a);
     double sum_ub = 0.0, sum_lb = 0.0;
     double sum_g[kA] = {};  // blind: sum over the children of g_b(child)
     if (k == p.depth - 1) {
       if (beta) {
-        if (engine_.state_only()) engine_.cache_prop_rewards(k);
-        if (engine_.use_leaf_expectation()) {
-          q.ub = q.lb = q.repeat = r + gamma * engine_.propagated_expected_reward(k);
+        if (e.state_only()) e.cache_prop_rewards(k);
+        if (e.use_leaf_expectation()) {
+          q.ub = q.lb = q.repeat = r + gamma * e.propagated_expected_reward(k);
           return q;
         }
       }
       if (!beta && engine_.state_only()) {  // the bulk of the tree: C rewards in one batch, max = min
-        sum_ub = sum_lb = engine_.simplified_leaf_reward_sum(k, a);
+        sum_ub = sum_lb = e.simplified_leaf_reward_sum(k, a);
         for (int b = 0; b < num_actions && with_g; ++b) sum_g[b] = sum_ub;
       } else {
         double per_action[kA] = {};
         for (int j = 0; j < p.obs_samples; ++j) {
           double* out = with_g ? per_action : nullptr;
-          const LeafValue v = beta ? engine_.original_leaf(k, a, j, key_u, out) : engine_.simplified_leaf(k, a, j, out);
+          const LeafValue v = beta ? e.original_leaf(k, a, j, key_u, out) : e.simplified_leaf(k, a, j, out);
           sum_ub += v.max;
           sum_lb += informed_children ? v.min : v.max;
           for (int b = 0; b < num_actions && with_g; ++b) sum_g[b] += per_action[b];
@@ -399,16 +417,11 @@ class AdaptiveSparsePlanner {
       }
     } else {
       const Handle first = h_u.valid() ? pool_[h_u].children[a] : Handle{};
+      if (workers != nullptr) children_in_parallel(*workers, k, a, key_u, beta, informed_children, first);
       for (int j = 0; j < p.obs_samples; ++j) {
-        if (beta) {
-          engine_.make_original_child(k, a, j, key_u);
-        } else {
-          engine_.make_simplified_child(k, a, j);
-        }
         const Handle child = first.valid() ? Handle{first.index + static_cast<std::uint32_t>(j)} : Handle{};
-        const Bounds b =
-            posterior(k + 1, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)),
-                      informed_children, child);
+        const Bounds b = workers != nullptr ? workers->value(static_cast<std::size_t>(j))
+                                            : child_bounds(e, k, a, j, key_u, beta, informed_children, child);
         sum_ub += b.ub;
         sum_lb += b.lb;
         for (int x = 0; x < num_actions && with_g; ++x) sum_g[x] += b.g[x];
@@ -422,6 +435,46 @@ class AdaptiveSparsePlanner {
       if (!informed_u && !beta) q.lb = blind_frontier_lb(q.lb, r, sum_g);
     }
     return q;
+  }
+
+  // Child j of propagated node (u, a) at depth k (u's belief in e's level k):
+  // built, then evaluated as a posterior.
+  Bounds child_bounds(Engine& e, int k, int a, int j, std::uint64_t key_u, bool beta, bool informed, Handle child) {
+    if (beta) {
+      e.make_original_child(k, a, j, key_u);
+    } else {
+      e.make_simplified_child(k, a, j);
+    }
+    return posterior(e, k + 1, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)), informed,
+                     child, nullptr);
+  }
+
+  // The C children of (u, a) at depth k as tasks, child j into workers.value(j).
+  // The planner's engine holds u prepared (and propagated by a when beta).
+  // Their stored nodes get their scores here, after the batch.
+  void children_in_parallel(Workers& workers, int k, int a, std::uint64_t key_u, bool beta, bool informed,
+                            Handle first) {
+    auto task = [&](typename Workers::Slot& slot, std::size_t j) {
+      const Handle child = first.valid() ? Handle{first.index + static_cast<std::uint32_t>(j)} : Handle{};
+      workers.value(j) = child_bounds(slot.engine, k, a, static_cast<int>(j), key_u, beta, informed, child);
+    };
+    const auto c = static_cast<std::size_t>(engine_.params().obs_samples);
+    workers.run(engine_, k, c, task);
+    if (!first.valid()) return;
+    for (std::size_t j = 0; j < c; ++j) refresh_subtree(Handle{first.index + static_cast<std::uint32_t>(j)});
+  }
+
+  // The candidate scores of stored node h and of every stored node below it.
+  void refresh_subtree(Handle h) {
+    refresh_scores(h.index);
+    const TreeNode& n = pool_[h];
+    for (int a = 0; a < engine_.num_actions(); ++a) {
+      const Handle first = n.children[a];
+      if (!first.valid()) continue;
+      for (int j = 0; j < engine_.params().obs_samples; ++j) {
+        refresh_subtree(Handle{first.index + static_cast<std::uint32_t>(j)});
+      }
+    }
   }
 
   // --- refinement -----------------------------------------------------------
@@ -470,7 +523,7 @@ class AdaptiveSparsePlanner {
   // updated then, so the root keeps the bounds of the last committed switch
   // (stored nodes inside the subtree may hold partial values, but the session
   // ends there and the next one rebuilds the tree).
-  bool switch_to_original(std::uint32_t index, std::uint32_t action) {
+  bool switch_to_original(std::uint32_t index, std::uint32_t action, Workers* workers) {
     const Handle h{index};
     const int a = static_cast<int>(action);
     TreeNode& n = pool_[h];
@@ -478,7 +531,7 @@ class AdaptiveSparsePlanner {
     n.beta_mask = static_cast<std::uint8_t>(n.beta_mask | (1u << a));
     regenerate_path(h);
     engine_.prepare(n.depth, n.key);
-    const Bounds q = propagated(n.depth, a, n.key, n.informed, h, true, n.r[a]);
+    const Bounds q = propagated(engine_, n.depth, a, n.key, n.informed, h, true, n.r[a], workers);
     if (engine_.aborted()) {
       n.beta_mask = old_mask;
       return false;

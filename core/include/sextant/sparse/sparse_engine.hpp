@@ -369,6 +369,34 @@ class SparseEngine {
     return aborted_;
   }
 
+  // A worker's engine (sparse/workers.hpp) takes the session of `main` and
+  // its posterior at depth k (prepared, and propagated by the action whose
+  // children it builds, when that node is original), so that children of that
+  // posterior can be built and evaluated here, on another thread, while
+  // `main` is only read. Its counters start at zero; join() hands them back.
+  void fork(const SparseEngine& main, int k) {
+    model_ = main.model_;
+    deadline_ = main.deadline_;
+    params_ = main.params_;
+    num_actions_ = main.num_actions_;
+    poll_depth_ = main.poll_depth_;
+    state_only_ = main.state_only_;
+    discount_ = main.discount_;
+    inv_c_ = main.inv_c_;
+    aborted_ = false;
+    weight_failures_ = 0;
+    levels_[k] = main.levels_[k];
+  }
+  // Takes back what a forked worker counted, and ends its session.
+  void join(SparseEngine& worker) {
+    weight_failures_ += worker.weight_failures_;
+    aborted_ = aborted_ || worker.aborted_;
+    worker.weight_failures_ = 0;
+    worker.aborted_ = false;
+    worker.model_ = nullptr;
+    worker.deadline_ = nullptr;
+  }
+
   Level& level(int k) { return levels_[k]; }
   const SparseParams& params() const { return params_; }
   const Model& model() const { return *model_; }

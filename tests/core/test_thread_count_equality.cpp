@@ -1,0 +1,210 @@
+// The sparse planners give bit-identical results for every number of worker
+// threads (core/include/sextant/sparse/workers.hpp): the children of a node
+// are tasks whose results land in slots of their own and are summed in child
+// order, and every draw is keyed by its node. Compared with the serial planner
+// (no workers) for 1, 2, 3 and 8 threads: actions, q, bounds, iterations, node
+// counts, the bounds of every iteration and the weight failures; and planning
+// with the threads on allocates nothing.
+//
+// SEXTANT_TEST_THREADS (a compile definition, or the environment variable of
+// the same name at run time) adds one more thread count: the aarch64 suite
+// runs it with 4 under qemu-aarch64.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+#include "alloc_guard.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_default.hpp"
+#include "sextant/threads/thread_pool.hpp"
+
+using namespace sextant;
+using namespace sextant::sparse;
+using beacon::BeaconModel;
+using beacon::Point2;
+
+namespace {
+
+using Full = FullSparsePlanner<BeaconModel, DefaultProfile>;
+using Adaptive = AdaptiveSparsePlanner<BeaconModel, DefaultProfile>;
+using Root = ParticleBelief<Point2, DefaultProfile::kMaxParticles>;
+
+bool same(double x, double y) { return !(x < y) && !(x > y); }
+
+std::vector<std::size_t> thread_counts() {
+  std::vector<std::size_t> counts{1, 2, 3, 8};
+  if (const char* extra = std::getenv("SEXTANT_TEST_THREADS")) {
+    const long n = std::strtol(extra, nullptr, 10);
+    if (n >= 1 && n <= static_cast<long>(threads::ThreadPool::kMaxWorkers)) counts.push_back(static_cast<std::size_t>(n));
+  }
+  return counts;
+}
+
+// A pool with its workers' workspaces, made before planning.
+template <class Planner>
+struct Parallel {
+  threads::ThreadPool pool;
+  std::unique_ptr<typename Planner::Workers> workers = std::make_unique<typename Planner::Workers>();
+  std::unique_ptr<typename Planner::Workers::Slot[]> slots;
+
+  explicit Parallel(std::size_t n) : slots(std::make_unique<typename Planner::Workers::Slot[]>(n)) {
+    REQUIRE(pool.start(n) == Status::ok);
+    REQUIRE(workers->attach(pool, {slots.get(), n}));
+  }
+};
+
+template <int A>
+void check_same(const SparseResult<A>& serial, const SparseResult<A>& parallel) {
+  CHECK(parallel.status == serial.status);
+  CHECK(parallel.outcome == serial.outcome);
+  CHECK(parallel.action == serial.action);
+  CHECK(parallel.certified == serial.certified);
+  CHECK(parallel.iterations == serial.iterations);
+  CHECK(parallel.original_nodes == serial.original_nodes);
+  CHECK(parallel.total_nodes == serial.total_nodes);
+  CHECK(parallel.stored_nodes == serial.stored_nodes);
+  CHECK(same(parallel.regret_bound, serial.regret_bound));
+  for (int a = 0; a < serial.num_actions; ++a) {
+    CAPTURE(a);
+    CHECK(same(parallel.q[a], serial.q[a]));
+    CHECK(same(parallel.ub[a], serial.ub[a]));
+    CHECK(same(parallel.lb[a], serial.lb[a]));
+  }
+}
+
+struct Case {
+  int depth;
+  int c;
+  int n;
+  bool leaf_expectation;
+  LbRule lb_rule;
+  Strategy strategy;
+  int stored_depth;
+  std::uint64_t seed;
+};
+
+SparseParams params_of(const Case& k) {
+  SparseParams p;
+  p.depth = k.depth;
+  p.obs_samples = k.c;
+  p.particles = k.n;
+  p.leaf_expectation = k.leaf_expectation;
+  p.lb_rule = k.lb_rule;
+  p.strategy = k.strategy;
+  p.stored_depth = k.stored_depth;
+  p.seed = k.seed;
+  if (k.strategy == Strategy::random) {
+    p.initial_original_fraction = 0.15;
+    p.initial_original_depth = 0;
+  }
+  return p;
+}
+
+const Case kCases[] = {
+    {1, 6, 10, false, LbRule::certified, Strategy::gap, 0, 11},
+    {2, 8, 12, false, LbRule::certified, Strategy::gap, 0, 12},
+    {3, 7, 10, false, LbRule::certified, Strategy::gap, 0, 13},
+    {3, 7, 10, true, LbRule::certified, Strategy::gap, 0, 14},
+    {3, 6, 9, false, LbRule::blind, Strategy::gap, 0, 15},
+    {3, 6, 9, false, LbRule::paper, Strategy::random, 0, 16},
+    {3, 6, 9, false, LbRule::certified, Strategy::gap, 1, 17},
+    {4, 4, 6, false, LbRule::certified, Strategy::gap, 3, 18},
+};
+
+}  // namespace
+
+TEST_CASE("full sparse sampling: 1, 2, 3 and 8 threads give the serial result bit for bit, without heap") {
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model{mission.model};
+  Root root;
+  REQUIRE(beacon::sample_initial_belief(mission, 12, 5, root) == Status::ok);
+  auto planner = std::make_unique<Full>();
+  for (const std::size_t threads : thread_counts()) {
+    Parallel<Full> parallel(threads);
+    for (const Case& k : kCases) {
+      CAPTURE(threads);
+      CAPTURE(k.depth);
+      CAPTURE(k.seed);
+      const SparseParams p = params_of(k);
+      const NoDeadline none;
+      const Full::Result serial = planner->plan(model, root, p);
+      const std::uint64_t serial_failures = planner->weight_failures();
+      test::AllocationGuard guard;
+      const Full::Result result = planner->plan(model, root, p, none, parallel.workers.get());
+      CHECK(guard.allocations() == 0);
+      check_same(serial, result);
+      CHECK(planner->weight_failures() == serial_failures);
+    }
+  }
+}
+
+TEST_CASE("adaptive sparse sampling: 1, 2, 3 and 8 threads give the serial result bit for bit, without heap") {
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model{mission.model};
+  Root root;
+  REQUIRE(beacon::sample_initial_belief(mission, 12, 5, root) == Status::ok);
+  auto planner = std::make_unique<Adaptive>();
+  std::vector<Adaptive::Record> serial_records;
+  for (const std::size_t threads : thread_counts()) {
+    Parallel<Adaptive> parallel(threads);
+    for (const Case& k : kCases) {
+      CAPTURE(threads);
+      CAPTURE(k.depth);
+      CAPTURE(k.seed);
+      SparseParams p = params_of(k);
+      p.stop_at_separation = k.seed % 2 == 0;  // some sessions refine to the end
+      const NoDeadline none;
+      const Adaptive::Result serial = planner->plan(model, root, p);
+      const std::uint64_t serial_failures = planner->weight_failures();
+      serial_records.assign(planner->iterations().begin(), planner->iterations().end());
+      test::AllocationGuard guard;
+      const Adaptive::Result result = planner->plan(model, root, p, none, nullptr, parallel.workers.get());
+      CHECK(guard.allocations() == 0);
+      check_same(serial, result);
+      CHECK(planner->weight_failures() == serial_failures);
+      REQUIRE(planner->iterations().size() == serial_records.size());
+      for (std::size_t i = 0; i < serial_records.size(); ++i) {
+        const Adaptive::Record& r = planner->iterations()[i];
+        CHECK(r.original_nodes == serial_records[i].original_nodes);
+        for (int a = 0; a < serial.num_actions; ++a) {
+          CHECK(same(r.ub[a], serial_records[i].ub[a]));
+          CHECK(same(r.lb[a], serial_records[i].lb[a]));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the pool runs every task exactly once, on a worker it names") {
+  struct Count final : TaskBatch {
+    std::vector<int> hits = std::vector<int>(1000, 0);
+    std::vector<std::size_t> worker_of = std::vector<std::size_t>(1000, 0);
+    void run(std::size_t t, std::size_t w) override {
+      ++hits[t];
+      worker_of[t] = w;
+    }
+  };
+  for (const std::size_t threads : thread_counts()) {
+    threads::ThreadPool pool;
+    REQUIRE(pool.start(threads) == Status::ok);
+    CHECK(pool.workers() == threads);
+    for (int batch = 0; batch < 50; ++batch) {
+      Count c;
+      pool.run(c, 1000);
+      for (std::size_t t = 0; t < 1000; ++t) {
+        CHECK(c.hits[t] == 1);
+        CHECK(c.worker_of[t] < threads);
+      }
+    }
+  }
+  threads::ThreadPool bad;
+  CHECK(bad.start(0) == Status::invalid_argument);
+  CHECK(bad.start(threads::ThreadPool::kMaxWorkers + 1) == Status::invalid_argument);
+  threads::ThreadPool twice;
+  REQUIRE(twice.start(2) == Status::ok);
+  CHECK(twice.start(2) == Status::invalid_argument);
+}

@@ -7,7 +7,9 @@ find_package(CLI11 CONFIG QUIET)
 add_library(sextant_host STATIC
   cli/bench_deploy.cpp
   cli/bench_exact.cpp
+  cli/bench_merge.cpp
   cli/bench_sparse.cpp
+  cli/bench_threads.cpp
   cli/cli_common.cpp
   cli/cmd_bench.cpp
   cli/cmd_deploy.cpp
@@ -27,10 +29,11 @@ add_library(sextant_host STATIC
   cli/sparse_cli.cpp
   planning/exact_session.cpp
   planning/sparse_planners.cpp
+  planning/planner_threads.cpp
   planning/tabular_setup.cpp)
 target_include_directories(sextant_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant_hal sextant_firmware sextant_host_io sextant_app_tiger
-                      sextant_app_beacon_host sextant_heap_count nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
+                      sextant_app_beacon_host sextant_heap_count sextant_threads nlohmann_json::nlohmann_json PRIVATE sextant_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

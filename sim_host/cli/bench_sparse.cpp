@@ -16,7 +16,8 @@
 #include <iostream>
 #include <map>
 
-#include "bench_stats.hpp"
+#include "bench_series.hpp"
+#include "bench_shard.hpp"
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
@@ -33,31 +34,7 @@ namespace {
 
 using io::thread_cpu_seconds;
 
-struct Series {
-  std::vector<double> full, adaptive;
-  int agree = 0, sessions = 0, certified = 0;
-  std::map<std::string, int> outcomes;  // how the adaptive sessions ended
-  std::vector<double> regret_bounds;    // max_{a != a*} ub(a) - lb(a*) of each adaptive session (< 0: certified)
-  nlohmann::json json(const std::string& name) const {
-    const double mf = median(full), ma = median(adaptive);
-    int under_50ms = 0;
-    for (double t : adaptive) under_50ms += t < 0.05 ? 1 : 0;
-    std::vector<double> sorted = adaptive;
-    std::sort(sorted.begin(), sorted.end());
-    return {{"name", name},
-            {"sessions", sessions},
-            {"median_full_s", mf},
-            {"median_adaptive_s", ma},
-            {"p90_adaptive_s", sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)]},
-            {"adaptive_under_50ms", under_50ms},
-            {"ratio", ma > 0 ? mf / ma : 0.0},
-            {"same_action", agree},
-            {"same_action_fraction", sessions > 0 ? static_cast<double>(agree) / sessions : 0.0},
-            {"certified", certified},
-            {"outcomes", outcomes},
-            {"median_regret_bound", median(regret_bounds)}};
-  }
-};
+}  // namespace
 
 void print_row(const nlohmann::json& r) {
   std::fprintf(stderr,
@@ -71,6 +48,16 @@ void print_row(const nlohmann::json& r) {
   std::fprintf(stderr, "    adaptive outcomes:%s; median regret bound %.4g\n", ends.c_str(),
                r["median_regret_bound"].get<double>());
 }
+
+void print_mission_summary(const nlohmann::json& r) {
+  std::fprintf(stderr,
+               "  missions: %d/%d reached the goal, %d collisions; median mission planning time full %.3f s, "
+               "adaptive %.3f s\n",
+               r["reached_goal"].get<int>(), r["missions"].get<int>(), r["collisions"].get<int>(),
+               r["median_mission_full_s"].get<double>(), r["median_mission_adaptive_s"].get<double>());
+}
+
+namespace {
 
 // The adaptive configurations the tables compare: the paper's experiments,
 // this project's defaults (SparseParams), and those with the blind lb rule.
@@ -106,7 +93,7 @@ SparseResult timed_plan(Planner& planner, const Model& model, const Belief& root
 
 // One session of the full planner, then the adaptive one under each (params, series) pair.
 template <typename Model, typename Belief>
-void compare(const Model& model, const Belief& root, const sparse::SparseParams& full_params,
+void compare(int seed, const Model& model, const Belief& root, const sparse::SparseParams& full_params,
              std::initializer_list<std::pair<sparse::SparseParams, Series*>> adaptive_runs,
              sparse::FullSparsePlanner<Model, Profile>& full, sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive) {
   double tf = 0.0;
@@ -114,13 +101,7 @@ void compare(const Model& model, const Belief& root, const sparse::SparseParams&
   for (const auto& [params, series] : adaptive_runs) {
     double ta = 0.0;
     const SparseResult a = timed_plan(adaptive, model, root, params, ta);
-    series->full.push_back(tf);
-    series->adaptive.push_back(ta);
-    ++series->sessions;
-    if (f.action == a.action) ++series->agree;
-    if (a.certified) ++series->certified;
-    ++series->outcomes[sparse::to_string(a.outcome)];
-    series->regret_bounds.push_back(a.regret_bound);
+    series->add({seed, 0, tf, ta, f.action == a.action, a.certified, sparse::to_string(a.outcome), a.regret_bound});
   }
 }
 
@@ -191,6 +172,7 @@ int bench_sparse(int argc, char** argv) {
   CLI::App app{"Full vs adaptive sparse sampling: the paper's Experiments 2 and 3", "sextant bench sparse"};
   int seeds = 50, plain_seeds = 5, mission_seeds = 20, exp2_seeds = 5;
   bool json = false, skip_exp2 = false, skip_mission = false;
+  Shard shard;
   app.add_option("--seeds", seeds, "Experiment 3 first planning sessions")->check(CLI::Range(1, 10000));
   app.add_option("--plain-full-seeds", plain_seeds, "of those, how many also run the plain full planner (slow)")
       ->check(CLI::Range(0, 10000));
@@ -198,6 +180,7 @@ int bench_sparse(int argc, char** argv) {
   app.add_option("--exp2-seeds", exp2_seeds, "Experiment 2 random POMDPs per (K, N)")->check(CLI::Range(0, 1000));
   app.add_flag("--skip-exp2", skip_exp2, "skip Experiment 2");
   app.add_flag("--skip-mission", skip_mission, "skip the missions");
+  add_shard_option(app, shard);
   app.add_flag("--json", json, "print one JSON object on stdout");
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant bench sparse", [&]() -> int {
@@ -219,6 +202,7 @@ int bench_sparse(int argc, char** argv) {
       Series plain_paper, plain_ours, improved_paper, improved_ours, improved_ours_le, improved_blind;
       std::fprintf(stderr, "Experiment 3, first planning session (d=3, C=N=50), %d seeds...\n", seeds);
       for (int s = 1; s <= seeds; ++s) {
+        if (!shard.has(s)) continue;
         (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
         sparse::SparseParams p;
         p.depth = 3;
@@ -228,8 +212,10 @@ int bench_sparse(int argc, char** argv) {
         sparse::SparseParams le = p;
         le.leaf_expectation = true;
         const sparse::SparseParams paper = with_config(p, kPaperConfig), ours = with_config(p, kOurConfig);
-        if (s <= plain_seeds) compare(model, *root, p, {{paper, &plain_paper}, {ours, &plain_ours}}, *full, *adaptive);
-        compare(model, *root, le,
+        if (s <= plain_seeds) {
+          compare(s, model, *root, p, {{paper, &plain_paper}, {ours, &plain_ours}}, *full, *adaptive);
+        }
+        compare(s, model, *root, le,
                 {{paper, &improved_paper},
                  {ours, &improved_ours},
                  {with_config(le, kOurConfig), &improved_ours_le},
@@ -248,9 +234,11 @@ int bench_sparse(int argc, char** argv) {
       if (!skip_mission && mission_seeds > 0) {
         std::fprintf(stderr, "Experiment 3, 10-step missions, %d seeds...\n", mission_seeds);
         Series steps;
-        std::vector<double> mission_full, mission_adaptive;
-        int reached = 0, collisions = 0;
+        std::vector<BenchMission> missions;
         for (int s = 1; s <= mission_seeds; ++s) {
+          if (!shard.has(s)) continue;
+          BenchMission m;
+          m.seed = s;
           sparse::SparseParams p;
           p.depth = 3;
           p.obs_samples = 50;
@@ -276,37 +264,25 @@ int bench_sparse(int argc, char** argv) {
             const double t2 = thread_cpu_seconds();
             total_adaptive += t1 - t0;
             total_full += t2 - t1;
-            steps.adaptive.push_back(t1 - t0);
-            steps.full.push_back(t2 - t1);
-            ++steps.sessions;
-            if (f.action == st.action) ++steps.agree;
-            if (st.plan.certified) ++steps.certified;
-            ++steps.outcomes[sparse::to_string(st.plan.outcome)];
-            steps.regret_bounds.push_back(st.plan.regret_bound);
+            steps.add({s, k, t2 - t1, t1 - t0, f.action == st.action, st.plan.certified,
+                       sparse::to_string(st.plan.outcome), st.plan.regret_bound});
             const beacon::host::WorldStep w = world.apply(st.action);
-            if (w.collided) ++collisions;
+            if (w.collided) ++m.collisions;
             reading = w.reading;
             have = true;
             if (w.at_goal) {
-              ++reached;
+              m.reached = true;
               break;
             }
           }
-          mission_full.push_back(total_full);
-          mission_adaptive.push_back(total_adaptive);
+          m.full_s = total_full;
+          m.adaptive_s = total_adaptive;
+          missions.push_back(m);
         }
-        nlohmann::json r = steps.json(label("exp3 mission steps: improved full vs adaptive", kOurConfig));
-        r["missions"] = mission_seeds;
-        r["reached_goal"] = reached;
-        r["collisions"] = collisions;
-        r["median_mission_full_s"] = median(mission_full);
-        r["median_mission_adaptive_s"] = median(mission_adaptive);
-        rows.push_back(r);
-        print_row(r);
-        std::fprintf(stderr,
-                     "  missions: %d/%d reached the goal, %d collisions; median mission planning time full %.3f s, "
-                     "adaptive %.3f s\n",
-                     reached, mission_seeds, collisions, median(mission_full), median(mission_adaptive));
+        rows.push_back(
+            mission_row_json(steps, missions, label("exp3 mission steps: improved full vs adaptive", kOurConfig)));
+        print_row(rows.back());
+        print_mission_summary(rows.back());
       }
     }
 
@@ -317,6 +293,7 @@ int bench_sparse(int argc, char** argv) {
         std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size,
                      exp2_seeds);
         for (int s = 1; s <= exp2_seeds; ++s) {
+          if (!shard.has(s)) continue;
           const io::PomdpTables tables = io::make_random_pomdp(1000, 2, 2000, static_cast<std::uint64_t>(s), 0.95);
           const TabularPomdp view = tables.view();
           planning::TabularModelStorage storage;
@@ -331,7 +308,7 @@ int bench_sparse(int argc, char** argv) {
           p.obs_samples = size;
           p.particles = size;
           p.seed = static_cast<std::uint64_t>(s);
-          compare(model, *root, p,
+          compare(s, model, *root, p,
                   {{with_config(p, kPaperConfig), &paper_series},
                    {with_config(p, kOurConfig), &our_series},
                    {with_config(p, kOurBlindConfig), &blind_series}},
@@ -346,7 +323,17 @@ int bench_sparse(int argc, char** argv) {
         print_row(rows.back());
       }
     }
-    if (json) print_json({{"bench", "sparse"}, {"kernels", kernels}, {"rows", rows}});
+    if (json) {
+      nlohmann::json out{{"bench", "sparse"}, {"kernels", kernels}, {"rows", rows}};
+      if (shard.count > 1) {
+        out["shard"] = shard.json();
+        out["options"] = {{"seeds", seeds},
+                          {"plain_full_seeds", plain_seeds},
+                          {"mission_seeds", skip_mission ? 0 : mission_seeds},
+                          {"exp2_seeds", skip_exp2 ? 0 : exp2_seeds}};
+      }
+      print_json(out);
+    }
     return kExitOk;
   });
 }

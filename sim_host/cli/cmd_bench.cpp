@@ -10,6 +10,8 @@ namespace sextant::cli {
 int bench_exact(int argc, char** argv);
 int bench_sparse(int argc, char** argv);
 int bench_deploy(int argc, char** argv);
+int bench_threads(int argc, char** argv);
+int bench_merge(int argc, char** argv);
 
 int cmd_bench(int argc, char** argv) {
   struct Bench {
@@ -21,6 +23,8 @@ int cmd_bench(int argc, char** argv) {
       {"exact", "full vs adaptive exact planner on random POMDPs (the paper's Experiment 1, scaled)", bench_exact},
       {"sparse", "full vs adaptive sparse sampling (Experiments 2 and 3)", bench_sparse},
       {"deploy", "naive vs conservative vs exact sensor deployment (the supplement's example)", bench_deploy},
+      {"threads", "worker threads on the sparse planners: speed-up, serial fraction, synchronisation", bench_threads},
+      {"merge", "combine the --json outputs of the shards of one `bench sparse --shard i/n` run", bench_merge},
   };
   const std::string_view what = argc >= 2 ? argv[1] : "";
   for (const auto& b : benches) {

@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "heap_counter.hpp"
+#include "planning/planner_threads.hpp"
 #include "planning/sparse_planners.hpp"
 #include "sparse_cli.hpp"
 
@@ -28,18 +29,22 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
   std::vector<sparse::IterationRecord<Profile::kMaxActions>> iterations;
   IterationClock clock;
   double time_s = 0.0;
+  planning::PlannerThreads threads(thread_count(o));
   planning::with_sparse_planner<Model, Profile>(*kind, [&]<typename Planner>() {
     auto planner = std::make_unique<Planner>();
+    planning::PlannerWorkers<Planner> workers(threads);
     memory = sizeof(*planner);
     clock.times.reserve(Profile::kMaxIterations + 1);
     const SteadyDeadline deadline(o.deadline_ms);
     clock.start = std::chrono::steady_clock::now();
     {
       HeapCount count;
-      if constexpr (requires { planner->iterations(); }) {
-        result = planner->plan(model, root, params, deadline, clock.observer());
-      } else {
+      if constexpr (!planning::WorkersOf<Planner>::kHas) {
         result = planner->plan(model, root, params, deadline);
+      } else if constexpr (requires { planner->iterations(); }) {
+        result = planner->plan(model, root, params, deadline, clock.observer(), workers.get());
+      } else {
+        result = planner->plan(model, root, params, deadline, workers.get());
       }
       heap = count.allocations();
     }
@@ -57,6 +62,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
     nlohmann::json j = result_json(o.planner, result, iterations, clock.times, time_s, params);
     j["memory_bytes"] = memory;
     j["heap_allocations"] = heap;
+    j["threads"] = threads.threads();
     print_json(j);
   } else {
     std::cout << result_text(o.planner, result, iterations, clock.times, time_s, params) << "planner workspace "

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "planning/planner_threads.hpp"
 #include "planning/sparse_planners.hpp"
 
 namespace sextant::cli {
@@ -48,7 +49,19 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   app.add_flag("--leaf-expectation", o.leaf_expectation,
                "deepest level of a state-only reward: weighted mean reward of the propagated particles "
                "instead of C sampled children (speeds up both planners)");
+  add_threads_option(app, o.threads);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
+}
+
+void add_threads_option(CLI::App& app, int& threads) {
+  app.add_option("--threads", threads,
+                 "worker threads of the planner, in [1, " + std::to_string(threads::ThreadPool::kMaxWorkers) +
+                     "] (default: every core of this machine); the results are the same for every count")
+      ->check(CLI::Range(1, static_cast<int>(threads::ThreadPool::kMaxWorkers)));
+}
+
+std::size_t thread_count(const SparseCliOptions& o) {
+  return o.threads > 0 ? static_cast<std::size_t>(o.threads) : planning::default_threads();
 }
 
 sparse::SparseParams to_params(const SparseCliOptions& o) {

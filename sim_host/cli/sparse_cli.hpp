@@ -32,8 +32,16 @@ struct SparseCliOptions {
   std::uint64_t seed = 1;
   int stored_depth = 0;
   bool leaf_expectation = false;
+  // Worker threads of the planners (0: every core of the machine; 1: the
+  // serial planners). The results are the same for every count.
+  int threads = 0;
   bool json = false;
 };
+
+// --threads as a count: 0 becomes all cores.
+std::size_t thread_count(const SparseCliOptions& o);
+// Registers --threads (its range) on `app`, for commands without the other planner options.
+void add_threads_option(CLI::App& app, int& threads);
 
 // Registers the planner options (with their ranges) on `app`.
 void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_required);

@@ -30,6 +30,11 @@ foreach(script ${SEXTANT_CLI_SHELL_TESTS})
                        ENVIRONMENT "SEXTANT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# Three runs of a benchmark in a Debug build: more than the usual 300 s on a loaded machine.
+if(TEST cli_test_bench_shards)
+  set_tests_properties(cli_test_bench_shards PROPERTIES TIMEOUT 900)
+endif()
+
 file(GLOB SEXTANT_CLI_CXX_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SEXTANT_CLI_CXX_TESTS})
   get_filename_component(stem ${source} NAME_WE)

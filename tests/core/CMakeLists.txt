@@ -10,6 +10,10 @@ foreach(source ${SEXTANT_CORE_TESTS})
     # planners; the MCU has no threads.
     if(TARGET sextant_threads)
       sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core sextant_threads LABELS core)
+      if(SEXTANT_TARGET STREQUAL "aarch64")
+        # The onboard computers have 4 to 12 cores: 4 threads as well, under qemu-aarch64.
+        set_tests_properties(core_${stem} PROPERTIES ENVIRONMENT "SEXTANT_TEST_THREADS=4")
+      endif()
     endif()
   elseif(stem MATCHES "^test_infospace")
     sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_infospace LABELS core)

@@ -39,7 +39,8 @@ std::vector<std::size_t> thread_counts() {
   std::vector<std::size_t> counts{1, 2, 3, 8};
   if (const char* extra = std::getenv("SEXTANT_TEST_THREADS")) {
     const long n = std::strtol(extra, nullptr, 10);
-    if (n >= 1 && n <= static_cast<long>(threads::ThreadPool::kMaxWorkers)) counts.push_back(static_cast<std::size_t>(n));
+    if (n >= 1 && n <= static_cast<long>(threads::ThreadPool::kMaxWorkers))
+      counts.push_back(static_cast<std::size_t>(n));
   }
   return counts;
 }
@@ -104,7 +105,7 @@ SparseParams params_of(const Case& k) {
   return p;
 }
 
-const Case kCases[] = {
+constexpr Case kCases[] = {
     {1, 6, 10, false, LbRule::certified, Strategy::gap, 0, 11},
     {2, 8, 12, false, LbRule::certified, Strategy::gap, 0, 12},
     {3, 7, 10, false, LbRule::certified, Strategy::gap, 0, 13},

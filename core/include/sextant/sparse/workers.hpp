@@ -29,11 +29,11 @@ struct WorkerSlot {
 // result slot per task of a batch (Value: what a task computes). The caller
 // allocates it before planning and passes it to plan(); a planner without one
 // runs its serial loops.
-template <class Engine, class Value, std::size_t kMaxTasks>
+template <class Engine, class Value, std::size_t MaxTasks>
 class SparseWorkers {
  public:
   using Slot = WorkerSlot<Engine>;
-  static constexpr std::size_t kTasks = kMaxTasks;
+  static constexpr std::size_t kTasks = MaxTasks;
 
   // Runs later batches on `executor`, worker w in slots[w]. False (and
   // serial) when there are fewer slots than workers.
@@ -56,11 +56,11 @@ class SparseWorkers {
   // The result slot of task t of the current batch.
   Value& value(std::size_t t) { return values_[t]; }
 
-  // Runs task(slot, t) for t < count <= kMaxTasks, where slot.engine is a fork of `main`
+  // Runs task(slot, t) for t < count <= MaxTasks, where slot.engine is a fork of `main`
   // at depth k; then joins every forked engine back into `main`.
   template <class Task>
   void run(Engine& main, int k, std::size_t count, Task& task) {
-    SEXTANT_CHECK(count <= kMaxTasks);
+    SEXTANT_CHECK(count <= MaxTasks);
     ++batch_;
     Batch<Task> b{*this, main, k, task};
     executor_->run(b, count);
@@ -91,7 +91,7 @@ class SparseWorkers {
   Executor* executor_ = nullptr;
   std::span<Slot> slots_{};
   std::uint64_t batch_ = 0;
-  std::array<Value, kMaxTasks> values_{};
+  std::array<Value, MaxTasks> values_{};
 };
 
 }  // namespace sextant::sparse

@@ -28,9 +28,14 @@ struct ShardFile {
 [[noreturn]] void bad(const std::string& path, const std::string& what) { throw InputError(path + ": " + what); }
 
 BenchSession session_of(const nlohmann::json& r) {
-  return {r.at("seed").get<int>(),         r.at("step").get<int>(),          r.at("full_s").get<double>(),
-          r.at("adaptive_s").get<double>(), r.at("same_action").get<bool>(), r.at("certified").get<bool>(),
-          r.at("outcome").get<std::string>(), r.at("regret_bound").get<double>()};
+  return {r.at("seed").get<int>(),
+          r.at("step").get<int>(),
+          r.at("full_s").get<double>(),
+          r.at("adaptive_s").get<double>(),
+          r.at("same_action").get<bool>(),
+          r.at("certified").get<bool>(),
+          r.at("outcome").get<std::string>(),
+          r.at("regret_bound").get<double>()};
 }
 
 BenchMission mission_of(const nlohmann::json& r) {
@@ -99,7 +104,8 @@ int bench_merge(int argc, char** argv) {
       bool mission_row = false;
       for (const ShardFile& f : shards) {
         const nlohmann::json& row = f.j["rows"][r];
-        if (row.value("name", "") != name) bad(f.path, "rows[" + std::to_string(r) + "]: expected the row '" + name + "'");
+        if (row.value("name", "") != name)
+          bad(f.path, "rows[" + std::to_string(r) + "]: expected the row '" + name + "'");
         try {
           for (const auto& s : row.at("session_records")) series.add(session_of(s));
           if (row.contains("mission_records")) {
@@ -110,9 +116,10 @@ int bench_merge(int argc, char** argv) {
           bad(f.path, "rows[" + std::to_string(r) + "] ('" + name + "'): expected session records (" + e.what() + ")");
         }
       }
-      std::stable_sort(series.sessions.begin(), series.sessions.end(), [](const BenchSession& a, const BenchSession& b) {
-        return a.seed != b.seed ? a.seed < b.seed : a.step < b.step;
-      });
+      std::stable_sort(series.sessions.begin(), series.sessions.end(),
+                       [](const BenchSession& a, const BenchSession& b) {
+                         return a.seed != b.seed ? a.seed < b.seed : a.step < b.step;
+                       });
       std::stable_sort(missions.begin(), missions.end(),
                        [](const BenchMission& a, const BenchMission& b) { return a.seed < b.seed; });
       rows.push_back(mission_row ? mission_row_json(series, missions, name) : series.json(name));

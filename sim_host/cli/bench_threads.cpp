@@ -172,8 +172,9 @@ int bench_threads(int argc, char** argv) {
         }
         const double t = median(times);
         const double sync = empty_batch_s(executor, static_cast<std::size_t>(n));
-        std::fprintf(stderr, "    %2d threads: %.4f s, speed-up %.2fx, identical to serial %d/%d; empty batch %.2f us\n",
-                     n, t, t > 0 ? t_serial / t : 0.0, identical, seeds, sync * 1e6);
+        std::fprintf(stderr,
+                     "    %2d threads: %.4f s, speed-up %.2fx, identical to serial %d/%d; empty batch %.2f us\n", n, t,
+                     t > 0 ? t_serial / t : 0.0, identical, seeds, sync * 1e6);
         rows.push_back({{"threads", n},
                         {"median_s", t},
                         {"speedup", t > 0 ? t_serial / t : 0.0},

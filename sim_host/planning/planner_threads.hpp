@@ -39,7 +39,7 @@ struct WorkersOf {
   };
 };
 template <class Planner>
-  requires requires { typename Planner::Workers; }
+requires requires { typename Planner::Workers; }
 struct WorkersOf<Planner> {
   static constexpr bool kHas = true;
   using type = typename Planner::Workers;

@@ -7,6 +7,8 @@ namespace {
 // session runs, far less than a futex wake-up costs; between sessions the
 // threads sleep.
 constexpr int kSpins = 20000;
+// ThreadPool::entry_: the batch is open (workers may still join it) while this bit is set.
+constexpr std::uint32_t kOpen = 0x80000000u;
 
 inline void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -71,8 +73,18 @@ void ThreadPool::worker_loop(std::size_t worker) {
     }
     seen = now;
     if (stopping_.load(std::memory_order_acquire)) return;
+    // Join the batch only while it is open: a worker that wakes after the
+    // caller has taken every task skips it, so the caller never waits for a
+    // thread the system has not scheduled yet.
+    std::uint32_t v = entry_.load(std::memory_order_acquire);
+    bool joined = false;
+    while ((v & kOpen) != 0 && !joined) {
+      joined = entry_.compare_exchange_weak(v, v + 1, std::memory_order_acq_rel, std::memory_order_acquire);
+    }
+    if (!joined) continue;
     take_tasks(worker);
-    if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) busy_.notify_one();
+    // The last to leave a closed batch wakes the caller (1: closed, one inside).
+    if (entry_.fetch_sub(1, std::memory_order_acq_rel) == 1) entry_.notify_one();
   }
 }
 
@@ -84,18 +96,19 @@ void ThreadPool::run(TaskBatch& batch, std::size_t count) {
   batch_ = &batch;
   count_ = count;
   next_task_.store(0, std::memory_order_relaxed);
-  busy_.store(static_cast<std::uint32_t>(workers_ - 1), std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_acq_rel);  // publishes the batch
+  entry_.store(kOpen, std::memory_order_release);       // publishes the batch to joiners
+  generation_.fetch_add(1, std::memory_order_acq_rel);  // wakes the workers
   generation_.notify_all();
   take_tasks(0);
-  std::uint32_t left = busy_.load(std::memory_order_acquire);
-  for (int i = 0; i < kSpins && left != 0; ++i) {
+  // Close the batch, then wait for the workers that joined it to finish their tasks.
+  std::uint32_t inside = entry_.fetch_and(~kOpen, std::memory_order_acq_rel) & ~kOpen;
+  for (int i = 0; i < kSpins && inside != 0; ++i) {
     cpu_relax();
-    left = busy_.load(std::memory_order_acquire);
+    inside = entry_.load(std::memory_order_acquire);
   }
-  while (left != 0) {
-    busy_.wait(left, std::memory_order_acquire);
-    left = busy_.load(std::memory_order_acquire);
+  while (inside != 0) {
+    entry_.wait(inside, std::memory_order_acquire);
+    inside = entry_.load(std::memory_order_acquire);
   }
 }
 

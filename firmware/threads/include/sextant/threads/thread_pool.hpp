@@ -9,7 +9,9 @@
 // run() allocates nothing and makes no system call while work is flowing: an
 // idle worker spins on the batch counter for a while, then sleeps on it
 // (std::atomic wait, a futex on Linux), so the start of a batch costs a wake-up
-// only after a pause in planning. Linux (host and aarch64) only: the MCU boards
+// only after a pause in planning. A worker joins a batch only while tasks are
+// left to take; the caller waits for those that joined, never for a thread
+// that was not running (on a loaded machine it does the batch alone). Linux (host and aarch64) only: the MCU boards
 // run the serial executor.
 #include <pthread.h>
 
@@ -59,8 +61,9 @@ class ThreadPool final : public Executor {
   // Bumped once per batch (and once to stop); workers wait for it to move.
   alignas(64) std::atomic<std::uint32_t> generation_{0};
   alignas(64) std::atomic<std::size_t> next_task_{0};
-  // Threads still inside the current batch; run() returns when it is zero.
-  alignas(64) std::atomic<std::uint32_t> busy_{0};
+  // The workers inside the current batch, plus a bit while it is open to
+  // them; run() closes it and returns when none is left inside.
+  alignas(64) std::atomic<std::uint32_t> entry_{0};
   std::atomic<bool> stopping_{false};
 };
 

@@ -12,6 +12,8 @@ int bench_sparse(int argc, char** argv);
 int bench_deploy(int argc, char** argv);
 int bench_soak(int argc, char** argv);
 int bench_suite(int argc, char** argv);
+int bench_threads(int argc, char** argv);
+int bench_merge(int argc, char** argv);
 
 int cmd_bench(int argc, char** argv) {
   struct Bench {
@@ -25,6 +27,8 @@ int cmd_bench(int argc, char** argv) {
       {"deploy", "naive vs conservative vs exact sensor deployment (the supplement's example)", bench_deploy},
       {"soak", "many faulted missions in a row under a real deadline: does anything grow?", bench_soak},
       {"suite", "closed-loop episodes of every problem under every planner and baseline, paired seeds", bench_suite},
+      {"threads", "worker threads on the sparse planners: speed-up, serial fraction, synchronisation", bench_threads},
+      {"merge", "combine the --json outputs of the shards of one `bench sparse --shard i/n` run", bench_merge},
   };
   const std::string_view what = argc >= 2 ? argv[1] : "";
   for (const auto& b : benches) {

@@ -5,7 +5,17 @@
 file(GLOB SEXTANT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SEXTANT_CORE_TESTS})
   get_filename_component(stem ${source} NAME_WE)
-  if(stem MATCHES "^test_infospace")
+  if(stem STREQUAL "test_thread_count_equality")
+    # The Linux targets' thread pool (firmware/threads) against the serial
+    # planners; the MCU has no threads.
+    if(TARGET sextant_threads)
+      sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core sextant_threads LABELS core)
+      if(SEXTANT_TARGET STREQUAL "aarch64")
+        # The onboard computers have 4 to 12 cores: 4 threads as well, under qemu-aarch64.
+        set_tests_properties(core_${stem} PROPERTIES ENVIRONMENT "SEXTANT_TEST_THREADS=4")
+      endif()
+    endif()
+  elseif(stem MATCHES "^test_infospace")
     sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_infospace LABELS core)
   else()
     sextant_add_test(core_${stem} SOURCES ${source} LIBS sextant_core LABELS core)

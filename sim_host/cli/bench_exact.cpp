@@ -53,18 +53,6 @@ Timing time_per_run(F&& run, double min_s) {
   return {elapsed / reps, (thread_cpu_seconds() - cpu_start) / reps};
 }
 
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2);
-    }
-  }
-  return "unknown";
-}
-
 struct Config {
   const char* name;
   exact::Strategy strategy;

@@ -231,7 +231,7 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   }
   j["per_mission"] = per;
   j["machine_note"] = o.target == "host" ? "wall-clock figures are this machine's; the deadline is real time"
-                                          : "wall-clock figures are this machine's, through the emulator";
+                                         : "wall-clock figures are this machine's, through the emulator";
   return j;
 }
 

@@ -2,6 +2,8 @@
 // Summaries the benchmark commands share.
 #include <algorithm>
 #include <cstddef>
+#include <fstream>
+#include <string>
 #include <vector>
 
 namespace sextant::cli {
@@ -23,6 +25,20 @@ inline double quantile(std::vector<double> v, double q) {
   if (rank < 1) rank = 1;
   if (rank > v.size()) rank = v.size();
   return v[rank - 1];
+}
+
+// The CPU's model name from /proc/cpuinfo ("unknown" elsewhere): the
+// machine a benchmark reports it ran on.
+inline std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown";
 }
 
 }  // namespace sextant::cli

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "bench_stats.hpp"
 #include "cli_common.hpp"
 #include "problems.hpp"
 #include "report/svg_suite.hpp"
@@ -43,18 +44,6 @@ std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
-}
-
-std::string machine() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2);
-    }
-  }
-  return "unknown";
 }
 
 nlohmann::json row_json(const SuiteRow& r) {
@@ -148,7 +137,7 @@ int bench_suite(int argc, char** argv) {
       const std::vector<SuiteRow> r = find_problem(name)->suite(o);
       rows.insert(rows.end(), r.begin(), r.end());
     }
-    const std::string where = machine();
+    const std::string where = cpu_model();
     if (!out_dir.empty()) {
       for (const std::string& name : chosen) {
         std::vector<report::SuiteBar> bars;

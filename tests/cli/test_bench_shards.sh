@@ -7,7 +7,7 @@
 # twice, a missing shard, a file that is not a shard, a bad --shard value.
 source "$(dirname "$0")/lib.sh"
 
-args=(bench sparse --seeds 2 --plain-full-seeds 0 --mission-seeds 1 --exp2-seeds 0 --json)
+args=(bench sparse --seeds 2 --plain-full-seeds 0 --mission-seeds 1 --exp2-seeds 0 --skip-focused --json)
 expect_exit 0 "${args[@]}"
 cp "$SCRATCH/out" "$SCRATCH/all.json"
 for i in 1 2; do

@@ -1,6 +1,7 @@
 #pragma once
 // Summaries the benchmark commands share.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <fstream>
 #include <string>
@@ -17,14 +18,13 @@ inline double median(std::vector<double> v) {
 }
 
 // The q-quantile of v (q in [0, 1]) by the nearest-rank rule: the smallest
-// value with at least a fraction q of v at or below it (0 when empty).
+// value with at least a fraction q of v at or below it, v's ceil(q n)-th
+// smallest (0 when empty).
 inline double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  std::size_t rank = static_cast<std::size_t>(q * static_cast<double>(v.size()) + 0.999999999);
-  if (rank < 1) rank = 1;
-  if (rank > v.size()) rank = v.size();
-  return v[rank - 1];
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[rank == 0 ? 0 : std::min(rank, v.size()) - 1];
 }
 
 // The CPU's model name from /proc/cpuinfo ("unknown" elsewhere): the

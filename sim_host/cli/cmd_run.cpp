@@ -50,9 +50,8 @@ struct RunChoice {
 
 int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
              const RunChoice& choice) {
-  const beacon::host::PlannerKind kind = o.planner == "full"      ? beacon::host::PlannerKind::full
-                                         : o.planner == "focused" ? beacon::host::PlannerKind::focused
-                                                                  : beacon::host::PlannerKind::adaptive;
+  const std::optional<beacon::host::PlannerKind> kind = beacon::host::planner_kind(o.planner);
+  if (!kind) throw UsageError("--planner: the beacon mission flies full, adaptive or focused, got '" + o.planner + "'");
   // --profile mcu runs exactly what the firmware images run (their settings);
   // the default profile takes the planner flags.
   firmware::MissionConfig config = beacon::DefaultFirmware::config();
@@ -66,7 +65,7 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
   if (config.filter_particles > static_cast<int>(beacon::DefaultFirmware::kMaxFilterParticles)) {
     throw std::runtime_error("--particles: at most " + std::to_string(beacon::DefaultFirmware::kMaxFilterParticles));
   }
-  auto fw = beacon::host::make_in_process_firmware(sc.scenario, choice.profile, kind, config, o.deadline_ms > 0.0);
+  auto fw = beacon::host::make_in_process_firmware(sc.scenario, choice.profile, *kind, config, o.deadline_ms > 0.0);
 
   std::vector<StepRecord> records;
   std::vector<beacon::host::TrajectoryStep> plot_steps;

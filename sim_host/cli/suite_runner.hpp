@@ -71,13 +71,6 @@ inline double ci95_half_width(const std::vector<double>& v, double mean) {
   return 1.96 * std::sqrt(s / static_cast<double>(v.size() - 1)) / std::sqrt(static_cast<double>(v.size()));
 }
 
-inline double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[k == 0 ? 0 : std::min(k, v.size()) - 1];
-}
-
 template <typename Model, typename Planner>
 SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_name, const SuiteOptions& o) {
   using State = typename Model::State;

@@ -168,6 +168,13 @@ link::ReadingBytes to_link(const SensorReading& r) {
   return raw;
 }
 
+std::optional<PlannerKind> planner_kind(std::string_view name) {
+  if (name == "full") return PlannerKind::full;
+  if (name == "adaptive") return PlannerKind::adaptive;
+  if (name == "focused") return PlannerKind::focused;
+  return std::nullopt;
+}
+
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
                                                            PlannerKind planner) {
   if (profile == ProfileKind::mcu)

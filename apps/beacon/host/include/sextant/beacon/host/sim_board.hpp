@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -107,6 +108,8 @@ class FirmwareEndpoint {
 };
 
 enum class PlannerKind { full, adaptive, focused };
+// The planner of a --planner name ("full", "adaptive", "focused"); nothing for another.
+std::optional<PlannerKind> planner_kind(std::string_view name);
 enum class ProfileKind { default_profile, mcu };
 
 // The mission loop in this process, on a SimBoard, with the profile's

@@ -9,6 +9,8 @@
 #include "cli_common.hpp"
 #include "io/pomdp_file.hpp"
 #include "planning/exact_session.hpp"
+#include "planning/planner_threads.hpp"
+#include "sparse_cli.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -25,6 +27,7 @@ struct ExactArgs {
   int stored_depth = -1;
   double deadline_ms = 0.0;
   std::uint64_t seed = 1;
+  int threads = 0;  // 0: every core (the full planner; the adaptive one plans on one thread)
   bool json = false;
 };
 
@@ -107,6 +110,7 @@ nlohmann::json adaptive_json(const io::PomdpTables& tables, const ExactArgs& arg
           {"original_nodes", r.original_nodes},
           {"capacity_limited", r.capacity_limited},
           {"memory_bytes", sizeof(planning::HostExactPlanner)},
+          {"threads", 1},
           {"iterations", iterations}};
 }
 
@@ -157,6 +161,7 @@ int cmd_exact(int argc, char** argv) {
   app.add_option("--seed", args.seed, "seed of the random topology choices, an integer in [0, 2^64 - 1]")
       ->check(seed_value())
       ->capture_default_str();
+  add_threads_option(app, args.threads);
   app.add_flag("--json", args.json, "print one JSON object on stdout");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
 
@@ -164,14 +169,17 @@ int cmd_exact(int argc, char** argv) {
     const io::PomdpTables tables = io::read_cassandra_pomdp(args.pomdp);
     const TabularPomdp model = tables.view();
     if (args.planner == "full") {
-      const planning::FullRun run = planning::run_full(model, args.depth);
+      planning::PlannerThreads threads(args.threads > 0 ? static_cast<std::size_t>(args.threads)
+                                                        : planning::default_threads());
+      const planning::FullRun run = planning::run_full(model, args.depth, threads.executor());
       if (args.json) {
         print_json({{"planner", "full"},
                     {"q", run.q},
                     {"action", run.action},
                     {"action_name", tables.action_label(run.action)},
                     {"depth", args.depth},
-                    {"time_s", run.time_s}});
+                    {"time_s", run.time_s},
+                    {"threads", threads.threads()}});
       } else {
         print_full_text(tables, args, run);
       }

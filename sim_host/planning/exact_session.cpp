@@ -1,6 +1,7 @@
 #include "planning/exact_session.hpp"
 
 #include <chrono>
+#include <span>
 
 #include "sextant/pomdp/exact_full.hpp"
 
@@ -63,12 +64,19 @@ std::string adaptive_planner_limits(const TabularPomdp& model, const exact::Adap
   return {};
 }
 
-FullRun run_full(const TabularPomdp& model, int depth) {
+FullRun run_full(const TabularPomdp& model, int depth, Executor* executor) {
   FullRun run;
   run.q.assign(static_cast<std::size_t>(model.num_actions), 0.0);
-  std::vector<double> workspace(exact::full_workspace_doubles(model.num_states, depth));
+  const std::size_t workers = executor != nullptr ? executor->workers() : 1;
+  const std::size_t doubles = exact::full_workspace_doubles(model.num_states, depth);
+  std::vector<double> storage(workers * doubles);
+  std::vector<std::span<double>> workspaces;
+  for (std::size_t w = 0; w < workers; ++w) workspaces.emplace_back(storage.data() + w * doubles, doubles);
+  std::vector<double> slots(static_cast<std::size_t>(model.num_actions) *
+                            static_cast<std::size_t>(model.num_observations));
   const auto start = Clock::now();
-  const Status status = exact::solve_full(model, depth, run.q, workspace);
+  const Status status = workers > 1 ? exact::solve_full(model, depth, run.q, *executor, workspaces, slots)
+                                    : exact::solve_full(model, depth, run.q, workspaces[0]);
   run.time_s = seconds_since(start);
   SEXTANT_CHECK(status == Status::ok);
   run.action = argmax(run.q);

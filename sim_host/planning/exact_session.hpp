@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sextant/base/executor.hpp"
 #include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/pomdp/tabular_pomdp.hpp"
@@ -40,7 +41,9 @@ std::string full_planner_limits(const TabularPomdp& model, int depth);
 // The same for the compiled capacities of the adaptive planner.
 std::string adaptive_planner_limits(const TabularPomdp& model, const exact::AdaptiveOptions& options);
 
-FullRun run_full(const TabularPomdp& model, int depth);
+// On `executor`'s workers when one is given (the root's children as tasks,
+// exact::solve_full): the same q for every worker count.
+FullRun run_full(const TabularPomdp& model, int depth, Executor* executor = nullptr);
 
 // `record_iterations` false skips the per-iteration log (benchmarks: it
 // would be measured too).

@@ -41,6 +41,20 @@ expect_contains "$SCRATCH/out" "not a guaranteed bound"
 expect_exit 0 exact --pomdp "$tiger" --depth 2
 expect_contains "$SCRATCH/out" "certified: listen"
 
+# The full planner on worker threads: the same Q* for every count, and the
+# JSON says how many planned; the adaptive planner plans on one.
+expect_exit 0 random-pomdp --states 12 --actions 3 --observations 3 --seed 4
+cp "$SCRATCH/out" "$SCRATCH/random12.pomdp"
+for n in 1 2 3; do
+  expect_exit 0 exact --pomdp "$SCRATCH/random12.pomdp" --depth 4 --planner full --threads "$n" --json
+  [[ "$(json_get 'd["threads"]')" == "$n" ]] || fail "exact --threads $n: threads"
+  json_get 'd["q"]' >"$SCRATCH/q-$n"
+done
+cmp -s "$SCRATCH/q-1" "$SCRATCH/q-2" && cmp -s "$SCRATCH/q-1" "$SCRATCH/q-3" || fail "exact --threads: Q* differs"
+expect_exit 0 exact --pomdp "$tiger" --depth 2 --threads 2 --json
+[[ "$(json_get 'd["threads"]')" == 1 ]] || fail "the adaptive exact planner plans on one thread"
+expect_exit 2 exact --pomdp "$tiger" --depth 2 --threads 0
+
 # Usage errors: 2. Bad files: 3, naming the file.
 expect_exit 2 exact --pomdp "$tiger" --depth 99
 expect_exit 2 exact --pomdp "$tiger" --depth 2 --planner bogus

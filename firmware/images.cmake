@@ -43,6 +43,6 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7")
     COMMAND arm-none-eabi-size $<TARGET_FILE:sextant_firmware_mps2_an500> VERBATIM)
 else()
   add_executable(sextant_firmware_linux ${_boards}/linux_aarch64/main.cpp)
-  target_link_libraries(sextant_firmware_linux PRIVATE sextant_firmware_image_choice sextant_warnings
+  target_link_libraries(sextant_firmware_linux PRIVATE sextant_firmware_image_choice sextant_threads sextant_warnings
                         sextant_embedded_flags)
 endif()

@@ -15,6 +15,7 @@
 
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
+#include "planning/planner_threads.hpp"
 #include "problems.hpp"
 #include "report/svg_bounds.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
@@ -65,7 +66,9 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
   if (config.filter_particles > static_cast<int>(beacon::DefaultFirmware::kMaxFilterParticles)) {
     throw std::runtime_error("--particles: at most " + std::to_string(beacon::DefaultFirmware::kMaxFilterParticles));
   }
-  auto fw = beacon::host::make_in_process_firmware(sc.scenario, choice.profile, *kind, config, o.deadline_ms > 0.0);
+  planning::PlannerThreads threads(thread_count(o));
+  auto fw = beacon::host::make_in_process_firmware(sc.scenario, choice.profile, *kind, config, o.deadline_ms > 0.0,
+                                                   threads.executor());
 
   std::vector<StepRecord> records;
   std::vector<beacon::host::TrajectoryStep> plot_steps;
@@ -153,6 +156,7 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
     for (const auto& r : records) j["actions"].push_back(r.action);
     j["planner"] = o.planner;
     j["memory_bytes"] = memory_bytes;
+    j["threads"] = firmware_json.value("threads", std::size_t{1});
     const nlohmann::json extra = beacon::host::loop_result_json(result, firmware_json);
     for (const char* key : {"holds", "readings", "faults", "firmware"}) j[key] = extra[key];
     j["filter_weight_failures"] = filter_failures;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "planning/planner_threads.hpp"
 #include "planning/sparse_planners.hpp"
 #include "sextant/firmware/mission_loop.hpp"
 #include "sextant/firmware/model_adapter.hpp"
@@ -47,6 +48,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
   std::size_t memory = 0;
   std::uint32_t holds = 0, rejected = 0;
   bool started = true;
+  planning::PlannerThreads threads(thread_count(o));
   planning::with_sparse_planner<Model, P>(*kind, [&]<typename Planner>() {
     using Loop = firmware::MissionLoop<Adapter, Planner, P::kMaxParticles>;
     Adapter adapter(model, initial);
@@ -54,6 +56,8 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
     board.set_log_sink([](hal::LogLevel, const char* line) { std::fprintf(stderr, "  firmware: %s\n", line); });
     auto planner = std::make_unique<Planner>();
     auto loop = std::make_unique<Loop>(adapter, config, *planner, board.hal());
+    planning::PlannerWorkers<Planner> workers(threads);
+    loop->use_workers(workers.get());
     memory = sizeof(Planner) + sizeof(Loop);
     if (loop->start(o.seed) != Status::ok) {
       started = false;
@@ -92,6 +96,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
     j["holds"] = holds;
     j["readings_rejected"] = rejected;
     j["memory_bytes"] = memory;
+    j["threads"] = threads.threads();
     print_json(j);
   } else {
     std::printf("%s: %zu steps; total reward %.3f (discounted %.3f); planning time %.3f s (%s planner, %zu bytes)\n",

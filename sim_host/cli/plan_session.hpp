@@ -41,7 +41,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
     clock.start = std::chrono::steady_clock::now();
     {
       HeapCount count;
-      if constexpr (!planning::WorkersOf<Planner>::kHas) {
+      if constexpr (!sparse::WorkersOf<Planner>::kHas) {
         result = planner->plan(model, root, params, deadline);
       } else if constexpr (requires { planner->iterations(); }) {
         result = planner->plan(model, root, params, deadline, clock.observer(), workers.get());

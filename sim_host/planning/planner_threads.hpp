@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "sextant/sparse/workers.hpp"
 #include "sextant/threads/thread_pool.hpp"
 
 namespace sextant::planning {
@@ -30,43 +31,26 @@ class PlannerThreads {
   std::optional<threads::ThreadPool> pool_;
 };
 
-// The parallel workspace type of a planner (a planner without one runs serially).
-template <class Planner>
-struct WorkersOf {
-  static constexpr bool kHas = false;
-  struct type {
-    using Slot = int;
-  };
-};
-template <class Planner>
-requires requires { typename Planner::Workers; }
-struct WorkersOf<Planner> {
-  static constexpr bool kHas = true;
-  using type = typename Planner::Workers;
-};
-
 // A planner's parallel workspace on a command's pool, allocated here, before
-// planning: get() is what its plan() takes (null with one thread).
+// planning: get() is what its plan() takes (null with one thread, or for a
+// planner that runs serially).
 template <class Planner>
 class PlannerWorkers {
-  using Workers = typename WorkersOf<Planner>::type;
+  using Inline = sparse::InlineWorkers<Planner, kMaxExecutorWorkers>;
 
  public:
   explicit PlannerWorkers(PlannerThreads& threads) {
-    Executor* executor = threads.executor();
-    if constexpr (WorkersOf<Planner>::kHas) {
+    if constexpr (sparse::WorkersOf<Planner>::kHas) {
+      Executor* executor = threads.executor();
       if (executor == nullptr) return;
-      const std::size_t n = executor->workers();
-      slots_ = std::make_unique<typename Workers::Slot[]>(n);
-      workers_ = std::make_unique<Workers>();
-      (void)workers_->attach(*executor, {slots_.get(), n});
+      workers_ = std::make_unique<Inline>();
+      if (!workers_->attach(*executor)) workers_.reset();
     }
   }
-  Workers* get() { return workers_.get(); }
+  typename Inline::Workers* get() { return workers_ ? &workers_->workers : nullptr; }
 
  private:
-  std::unique_ptr<Workers> workers_;
-  std::unique_ptr<typename Workers::Slot[]> slots_;
+  std::unique_ptr<Inline> workers_;
 };
 
 }  // namespace sextant::planning

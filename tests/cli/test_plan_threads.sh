@@ -40,6 +40,35 @@ expect_exit 0 plan --problem tiger --planner adaptive --depth 3 --obs-samples 10
 cp "$SCRATCH/out" "$SCRATCH/tiger-4.json"
 compare "$SCRATCH/tiger-1.json" "$SCRATCH/tiger-4.json" || fail "plan --problem tiger: the thread counts disagree"
 
+# `sextant run --threads N`: the closed loop plans on N workers and flies the
+# same mission (actions, rewards, belief means) for every N; the beacon
+# mission in its simulator and a model-world problem.
+compare_runs() {
+  python3 - "$@" <<'PY'
+import json, sys
+runs = [json.load(open(p)) for p in sys.argv[1:]]
+def strip(j):
+    j = dict(j)
+    for key in ("planning_time_s", "threads", "firmware"):
+        j.pop(key, None)
+    return j
+first = strip(runs[0])
+for path, run in zip(sys.argv[1:], runs):
+    assert strip(run) == first, path
+print([r["threads"] for r in runs])
+PY
+}
+for n in 1 3; do
+  expect_exit 0 run --steps 4 --seed 5 --depth 2 --obs-samples 6 --particles 20 --threads "$n" --json
+  expect_contains "$SCRATCH/out" "\"threads\":$n"
+  cp "$SCRATCH/out" "$SCRATCH/run-$n.json"
+  expect_exit 0 run --problem tiger --steps 5 --seed 5 --depth 3 --obs-samples 6 --particles 20 --threads "$n" --json
+  expect_contains "$SCRATCH/out" "\"threads\":$n"
+  cp "$SCRATCH/out" "$SCRATCH/run-tiger-$n.json"
+done
+compare_runs "$SCRATCH/run-1.json" "$SCRATCH/run-3.json" || fail "run: the thread counts disagree"
+compare_runs "$SCRATCH/run-tiger-1.json" "$SCRATCH/run-tiger-3.json" || fail "run --problem tiger: the thread counts disagree"
+
 expect_exit 0 plan --planner adaptive --depth 2 --obs-samples 5 --particles 5 --json
 expect_contains "$SCRATCH/out" "\"threads\":"
 for bad in 0 65 two; do

@@ -4,7 +4,8 @@
 // order, and every draw is keyed by its node. Compared with the serial planner
 // (no workers) for 1, 2, 3 and 8 threads: actions, q, bounds, iterations, node
 // counts, the bounds of every iteration and the weight failures; and planning
-// with the threads on allocates nothing.
+// with the threads on allocates nothing. The full exact planner splits the
+// root's (action, observation) children the same way.
 //
 // SEXTANT_TEST_THREADS (a compile definition, or the environment variable of
 // the same name at run time) adds one more thread count: the aarch64 suite
@@ -17,10 +18,12 @@
 
 #include "alloc_guard.hpp"
 #include "sextant/beacon/scenario.hpp"
+#include "sextant/pomdp/exact_full.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
+#include "test_models.hpp"
 
 using namespace sextant;
 using namespace sextant::sparse;
@@ -175,6 +178,52 @@ TEST_CASE("adaptive sparse sampling: 1, 2, 3 and 8 threads give the serial resul
           CHECK(same(r.ub[a], serial_records[i].ub[a]));
           CHECK(same(r.lb[a], serial_records[i].lb[a]));
         }
+      }
+    }
+  }
+}
+
+TEST_CASE("full exact planner: 1, 2, 3 and 8 threads give the serial Q* bit for bit, without heap") {
+  // Random POMDPs (some sparse, so that observations of probability 0 occur)
+  // and Tiger, whose published values the serial planner is pinned to.
+  constexpr int kS = 6, kA = 3, kZ = 4, kDepth = 4;
+  static TabularPomdpArrays<kS, kA, kZ> model;
+  std::vector<double> storage(exact::full_workspace_doubles(kS, kDepth) * threads::ThreadPool::kMaxWorkers);
+  std::vector<double> slots(kA * kZ);
+  for (int problem = 0; problem < 7; ++problem) {
+    CAPTURE(problem);
+    if (problem == 0) {
+      test::make_tiger(model);
+    } else {
+      test::make_random(model, kS, kA, kZ, 100 + problem, 0.95, problem % 2 == 0 ? 0.5 : 0.0);
+    }
+    const TabularPomdp m = model.view();
+    for (int depth = 0; depth <= kDepth; ++depth) {
+      CAPTURE(depth);
+      const std::size_t doubles = exact::full_workspace_doubles(m.num_states, depth);
+      double serial[kA] = {};
+      REQUIRE(exact::solve_full(m, depth, serial, std::span<double>(storage.data(), doubles)) == Status::ok);
+      for (const std::size_t n : thread_counts()) {
+        CAPTURE(n);
+        threads::ThreadPool pool;
+        REQUIRE(pool.start(n) == Status::ok);
+        std::vector<std::span<double>> workspaces;
+        for (std::size_t w = 0; w < n; ++w) workspaces.emplace_back(storage.data() + w * doubles, doubles);
+        double parallel[kA] = {};
+        {
+          test::AllocationGuard guard;
+          REQUIRE(exact::solve_full(m, depth, parallel, pool, workspaces, slots) == Status::ok);
+          CHECK(guard.allocations() == 0);
+        }
+        for (int a = 0; a < m.num_actions; ++a) CHECK(same(parallel[a], serial[a]));
+        // Too few workspaces for the pool's workers, or too few slots: refused.
+        if (n > 1) {
+          CHECK(exact::solve_full(m, depth, parallel, pool, std::span(workspaces.data(), n - 1), slots) ==
+                Status::invalid_argument);
+        }
+        const auto needed = static_cast<std::size_t>(m.num_actions * m.num_observations);
+        CHECK(exact::solve_full(m, depth, parallel, pool, workspaces, std::span(slots.data(), needed - 1)) ==
+              Status::invalid_argument);
       }
     }
   }

@@ -4,7 +4,10 @@
 # application in process, `sextant run --profile mcu`, and the Linux firmware
 # built for the host behind the link), aarch64 (qemu-aarch64) and the
 # Cortex-M7 (qemu-system-arm mps2-an500). Runs several seeds, with sensor faults on so
-# that the gate and the sensor-loss logic take part.
+# that the gate and the sensor-loss logic take part. The Linux images plan on
+# worker threads: each runs with its default count (every core) and with a
+# fixed one (SEXTANT_THREADS: 1 on x86, 4 under qemu-aarch64), which must not
+# change an action.
 # Exits 77 (ctest: skipped) when the host's sextant or the aarch64 image is
 # not built: they come from the host-debug and aarch64 presets' build trees.
 #   compare_actions.sh SEXTANT AARCH64_IMAGE M7_IMAGE
@@ -27,10 +30,12 @@ for seed in 1 2 3 4; do
   flags=(--seed "$seed" --steps 14 --dropout 0.2 --outliers 0.05 --json)
   in_process=$(extract "$("$sextant" run --profile mcu "${flags[@]}" 2>/dev/null)")
   native=$(extract "$("$sextant" pil --target native "${flags[@]}")")
+  native_serial=$(extract "$(SEXTANT_THREADS=1 "$sextant" pil --target native "${flags[@]}")")
   aarch64=$(extract "$("$sextant" pil --target aarch64 --firmware "$aarch64_image" "${flags[@]}")")
+  aarch64_4_threads=$(extract "$(SEXTANT_THREADS=4 "$sextant" pil --target aarch64 --firmware "$aarch64_image" "${flags[@]}")")
   m7=$(extract "$("$sextant" pil --target mps2-an500 --firmware "$m7_image" "${flags[@]}")")
   echo "seed $seed: x86 in process: $in_process" | tr '\n' ' '; echo
-  for name in native aarch64 m7; do
+  for name in native native_serial aarch64 aarch64_4_threads m7; do
     if [ "${!name}" != "$in_process" ]; then
       echo "FAIL: seed $seed: $name differs: ${!name}" | tr '\n' ' ' >&2; echo >&2
       failures=$((failures + 1))

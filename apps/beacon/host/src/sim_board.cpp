@@ -11,6 +11,7 @@
 #include "sextant/firmware/link_board.hpp"
 #include "sextant/firmware/mission_loop.hpp"
 #include "sextant/sparse/focused_planner.hpp"
+#include "sextant/sparse/workers.hpp"
 
 namespace sextant::beacon::host {
 
@@ -72,9 +73,21 @@ class InProcessFirmware final : public FirmwareEndpoint {
  public:
   using App = firmware::MissionLoop<MissionAdapter, Planner, Firmware::kMaxFilterParticles>;
 
-  InProcessFirmware(const beacon::Scenario& mission, const firmware::MissionConfig& config, bool realtime)
+  InProcessFirmware(const beacon::Scenario& mission, const firmware::MissionConfig& config, bool realtime,
+                    Executor* executor)
       : config_(config), adapter_(mission), board_(realtime), planner_(std::make_unique<Planner>()) {
     app_ = std::make_unique<App>(adapter_, config_, *planner_, board_.hal());
+    if constexpr (sparse::WorkersOf<Planner>::kHas) {
+      if (executor != nullptr) {
+        workers_ = std::make_unique<Workers>();
+        if (workers_->attach(*executor)) {
+          app_->use_workers(&workers_->workers);
+          threads_ = executor->workers();
+        } else {
+          workers_.reset();
+        }
+      }
+    }
   }
 
   void start(std::uint64_t seed, std::uint32_t) override {
@@ -122,6 +135,7 @@ class InProcessFirmware final : public FirmwareEndpoint {
             {"obs_samples", config_.planner.obs_samples},
             {"depth", config_.planner.depth},
             {"workspace_bytes", sizeof(Planner) + sizeof(App)},
+            {"threads", threads_},
             {"where", "in process"}};
   }
 
@@ -131,20 +145,23 @@ class InProcessFirmware final : public FirmwareEndpoint {
   SimBoard board_;
   std::unique_ptr<Planner> planner_;  // the default profile's pool is ~14 MB: not on the stack
   std::unique_ptr<App> app_;
+  using Workers = sparse::InlineWorkers<Planner, kMaxExecutorWorkers>;
+  std::unique_ptr<Workers> workers_;  // the planner's workers on the executor (none: serial)
+  std::size_t threads_ = 1;
 };
 
 template <typename Firmware>
 std::unique_ptr<FirmwareEndpoint> make_for(const beacon::Scenario& mission, PlannerKind planner,
-                                           const firmware::MissionConfig& config, bool realtime) {
+                                           const firmware::MissionConfig& config, bool realtime, Executor* executor) {
   if (planner == PlannerKind::full) {
     using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
-    return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, config, realtime);
+    return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, config, realtime, executor);
   }
   if (planner == PlannerKind::focused) {
     using Focused = sparse::FocusedSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
-    return std::make_unique<InProcessFirmware<Firmware, Focused>>(mission, config, realtime);
+    return std::make_unique<InProcessFirmware<Firmware, Focused>>(mission, config, realtime, executor);
   }
-  return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, config, realtime);
+  return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, config, realtime, executor);
 }
 
 // What the sensor reports at the true position `x` (before faults).
@@ -178,15 +195,15 @@ std::optional<PlannerKind> planner_kind(std::string_view name) {
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
                                                            PlannerKind planner) {
   if (profile == ProfileKind::mcu)
-    return make_for<beacon::McuFirmware>(mission, planner, beacon::McuFirmware::config(), false);
-  return make_for<beacon::DefaultFirmware>(mission, planner, beacon::DefaultFirmware::config(), false);
+    return make_for<beacon::McuFirmware>(mission, planner, beacon::McuFirmware::config(), false, nullptr);
+  return make_for<beacon::DefaultFirmware>(mission, planner, beacon::DefaultFirmware::config(), false, nullptr);
 }
 
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
                                                            PlannerKind planner, const firmware::MissionConfig& config,
-                                                           bool realtime) {
-  if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, config, realtime);
-  return make_for<beacon::DefaultFirmware>(mission, planner, config, realtime);
+                                                           bool realtime, Executor* executor) {
+  if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, config, realtime, executor);
+  return make_for<beacon::DefaultFirmware>(mission, planner, config, realtime, executor);
 }
 
 LoopResult run_closed_loop(const beacon::Scenario& mission, const LoopOptions& options, FirmwareEndpoint& firmware) {

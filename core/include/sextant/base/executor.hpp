@@ -14,6 +14,10 @@
 
 namespace sextant {
 
+// The most workers any executor has (the Linux pool's limit), so that a
+// workspace sized for it fits every executor.
+inline constexpr std::size_t kMaxExecutorWorkers = 64;
+
 // The work of one batch: run(t, w) does task t on worker w (w < workers() of
 // the executor running it, so that the task uses worker w's workspace).
 class TaskBatch {

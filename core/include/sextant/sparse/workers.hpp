@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <span>
 
+#include "sextant/base/deadline.hpp"
 #include "sextant/base/executor.hpp"
 #include "sextant/base/panic.hpp"
 
@@ -93,5 +94,57 @@ class SparseWorkers {
   std::uint64_t batch_ = 0;
   std::array<Value, MaxTasks> values_{};
 };
+
+// A planner's parallel workspace type, for code that takes any planner (the
+// mission loop, the command line): kHas is false for a planner without one
+// (it runs serially), and `type` is then a stand-in that is never attached.
+struct SerialOnlyWorkers {
+  using Slot = int;
+  bool attach(Executor& /*executor*/, std::span<Slot> /*slots*/) { return false; }
+};
+template <class Planner>
+struct WorkersOf {
+  static constexpr bool kHas = false;
+  using type = SerialOnlyWorkers;
+};
+template <class Planner>
+requires requires { typename Planner::Workers; }
+struct WorkersOf<Planner> {
+  static constexpr bool kHas = true;
+  using type = typename Planner::Workers;
+};
+
+// A planner's parallel workspace with its workers' slots inline (a board's
+// static storage, or one allocation on the host), for an executor of at most
+// MaxWorkers workers.
+template <class Planner, std::size_t MaxWorkers>
+struct InlineWorkers {
+  using Workers = typename WorkersOf<Planner>::type;
+  Workers workers{};
+  std::array<typename Workers::Slot, MaxWorkers> slots{};
+
+  // Runs the planner's batches on `executor`; false (and serial) when the
+  // planner has no parallel workspace or the executor has too many workers.
+  bool attach(Executor& executor) {
+    if (executor.workers() > MaxWorkers) return false;
+    return workers.attach(executor, std::span<typename Workers::Slot>(slots.data(), executor.workers()));
+  }
+};
+
+// Calls planner.plan(...) with `workers` wherever the planner's signature
+// takes them (after the iteration observer for the planners that have one);
+// null or a planner without a parallel workspace: the serial plan().
+template <class Planner, class Model, class Belief, class Params>
+decltype(auto) plan_with_workers(Planner& planner, const Model& model, const Belief& root, const Params& params,
+                                 const Deadline& deadline, typename WorkersOf<Planner>::type* workers) {
+  if constexpr (!WorkersOf<Planner>::kHas) {
+    (void)workers;
+    return planner.plan(model, root, params, deadline);
+  } else if constexpr (requires { planner.plan(model, root, params, deadline, workers); }) {
+    return planner.plan(model, root, params, deadline, workers);
+  } else {
+    return planner.plan(model, root, params, deadline, nullptr, workers);
+  }
+}
 
 }  // namespace sextant::sparse

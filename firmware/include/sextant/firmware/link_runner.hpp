@@ -85,6 +85,10 @@ class LinkRunner {
     }
   }
 
+  // Plans on `workers` (their executor's threads) from the next tick on;
+  // null: serially (MissionLoop::use_workers).
+  void use_workers(typename Loop::Workers* workers) { loop_.use_workers(workers); }
+
   // The mission's whole state: planner (with its pool), loop (belief) and board (link buffers).
   static constexpr std::size_t workspace_bytes() { return sizeof(LinkRunner); }
 

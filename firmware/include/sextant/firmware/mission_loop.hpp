@@ -26,6 +26,7 @@
 #include "sextant/hal/hal.hpp"
 #include "sextant/sparse/particle_belief.hpp"
 #include "sextant/sparse/particle_filter.hpp"
+#include "sextant/sparse/workers.hpp"
 
 namespace sextant::firmware {
 
@@ -58,6 +59,8 @@ class MissionLoop {
   using Reading = typename Adapter::Reading;
   using Belief = sparse::ParticleBelief<typename Model::State, N>;
   using Counts = GateCounts<Adapter::kNumVerdicts>;
+  // The planner's parallel workspace (sparse/workers.hpp).
+  using Workers = typename sparse::WorkersOf<Planner>::type;
 
   // `adapter`, `planner` and the drivers behind `hal` must outlive the loop.
   MissionLoop(Adapter& adapter, const MissionConfig& config, Planner& planner, hal::Hal<Reading> hal)
@@ -149,6 +152,11 @@ class MissionLoop {
     return report;
   }
 
+  // Plans on the workers' executor from the next cycle on (a Linux board's
+  // thread pool; null: serially, as the MCU boards do). The actions are the
+  // same either way: only the planning time changes.
+  void use_workers(Workers* workers) { workers_ = workers; }
+
   [[nodiscard]] const Belief& belief() const { return belief_; }
   [[nodiscard]] const Counts& gate_counts() const { return counts_; }
   [[nodiscard]] hal::LoopMode mode() const { return mode_; }
@@ -179,7 +187,8 @@ class MissionLoop {
     p.seed = mix64(seed_ ^ mix64(static_cast<std::uint64_t>(step_) + 0x5E55ull));
     const std::uint64_t t0 = hal_.clock.now_us();
     const hal::ClockDeadline deadline(hal_.clock, config_.plan_budget_us);
-    const typename Planner::Result& result = last_plan_ = planner_->plan(adapter_->model(), belief_, p, deadline);
+    const typename Planner::Result& result = last_plan_ =
+        sparse::plan_with_workers(*planner_, adapter_->model(), belief_, p, deadline, workers_);
     report.plan_time_us = hal_.clock.now_us() - t0;
     report.planned = true;
     report.plan_status = result.status;
@@ -209,6 +218,7 @@ class MissionLoop {
   Adapter* adapter_;
   MissionConfig config_;
   Planner* planner_;
+  Workers* workers_ = nullptr;
   hal::Hal<Reading> hal_;
   Belief belief_{};
   typename Planner::Result last_plan_{};

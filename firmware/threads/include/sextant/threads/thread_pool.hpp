@@ -26,7 +26,7 @@ namespace sextant::threads {
 
 class ThreadPool final : public Executor {
  public:
-  static constexpr std::size_t kMaxWorkers = 64;
+  static constexpr std::size_t kMaxWorkers = kMaxExecutorWorkers;
 
   ThreadPool() = default;
   ~ThreadPool();

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sextant/base/executor.hpp"
 #include "sextant/beacon/host/faults.hpp"
 #include "sextant/beacon/reading_gate.hpp"
 #include "sextant/beacon/scenario.hpp"
@@ -113,12 +114,13 @@ std::optional<PlannerKind> planner_kind(std::string_view name);
 enum class ProfileKind { default_profile, mcu };
 
 // The mission loop in this process, on a SimBoard, with the profile's
-// settings (beacon/firmware_profiles.hpp) or the caller's.
+// settings (beacon/firmware_profiles.hpp) or the caller's; planning on the
+// executor's workers when one is given (the same actions, in less time).
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
                                                            PlannerKind planner);
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
                                                            PlannerKind planner, const firmware::MissionConfig& config,
-                                                           bool realtime);
+                                                           bool realtime, Executor* executor = nullptr);
 
 // What the loop saw in one cycle (for progress lines, CSV and plots).
 struct CycleInfo {

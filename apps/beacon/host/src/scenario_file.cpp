@@ -287,10 +287,15 @@ nlohmann::json scenario_to_json(const beacon::Scenario& m) {
 std::string mission_field_path(beacon::MissionField field, std::uint16_t index) {
   std::string path = beacon::limit(field).name;
   const std::size_t at = path.find("[]");
-  if (at != std::string::npos) {
-    path.replace(at, 2, index == sextant::firmware::kNoFieldIndex ? "[?]" : "[" + std::to_string(index) + "]");
-  }
-  return path;
+  if (at == std::string::npos) return path;
+  // Assembled piece by piece: GCC 12's -Wrestrict misreads `"[" + to_string(i)`
+  // at -O2 (a false positive that -Werror turns into a failed release build).
+  std::string element = path.substr(0, at);
+  element += '[';
+  element += index == sextant::firmware::kNoFieldIndex ? std::string("?") : std::to_string(index);
+  element += ']';
+  element += path.substr(at + 2);
+  return element;
 }
 
 std::string mission_field_range(beacon::MissionField field) {

@@ -104,7 +104,7 @@ std::unique_ptr<beacon::host::FirmwareEndpoint> in_process_firmware(const beacon
   const bool mcu = o.profile == "mcu";
   firmware::MissionConfig config = mcu ? beacon::McuFirmware::config() : beacon::DefaultFirmware::config();
   config.plan_budget_us = static_cast<std::uint64_t>(o.deadline_ms * 1000.0);
-  const beacon::host::PlannerKind planner = *beacon::host::planner_kind(o.planner);  // checked by --planner
+  const sparse::PlannerKind planner = *sparse::find_planner(o.planner);  // checked by --planner
   return beacon::host::make_in_process_firmware(
       sc.scenario, mcu ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile, planner, config,
       true);

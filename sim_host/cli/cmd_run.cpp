@@ -16,6 +16,7 @@
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
 #include "planning/planner_threads.hpp"
+#include "planning/sparse_planners.hpp"
 #include "problems.hpp"
 #include "report/svg_bounds.hpp"
 #include "sextant/beacon/firmware_profiles.hpp"
@@ -51,8 +52,10 @@ struct RunChoice {
 
 int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, int steps, const std::string& out_dir,
              const RunChoice& choice) {
-  const std::optional<beacon::host::PlannerKind> kind = beacon::host::planner_kind(o.planner);
-  if (!kind) throw UsageError("--planner: the beacon mission flies full, adaptive or focused, got '" + o.planner + "'");
+  const std::optional<sparse::PlannerKind> kind = sparse::find_planner(o.planner);
+  if (!kind) {
+    throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
+  }
   // --profile mcu runs exactly what the firmware images run (their settings);
   // the default profile takes the planner flags.
   firmware::MissionConfig config = beacon::DefaultFirmware::config();

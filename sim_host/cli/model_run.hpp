@@ -34,7 +34,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
                      " mission runs on simulated time (its board's clock stands "
                      "still while planning); the iteration budget bounds each cycle");
   }
-  const auto kind = planning::find_sparse_planner(o.planner);
+  const auto kind = sparse::find_planner(o.planner);
   if (!kind) {
     throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
   }
@@ -49,7 +49,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
   std::uint32_t holds = 0, rejected = 0;
   bool started = true;
   planning::PlannerThreads threads(thread_count(o));
-  planning::with_sparse_planner<Model, P>(*kind, [&]<typename Planner>() {
+  sparse::with_planner<Model, P>(*kind, [&]<typename Planner>() {
     using Loop = firmware::MissionLoop<Adapter, Planner, P::kMaxParticles>;
     Adapter adapter(model, initial);
     firmware::ModelWorldBoard<Model> board(model, truth, o.seed);

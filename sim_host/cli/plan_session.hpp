@@ -21,7 +21,7 @@ template <typename Model, typename P = Profile>
 int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, P::kMaxParticles>& root,
                  const SparseCliOptions& o) {
   const sparse::SparseParams params = to_params(o);
-  const auto kind = planning::find_sparse_planner(o.planner);
+  const auto kind = sparse::find_planner(o.planner);
   if (!kind) {
     throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
   }
@@ -32,7 +32,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
   double time_s = 0.0;
   nlohmann::json focused;  // the focused planner's counts
   planning::PlannerThreads threads(thread_count(o));
-  planning::with_sparse_planner<Model, P>(*kind, [&]<typename Planner>() {
+  sparse::with_planner<Model, P>(*kind, [&]<typename Planner>() {
     auto planner = std::make_unique<Planner>();
     planning::PlannerWorkers<Planner> workers(threads);
     memory = sizeof(*planner);

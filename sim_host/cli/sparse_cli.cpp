@@ -11,7 +11,7 @@ namespace sextant::cli {
 
 void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_required) {
   std::string names;
-  for (const planning::SparsePlannerInfo& p : planning::sparse_planners()) {
+  for (const sparse::PlannerInfo& p : sparse::kPlanners) {
     names += (names.empty() ? "" : " | ") + std::string(p.name);
   }
   auto* planner = app.add_option("--planner", o.planner, names)->check(CLI::IsMember(planning::sparse_planner_names()));

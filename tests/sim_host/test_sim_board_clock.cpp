@@ -27,7 +27,7 @@ firmware::MissionConfig small_config(std::uint64_t budget_us) {
 
 LoopResult fly(std::uint64_t seed, bool realtime, std::uint64_t budget_us, int steps = 4) {
   const beacon::Scenario mission = beacon::default_scenario();
-  auto fw = make_in_process_firmware(mission, ProfileKind::default_profile, PlannerKind::adaptive,
+  auto fw = make_in_process_firmware(mission, ProfileKind::default_profile, sparse::PlannerKind::adaptive,
                                      small_config(budget_us), realtime);
   LoopOptions o;
   o.steps = steps;

@@ -118,7 +118,7 @@ TEST_CASE("with 20% dropouts and 5% outliers the MCU profile still reaches the g
   int reached = 0;
   constexpr int kSeeds = 20;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    auto fw = make_in_process_firmware(mission, ProfileKind::mcu, PlannerKind::adaptive);
+    auto fw = make_in_process_firmware(mission, ProfileKind::mcu, sparse::PlannerKind::adaptive);
     LoopOptions o;
     o.seed = static_cast<std::uint64_t>(seed);
     o.steps = 20;
@@ -139,7 +139,7 @@ TEST_CASE("a sensor that goes silent makes the robot hold and say so, and it res
   // Dropout 1 from the start: no reading ever arrives, so after the timeout
   // (3 cycles of 1 s) the robot holds for the rest of the run.
   const beacon::Scenario mission = beacon::default_scenario();
-  auto fw = make_in_process_firmware(mission, ProfileKind::mcu, PlannerKind::adaptive);
+  auto fw = make_in_process_firmware(mission, ProfileKind::mcu, sparse::PlannerKind::adaptive);
   LoopOptions o;
   o.seed = 9;
   o.steps = 8;
@@ -161,8 +161,8 @@ TEST_CASE("the in-process firmware is deterministic for a seed") {
   o.steps = 14;
   o.faults.dropout = 0.2;
   o.faults.outlier = 0.05;
-  auto a = make_in_process_firmware(mission, ProfileKind::mcu, PlannerKind::adaptive);
-  auto b = make_in_process_firmware(mission, ProfileKind::mcu, PlannerKind::adaptive);
+  auto a = make_in_process_firmware(mission, ProfileKind::mcu, sparse::PlannerKind::adaptive);
+  auto b = make_in_process_firmware(mission, ProfileKind::mcu, sparse::PlannerKind::adaptive);
   const LoopResult ra = run_closed_loop(mission, o, *a);
   const LoopResult rb = run_closed_loop(mission, o, *b);
   CHECK(ra.actions == rb.actions);
@@ -174,7 +174,8 @@ TEST_CASE("the in-process firmware reports the planner it runs") {
   const beacon::Scenario mission = beacon::default_scenario();
   for (const ProfileKind profile : {ProfileKind::mcu, ProfileKind::default_profile}) {
     CAPTURE(static_cast<int>(profile));
-    CHECK(make_in_process_firmware(mission, profile, PlannerKind::full)->describe()["planner"] == "full");
-    CHECK(make_in_process_firmware(mission, profile, PlannerKind::adaptive)->describe()["planner"] == "adaptive");
+    CHECK(make_in_process_firmware(mission, profile, sparse::PlannerKind::full)->describe()["planner"] == "full");
+    CHECK(make_in_process_firmware(mission, profile, sparse::PlannerKind::adaptive)->describe()["planner"] ==
+          "adaptive");
   }
 }

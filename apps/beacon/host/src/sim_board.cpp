@@ -10,7 +10,7 @@
 #include "sextant/beacon/host/world.hpp"
 #include "sextant/firmware/link_board.hpp"
 #include "sextant/firmware/mission_loop.hpp"
-#include "sextant/sparse/focused_planner.hpp"
+#include "sextant/sparse/planners.hpp"
 #include "sextant/sparse/workers.hpp"
 
 namespace sextant::beacon::host {
@@ -151,17 +151,12 @@ class InProcessFirmware final : public FirmwareEndpoint {
 };
 
 template <typename Firmware>
-std::unique_ptr<FirmwareEndpoint> make_for(const beacon::Scenario& mission, PlannerKind planner,
+std::unique_ptr<FirmwareEndpoint> make_for(const beacon::Scenario& mission, sparse::PlannerKind planner,
                                            const firmware::MissionConfig& config, bool realtime, Executor* executor) {
-  if (planner == PlannerKind::full) {
-    using Full = sparse::FullSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
-    return std::make_unique<InProcessFirmware<Firmware, Full>>(mission, config, realtime, executor);
-  }
-  if (planner == PlannerKind::focused) {
-    using Focused = sparse::FocusedSparsePlanner<beacon::BeaconModel, typename Firmware::Profile>;
-    return std::make_unique<InProcessFirmware<Firmware, Focused>>(mission, config, realtime, executor);
-  }
-  return std::make_unique<InProcessFirmware<Firmware, typename Firmware::Planner>>(mission, config, realtime, executor);
+  return sparse::with_planner<beacon::BeaconModel, typename Firmware::Profile>(
+      planner, [&]<typename Planner>() -> std::unique_ptr<FirmwareEndpoint> {
+        return std::make_unique<InProcessFirmware<Firmware, Planner>>(mission, config, realtime, executor);
+      });
 }
 
 // What the sensor reports at the true position `x` (before faults).
@@ -185,23 +180,17 @@ link::ReadingBytes to_link(const SensorReading& r) {
   return raw;
 }
 
-std::optional<PlannerKind> planner_kind(std::string_view name) {
-  if (name == "full") return PlannerKind::full;
-  if (name == "adaptive") return PlannerKind::adaptive;
-  if (name == "focused") return PlannerKind::focused;
-  return std::nullopt;
-}
-
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
-                                                           PlannerKind planner) {
+                                                           sparse::PlannerKind planner) {
   if (profile == ProfileKind::mcu)
     return make_for<beacon::McuFirmware>(mission, planner, beacon::McuFirmware::config(), false, nullptr);
   return make_for<beacon::DefaultFirmware>(mission, planner, beacon::DefaultFirmware::config(), false, nullptr);
 }
 
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
-                                                           PlannerKind planner, const firmware::MissionConfig& config,
-                                                           bool realtime, Executor* executor) {
+                                                           sparse::PlannerKind planner,
+                                                           const firmware::MissionConfig& config, bool realtime,
+                                                           Executor* executor) {
   if (profile == ProfileKind::mcu) return make_for<beacon::McuFirmware>(mission, planner, config, realtime, executor);
   return make_for<beacon::DefaultFirmware>(mission, planner, config, realtime, executor);
 }

@@ -25,6 +25,7 @@
 #include "sextant/firmware/mission_config.hpp"
 #include "sextant/hal/hal.hpp"
 #include "sextant/link/messages.hpp"
+#include "sextant/sparse/planners.hpp"
 
 namespace sextant::beacon::host {
 
@@ -108,19 +109,17 @@ class FirmwareEndpoint {
   virtual std::optional<PoolUse> pool_use() const { return std::nullopt; }
 };
 
-enum class PlannerKind { full, adaptive, focused };
-// The planner of a --planner name ("full", "adaptive", "focused"); nothing for another.
-std::optional<PlannerKind> planner_kind(std::string_view name);
 enum class ProfileKind { default_profile, mcu };
 
 // The mission loop in this process, on a SimBoard, with the profile's
 // settings (beacon/firmware_profiles.hpp) or the caller's; planning on the
 // executor's workers when one is given (the same actions, in less time).
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
-                                                           PlannerKind planner);
+                                                           sparse::PlannerKind planner);
 std::unique_ptr<FirmwareEndpoint> make_in_process_firmware(const beacon::Scenario& mission, ProfileKind profile,
-                                                           PlannerKind planner, const firmware::MissionConfig& config,
-                                                           bool realtime, Executor* executor = nullptr);
+                                                           sparse::PlannerKind planner,
+                                                           const firmware::MissionConfig& config, bool realtime,
+                                                           Executor* executor = nullptr);
 
 // What the loop saw in one cycle (for progress lines, CSV and plots).
 struct CycleInfo {

@@ -2,6 +2,8 @@
 // a clock that starts at an arbitrary value, a 32-bit hardware counter that
 // wraps, a clock that stalls, a clock that steps back (a broken board), and
 // readings stamped in the future. Only a real sensor loss may hold the robot.
+// And a planning clock apart from the board's (an image behind the link):
+// the deadline runs on it, the mission's times stay on the board's clock.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -160,4 +162,38 @@ TEST_CASE("readings stamped in the future are rejected and do not count as the s
   CHECK(r.reading_used);
   CHECK(r.mode == hal::LoopMode::acting);
   CHECK(said(board.telemetry, "resuming"));
+}
+
+TEST_CASE("the planner's deadline runs on the planning clock, the mission's times on the board's clock") {
+  // The board's clock is the host's tick time: it stands still during the
+  // cycle. The planning clock is a timer that runs while the planner does.
+  const beacon::Scenario mission = beacon::default_scenario();
+  beacon::MissionAdapter adapter(mission);
+  MissionConfig config = small_config();
+  config.plan_budget_us = 10'000;
+  using Loop = firmware::MissionLoop<beacon::MissionAdapter, Planner, 32>;
+
+  Board board;
+  board.clock.set(5 * kSecond);
+  hal::ManualClock plan_clock(0, 1'000);  // 1 ms per reading: expires after a few checks
+  Loop timed(adapter, config, planner(), board.hal(), plan_clock);
+  REQUIRE(timed.start(21) == Status::ok);
+  const CycleReport r = timed.cycle();
+  CHECK(r.acted);
+  CHECK(r.plan_status == Status::deadline_reached);
+  CHECK(r.plan_time_us >= config.plan_budget_us);
+  CHECK(board.telemetry.last_record().plan_time_us == r.plan_time_us);
+  CHECK(board.telemetry.last_record().time_us == 5 * kSecond);  // the board's time, not the planning clock's
+
+  // The same loop on the board's clock alone: the deadline cannot expire, the
+  // session runs to its end and took no time on that clock.
+  Board still;
+  still.clock.set(5 * kSecond);
+  Loop untimed(adapter, config, planner(), still.hal());
+  REQUIRE(untimed.start(21) == Status::ok);
+  const CycleReport u = untimed.cycle();
+  CHECK(u.acted);
+  CHECK(u.plan_status == Status::ok);
+  CHECK(u.plan_time_us == 0);
+  CHECK(still.telemetry.last_record().time_us == 5 * kSecond);
 }

@@ -1,10 +1,13 @@
 // The firmware image for the onboard computer (aarch64 Linux; also builds on
 // the x86 host): the application chosen for the build (firmware/image.hpp) on the mission loop, with the link on
-// stdin/stdout. `sextant pil --target aarch64` starts it under qemu-aarch64 with pipes. Exit codes: 0 after the host's
-// shutdown, 1 if the host went away, 2 if the mission could not start, 70 on a panic.
+// stdin/stdout and the planner's deadline on the monotonic clock. `sextant pil --target aarch64` starts it under
+// qemu-aarch64 with pipes. Exit codes: 0 after the host's shutdown, 1 if the host went away, 2 if the mission could not
+// start, 70 on a panic.
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 #include "sextant/firmware/image.hpp"
@@ -31,6 +34,17 @@ class StdioStream final : public sextant::hal::ByteStream {
   }
 };
 
+// The computer's monotonic clock: the planning deadline's (the link's clock,
+// the host's tick time, stands still during a cycle).
+class MonotonicClock final : public sextant::hal::Clock {
+ public:
+  [[nodiscard]] std::uint64_t now_us() const override {
+    timespec t{};
+    (void)::clock_gettime(CLOCK_MONOTONIC, &t);
+    return static_cast<std::uint64_t>(t.tv_sec) * 1'000'000u + static_cast<std::uint64_t>(t.tv_nsec) / 1000u;
+  }
+};
+
 void write_stderr(const char* s) { (void)!::write(STDERR_FILENO, s, std::strlen(s)); }
 
 // The board's panic hook: report on stderr (stdout is the link) and stop.
@@ -47,8 +61,9 @@ using Firmware = sextant::firmware::ImageFirmware;
 using Runner = sextant::firmware::LinkRunner<Firmware>;
 
 StdioStream g_stream;
+MonotonicClock g_plan_clock;
 Firmware::Image g_image;
-Runner g_runner(g_image.adapter, g_stream);
+Runner g_runner(g_image.adapter, g_stream, &g_plan_clock);
 
 }  // namespace
 

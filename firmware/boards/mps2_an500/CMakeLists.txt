@@ -1,5 +1,5 @@
 # The qemu MPS2 AN500 board (Cortex-M7): start-up code, linker script, runtime
-# stubs and the UART driver. Two runtimes share them:
+# stubs, the UART driver and the timer driver. Two runtimes share them:
 #   sextant_mps2_an500_runtime       firmware image: failing _sbrk, no heap at all
 #   sextant_mps2_an500_test_runtime  unit-test binaries: a heap for doctest
 # The first (with the board library, the no-heap object and the linker
@@ -10,11 +10,12 @@ set(SEXTANT_MPS2_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld)
 set(SEXTANT_MPS2_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/sextant/mps2_an500 CACHE INTERNAL "")
 set(SEXTANT_MPS2_INSTALLED_LINKER_SCRIPT $<INSTALL_PREFIX>/${SEXTANT_MPS2_INSTALL_DIR}/mps2_an500.ld)
 
-add_library(sextant_mps2_an500_board STATIC startup.cpp runtime_stubs.cpp cmsdk_uart.cpp)
+add_library(sextant_mps2_an500_board STATIC startup.cpp runtime_stubs.cpp cmsdk_uart.cpp cmsdk_timer.cpp)
 target_include_directories(sextant_mps2_an500_board PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${SEXTANT_MPS2_INSTALL_DIR}>)
-target_link_libraries(sextant_mps2_an500_board PRIVATE sextant_warnings sextant_embedded_flags)
+# The timer driver is a hal::Counter32 (its header includes the HAL's).
+target_link_libraries(sextant_mps2_an500_board PUBLIC sextant_hal PRIVATE sextant_warnings sextant_embedded_flags)
 # The vector table is forced in by the linker script (EXTERN); Reset_Handler,
 # _init/_fini and __dso_handle are asked for by name so that they come from
 # this library and not from newlib's defaults.

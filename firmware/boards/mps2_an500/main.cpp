@@ -1,11 +1,14 @@
 // The firmware image for the Cortex-M7 (qemu mps2-an500): the mission
-// application with the link on UART0 (qemu's first -serial). Nothing here
-// allocates or throws; tests/targets checks the linked image with nm.
+// application with the link on UART0 (qemu's first -serial) and the
+// planner's deadline on TIMER0 (25 MHz: under qemu's -icount shift=0 one tick
+// is 40 instructions). Nothing here allocates or throws; tests/targets checks
+// the linked image with nm.
 // Exit codes (through semihosting): 0 after the host's shutdown, 2 if the
 // mission could not start, 70 on a panic.
 #include <cstdint>
 #include <cstdlib>
 
+#include "cmsdk_timer.hpp"
 #include "cmsdk_uart.hpp"
 #include "sextant/firmware/image.hpp"
 
@@ -50,13 +53,18 @@ using Runner = sextant::firmware::LinkRunner<Firmware>;
 
 sextant::board::CmsdkUart g_uart;
 UartStream g_stream(g_uart);
+sextant::board::CmsdkTimer g_timer;
+// Read at least once per wrap of the timer (171.8 s) while planning: every
+// deadline check reads it, and a planning session is far shorter.
+sextant::hal::CounterClock g_plan_clock(g_timer, sextant::board::CmsdkTimer::kTicksPerUs);
 Firmware::Image g_image;
-Runner g_runner(g_image.adapter, g_stream);
+Runner g_runner(g_image.adapter, g_stream, &g_plan_clock);
 
 }  // namespace
 
 int main() {
   sextant::set_panic_handler(board_panic);
   g_uart.enable();
+  g_timer.start();
   return g_runner.run();
 }

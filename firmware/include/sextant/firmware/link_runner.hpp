@@ -44,12 +44,19 @@ class LinkRunner {
   using Adapter = typename Firmware::Adapter;
   using Loop = MissionLoop<Adapter, typename Firmware::Planner, Firmware::kMaxFilterParticles>;
 
-  LinkRunner(Adapter& adapter, ByteStream& stream)
+  // `plan_clock`: the board's own monotonic clock (a hardware timer), on
+  // which each planning session's deadline runs and is timed (telemetry's
+  // plan_time_us). Without one the planner runs on the link's clock, the
+  // host's tick time, which stands still during a cycle: planning then ends
+  // by its iteration budget only. The mission's own times (sensor timeout,
+  // readings' age, telemetry time) are the host's tick time either way.
+  LinkRunner(Adapter& adapter, ByteStream& stream, const hal::Clock* plan_clock = nullptr)
       : adapter_(&adapter),
         board_(stream),
         sensor_(board_),
         config_(Firmware::config()),
-        loop_(adapter, config_, planner_, hal::Hal<typename Adapter::Reading>{sensor_, board_, board_, board_}) {}
+        loop_(adapter, config_, planner_, hal::Hal<typename Adapter::Reading>{sensor_, board_, board_, board_},
+              plan_clock != nullptr ? *plan_clock : static_cast<const hal::Clock&>(board_)) {}
 
   int run() {
     bool started = false;

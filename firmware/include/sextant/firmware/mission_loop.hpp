@@ -2,9 +2,18 @@
 // The mission loop (sense -> gate -> filter -> plan -> act -> report), written
 // only against hal/ and core/, the same for every application and every
 // board: the host simulator, the aarch64 executable and the Cortex-M7 image.
-// An application supplies its adapter (firmware/mission_adapter.hpp). Fixed
-// memory, no heap: the belief is inline, the planner (with its pool) is the
-// caller's object.
+// An application supplies its adapter (firmware/mission_adapter.hpp).
+//
+// Two clocks: the board's clock (hal::Hal::clock) stamps the mission (the
+// sensor timeout, the readings' age, the telemetry's time), and the planning
+// clock bounds and times each planning session. They are the same clock
+// unless the board hands the loop another one: behind the link the board's
+// clock is the host's tick time, which stands still during a cycle, so an
+// image that wants its planning deadline to expire passes its own hardware
+// timer (firmware/link_runner.hpp) and the mission's own times stay the host's.
+//
+// Fixed memory, no heap: the belief is inline, the planner (with its pool) is
+// the caller's object.
 //
 // One cycle:
 //  1. move the particles by the action commanded in the previous cycle;
@@ -15,7 +24,7 @@
 //  3. if no valid reading has passed for sensor_timeout_us: hold still and say
 //     so (once), until readings pass again ("resuming");
 //  4. when the adapter's goal test holds: hold, done;
-//  5. otherwise plan with a deadline of plan_budget_us on the board's clock
+//  5. otherwise plan with a deadline of plan_budget_us on the planning clock
 //     and command the actuator;
 //  6. send one telemetry record.
 #include <array>
@@ -59,9 +68,13 @@ class MissionLoop {
   using Belief = sparse::ParticleBelief<typename Model::State, N>;
   using Counts = GateCounts<Adapter::kNumVerdicts>;
 
-  // `adapter`, `planner` and the drivers behind `hal` must outlive the loop.
+  // `adapter`, `planner` and the drivers behind `hal` (and `plan_clock`) must
+  // outlive the loop. Without `plan_clock` the planner runs on hal.clock.
   MissionLoop(Adapter& adapter, const MissionConfig& config, Planner& planner, hal::Hal<Reading> hal)
-      : adapter_(&adapter), config_(config), planner_(&planner), hal_(hal) {}
+      : MissionLoop(adapter, config, planner, hal, hal.clock) {}
+  MissionLoop(Adapter& adapter, const MissionConfig& config, Planner& planner, hal::Hal<Reading> hal,
+              const hal::Clock& plan_clock)
+      : adapter_(&adapter), config_(config), planner_(&planner), hal_(hal), plan_clock_(&plan_clock) {}
 
   // Checks the settings and samples the initial belief. invalid_argument if
   // the application or the settings are out of range (nothing runs then).
@@ -177,10 +190,10 @@ class MissionLoop {
   void plan(CycleReport& report) {
     sparse::SparseParams p = config_.planner;
     p.seed = mix64(seed_ ^ mix64(static_cast<std::uint64_t>(step_) + 0x5E55ull));
-    const std::uint64_t t0 = hal_.clock.now_us();
-    const hal::ClockDeadline deadline(hal_.clock, config_.plan_budget_us);
+    const std::uint64_t t0 = plan_clock_->now_us();
+    const hal::ClockDeadline deadline(*plan_clock_, config_.plan_budget_us);
     const typename Planner::Result& result = last_plan_ = planner_->plan(adapter_->model(), belief_, p, deadline);
-    report.plan_time_us = hal_.clock.now_us() - t0;
+    report.plan_time_us = elapsed_us(plan_clock_->now_us(), t0);
     report.planned = true;
     report.plan_status = result.status;
     // A failed session still names its best action so far; only an invalid
@@ -210,6 +223,7 @@ class MissionLoop {
   MissionConfig config_;
   Planner* planner_;
   hal::Hal<Reading> hal_;
+  const hal::Clock* plan_clock_;
   Belief belief_{};
   typename Planner::Result last_plan_{};
   Counts counts_{};

@@ -38,7 +38,7 @@ struct StepRecord {
   std::uint32_t readings_accepted = 0;         // totals since the loop started
   std::uint32_t readings_rejected = 0;
   Status plan_status = Status::ok;
-  std::uint64_t plan_time_us = 0;  // clock time spent planning this cycle
+  std::uint64_t plan_time_us = 0;  // time spent planning this cycle, on the clock the planning deadline runs on
 };
 
 enum class LogLevel : std::uint8_t { info = 0, warning = 1, error = 2 };

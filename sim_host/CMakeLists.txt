@@ -27,6 +27,7 @@ add_library(sextant_host STATIC
   cli/fault_flags.cpp
   cli/heap_counter.cpp
   cli/painted_stack.cpp
+  cli/plan_instructions.cpp
   cli/problem_beacon.cpp
   cli/problem_lightdark.cpp
   cli/problem_tabular.cpp

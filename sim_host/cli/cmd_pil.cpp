@@ -9,7 +9,9 @@
 //                        (a quick check of the link path).
 // Before the hello, the scenario's mission is uploaded over the link
 // (link/mission_upload.hpp); the firmware flies it from that hello on.
-// Same JSON as `sextant run` (docs/cli.md).
+// Same JSON as `sextant run` (docs/cli.md), plus the firmware's planning
+// times from its telemetry, and on mps2-an500 (qemu -icount) the
+// instructions per planning session (plan_instructions.hpp).
 
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +21,7 @@
 
 #include "cli_common.hpp"
 #include "fault_flags.hpp"
+#include "plan_instructions.hpp"
 #include "problems.hpp"
 #include "remote_firmware.hpp"
 #include "sextant/beacon/host/faults.hpp"
@@ -67,7 +70,11 @@ int cmd_pil(int argc, char** argv) {
     remote_options.timeout_s = timeout_s;
     RemoteFirmware remote(emulator_command(target, firmware), target, std::move(mission), remote_options);
     const beacon::host::LoopResult result = beacon::host::run_closed_loop(file.scenario, options, remote);
-    const nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
+    nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
+    const std::vector<std::uint64_t> plan_us = plan_times_us(result.telemetry);
+    out["plan_time_us"] = plan_time_json(plan_us);
+    const bool icount = target == "mps2-an500";  // qemu -icount: the board timer counts instructions
+    if (icount) out["instructions_per_plan"] = instructions_json(plan_us);
     for (const std::string& line : result.logs) std::fprintf(stderr, "firmware: %s\n", line.c_str());
     if (json) {
       print_json(out);
@@ -75,6 +82,12 @@ int cmd_pil(int argc, char** argv) {
       std::printf("target %s: %s in %d steps, %d collisions, total reward %.3f, %d holds\n", target.c_str(),
                   result.reached_goal ? "reached the goal" : "did not reach the goal", result.steps, result.collisions,
                   result.total_reward, result.holds);
+      if (icount) {
+        const nlohmann::json& ins = out["instructions_per_plan"];
+        std::printf("instructions per planning session: median %.0f, max %.0f (budget %llu)\n",
+                    ins["median"].get<double>(), ins["max"].get<double>(),
+                    static_cast<unsigned long long>(kInstructionBudget));
+      }
     }
     return kExitOk;
   });

@@ -256,23 +256,27 @@ fs::path firmware_image(const std::string& target, const std::string& path) {
 std::vector<std::string> emulator_command(const std::string& target, const fs::path& firmware) {
   if (target == "mps2-an500") {
     // UART0 is the link on stdio; semihosting (panic messages, exit code) on stderr.
-    return {"qemu-system-arm",
-            "-M",
-            "mps2-an500",
-            "-cpu",
-            "cortex-m7",
-            "-display",
-            "none",
-            "-monitor",
-            "none",
-            "-serial",
-            "stdio",
-            "-chardev",
-            "file,id=semihosting,path=/dev/stderr",
-            "-semihosting-config",
-            "enable=on,target=native,chardev=semihosting",
-            "-kernel",
-            firmware.string()};
+    std::vector<std::string> command = {"qemu-system-arm",
+                                        "-M",
+                                        "mps2-an500",
+                                        "-cpu",
+                                        "cortex-m7",
+                                        "-display",
+                                        "none",
+                                        "-monitor",
+                                        "none",
+                                        "-serial",
+                                        "stdio",
+                                        "-chardev",
+                                        "file,id=semihosting,path=/dev/stderr",
+                                        "-semihosting-config",
+                                        "enable=on,target=native,chardev=semihosting",
+                                        "-kernel",
+                                        firmware.string()};
+    // Virtual time by instruction count, 2^0 ns per instruction; align=off: qemu does not
+    // hold the guest back to keep virtual time near real time.
+    command.insert(command.end() - 2, {"-icount", "shift=0,align=off"});
+    return command;
   }
   if (target == "aarch64") return {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu", firmware.string()};
   return {firmware.string()};

@@ -82,6 +82,10 @@ std::filesystem::path default_firmware(const std::string& target);
 // the preset to build otherwise.
 std::filesystem::path firmware_image(const std::string& target, const std::string& path);
 // How to start the image: the emulator's command line, or the image itself.
+// The M7 image runs under qemu's -icount shift=0: virtual time advances by
+// 1 ns per instruction executed, so the image's board timer (its planning
+// clock) counts instructions (plan_instructions.hpp) and a planning deadline
+// on it falls at the same instruction in every run, whatever the machine's load.
 std::vector<std::string> emulator_command(const std::string& target, const std::filesystem::path& firmware);
 // The scenario as the images' mission upload; InputError (exit 3) naming the
 // capacity when the images' profile cannot hold it.

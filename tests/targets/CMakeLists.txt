@@ -41,19 +41,32 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
            COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:targets_bad_image>)
   set_tests_properties(targets_nm_check_catches_malloc PROPERTIES WILL_FAIL TRUE)
 
+  # The board timer counts instructions under qemu's -icount shift=0 (the
+  # conversion sextant pil's instructions_per_plan rests on).
+  add_executable(targets_icount_calibration icount_calibration.cpp)
+  target_link_libraries(targets_icount_calibration PRIVATE sextant_mps2_an500_runtime sextant_hal sextant_warnings
+                        sextant_embedded_flags)
+  add_test(NAME targets_icount_board_timer
+           COMMAND qemu-system-arm -M mps2-an500 -cpu cortex-m7 -nographic -monitor none -serial none
+                   -icount shift=0,align=off -semihosting-config enable=on,target=native
+                   -kernel $<TARGET_FILE:targets_icount_calibration>)
+
   add_test(NAME targets_size_report COMMAND ${here}/size_report.sh arm-none-eabi-size ${image}
            ${SEXTANT_MCU_RAM_BUDGET} ${SEXTANT_MCU_STACK_RESERVE})
 
   add_test(NAME targets_pil_mps2_an500 COMMAND ${here}/pil_check.sh ${host_sextant} mps2-an500 ${image}
            --seed 3 --dropout 0.2 --outliers 0.05 --steps 14)
 
+  add_test(NAME targets_pil_mps2_an500_instructions COMMAND ${here}/pil_instructions_check.sh ${host_sextant} ${image})
+
   add_test(NAME targets_soak_mps2_an500 COMMAND ${here}/soak_check.sh ${host_sextant} ${image})
 
   add_test(NAME targets_same_actions_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant}
            ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux ${image})
-  set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_size_report
-                       targets_pil_mps2_an500 targets_soak_mps2_an500 targets_same_actions_x86_aarch64_m7
-                       PROPERTIES LABELS targets)
-  set_tests_properties(targets_pil_mps2_an500 targets_soak_mps2_an500 targets_same_actions_x86_aarch64_m7
-                       PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_icount_board_timer
+                       targets_size_report
+                       targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_soak_mps2_an500
+                       targets_same_actions_x86_aarch64_m7 PROPERTIES LABELS targets)
+  set_tests_properties(targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_soak_mps2_an500
+                       targets_same_actions_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -77,6 +77,7 @@ struct SoakTotals {
   std::vector<MissionFigures> missions;
   std::vector<double> cycle_ms;
   std::vector<std::uint64_t> plan_us;  // the firmware's planning sessions, on its planning clock
+  std::size_t deadline_sessions = 0;   // of those, the ones the deadline ended
   int overruns = 0;
   beacon::host::FaultCounts faults{};
   std::size_t pool_capacity = 0;
@@ -122,6 +123,7 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
   std::uint64_t clock_us = 0;  // the robot's clock runs on from mission to mission
   heap_count::arm();
   std::vector<std::uint64_t> mission_plan_us;
+  std::size_t mission_deadlines = 0;
   for (int m = 0; m < o.missions; ++m) {
     MissionFigures fig;
     // Room for every cycle's plan time, taken before the mission's heap count starts.
@@ -157,6 +159,7 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
         fig.longest_hold_run = std::max(fig.longest_hold_run, run);
       }
       add_counts(totals.faults, r.faults);
+      mission_deadlines = deadline_sessions(r.telemetry);
       for (const hal::StepRecord& rec : r.telemetry) {
         if (rec.mode == hal::LoopMode::acting && mission_plan_us.size() < mission_plan_us.capacity()) {
           mission_plan_us.push_back(rec.plan_time_us);
@@ -166,6 +169,7 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
     const std::size_t alloc1 = heap_count::allocations();
     const std::size_t free1 = heap_count::deallocations();
     totals.plan_us.insert(totals.plan_us.end(), mission_plan_us.begin(), mission_plan_us.end());
+    totals.deadline_sessions += mission_deadlines;
     fig.heap_blocks_left = static_cast<long>(alloc1 - alloc0) - static_cast<long>(free1 - free0);
     fig.stack_high_water = thread.high_water();
     if (const auto pool = fw.pool_use()) {
@@ -218,7 +222,7 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   j["longest_hold_run"] = longest_hold_run;
   j["cycles"] = t.cycle_ms.size();
   j["cycle_ms"] = {{"median", median(t.cycle_ms)}, {"p99", quantile(t.cycle_ms, 0.99)}, {"max", cycle_max}};
-  j["plan_time_us"] = plan_time_json(t.plan_us);
+  j["plan_time_us"] = plan_time_json(t.plan_us, t.deadline_sessions);
   // qemu -icount: the M7 image's planning clock counts instructions (remote_firmware.hpp).
   if (o.target == "mps2-an500") j["instructions_per_plan"] = instructions_json(t.plan_us);
   if (o.target == "host") {

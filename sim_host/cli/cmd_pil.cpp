@@ -13,6 +13,9 @@
 // times from its telemetry, and on mps2-an500 (qemu -icount) the
 // instructions per planning session (plan_instructions.hpp).
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -51,6 +54,10 @@ int cmd_pil(int argc, char** argv) {
   app.add_option("--seed", seed, "random seed, an integer in [0, 2^64 - 1]")->check(seed_value());
   app.add_option("--timeout", timeout_s, "seconds to wait for each answer of the firmware")
       ->check(finite_range(1.0, 3600.0));
+  double deadline_ms = 0.0;
+  app.add_option("--deadline-ms", deadline_ms,
+                 "planning deadline per cycle on the image's own clock (ms, [0, 1e9]; 0: the image's profile's own)")
+      ->check(finite_range(0.0, 1e9));
   app.add_flag("--json", json, "print one JSON object");
   add_fault_flags(app, fault_flags);
   if (const std::optional<int> code = parse_arguments(app, argc, argv)) return *code;
@@ -68,11 +75,14 @@ int cmd_pil(int argc, char** argv) {
     const std::filesystem::path firmware = firmware_image(target, firmware_path);
     RemoteOptions remote_options;
     remote_options.timeout_s = timeout_s;
+    // Whole microseconds on the image's clock; a positive deadline below 1 us is 1 us.
+    if (deadline_ms > 0.0)
+      remote_options.plan_budget_us = std::max<std::uint64_t>(1, std::llround(deadline_ms * 1000.0));
     RemoteFirmware remote(emulator_command(target, firmware), target, std::move(mission), remote_options);
     const beacon::host::LoopResult result = beacon::host::run_closed_loop(file.scenario, options, remote);
     nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());
     const std::vector<std::uint64_t> plan_us = plan_times_us(result.telemetry);
-    out["plan_time_us"] = plan_time_json(plan_us);
+    out["plan_time_us"] = plan_time_json(plan_us, deadline_sessions(result.telemetry));
     const bool icount = target == "mps2-an500";  // qemu -icount: the board timer counts instructions
     if (icount) out["instructions_per_plan"] = instructions_json(plan_us);
     for (const std::string& line : result.logs) std::fprintf(stderr, "firmware: %s\n", line.c_str());

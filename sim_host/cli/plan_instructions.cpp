@@ -26,9 +26,20 @@ std::vector<std::uint64_t> plan_times_us(const std::vector<hal::StepRecord>& tel
   return out;
 }
 
-nlohmann::json plan_time_json(const std::vector<std::uint64_t>& times_us) {
+std::size_t deadline_sessions(const std::vector<hal::StepRecord>& telemetry) {
+  std::size_t n = 0;
+  for (const hal::StepRecord& r : telemetry) {
+    if (r.mode == hal::LoopMode::acting && r.plan_status == Status::deadline_reached) ++n;
+  }
+  return n;
+}
+
+nlohmann::json plan_time_json(const std::vector<std::uint64_t>& times_us, std::size_t deadline_reached) {
   const std::uint64_t max = times_us.empty() ? 0 : *std::max_element(times_us.begin(), times_us.end());
-  return {{"sessions", times_us.size()}, {"median", median(as_doubles(times_us))}, {"max", max}};
+  return {{"sessions", times_us.size()},
+          {"median", median(as_doubles(times_us))},
+          {"max", max},
+          {"deadline_reached", deadline_reached}};
 }
 
 nlohmann::json instructions_json(const std::vector<std::uint64_t>& times_us) {

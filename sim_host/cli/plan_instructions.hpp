@@ -10,6 +10,7 @@
 // 25 MHz board timer read in microseconds. One microsecond of planning time
 // is therefore 1,000 instructions; each reading is truncated to the
 // microsecond, so a session's count is exact to +-1,000 instructions.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -29,8 +30,12 @@ inline constexpr double kIpcHigh = 1.0;
 // The plan times (microseconds) of the cycles that planned (mode acting).
 std::vector<std::uint64_t> plan_times_us(const std::vector<hal::StepRecord>& telemetry);
 
-// {"sessions", "median", "max"} of the plan times in microseconds.
-nlohmann::json plan_time_json(const std::vector<std::uint64_t>& times_us);
+// The cycles whose planning session the deadline ended.
+std::size_t deadline_sessions(const std::vector<hal::StepRecord>& telemetry);
+
+// {"sessions", "median", "max", "deadline_reached"} of the plan times in
+// microseconds (`deadline_reached`: of those sessions, how many the deadline ended).
+nlohmann::json plan_time_json(const std::vector<std::uint64_t>& times_us, std::size_t deadline_reached);
 
 // Instructions per planning session under -icount shift=0: {"sessions",
 // "median", "max", "resolution", "budget", "max_within_budget",

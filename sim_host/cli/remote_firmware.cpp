@@ -32,7 +32,7 @@ RemoteFirmware::~RemoteFirmware() { kill_child(); }
 void RemoteFirmware::start(std::uint64_t seed, std::uint32_t max_steps) {
   if (pid_ < 0) spawn();
   upload();
-  send(link::HelloMsg{seed, max_steps});
+  send(link::HelloMsg{seed, max_steps, options_.plan_budget_us});
   link::Frame f = wait_for(link::MessageType::hello_ack, "hello_ack");
   if (link::decode(f, ack_) != Status::ok) throw std::runtime_error("pil: malformed hello_ack from the firmware");
   if (ack_.protocol_version != link::kProtocolVersion) {

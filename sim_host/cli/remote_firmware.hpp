@@ -28,6 +28,9 @@ struct RemoteOptions {
   // Collect the child's stderr (the M7 image's semihosting: its stack report
   // at exit) instead of passing it through.
   bool capture_stderr = false;
+  // The planning deadline per cycle sent with each hello, on the image's
+  // planning clock; 0: none sent, the image's profile keeps its own.
+  std::uint64_t plan_budget_us = 0;
 };
 
 class RemoteFirmware final : public beacon::host::FirmwareEndpoint {

@@ -182,3 +182,33 @@ TEST_CASE("every message fits one frame") {
   std::array<std::uint8_t, kMaxFrameSize> buf{};
   CHECK(encode_shutdown(5, buf) == kHeaderSize + kCrcSize);
 }
+
+TEST_CASE("a hello carries a planning deadline only when it has one, in one encoding") {
+  // Without a deadline: the 12 bytes of a hello from before the field, so an
+  // image built before it still decodes the host's hello.
+  const HelloMsg plain{7, 10};
+  const Frame f12 = through_the_link(plain, 1);
+  CHECK(f12.length == 12);
+  HelloMsg out{};
+  REQUIRE(decode(f12, out) == Status::ok);
+  CHECK(out.plan_budget_us == 0);
+
+  const HelloMsg timed{7, 10, 300};
+  const Frame f20 = through_the_link(timed, 2);
+  CHECK(f20.length == 20);
+  REQUIRE(decode(f20, out) == Status::ok);
+  CHECK(out.seed == 7);
+  CHECK(out.max_steps == 10);
+  CHECK(out.plan_budget_us == 300);
+
+  // A 20-byte hello saying 0 has no encoder (0 travels as 12 bytes): refused,
+  // as is any other length.
+  Frame zero = f20;
+  for (std::size_t i = 12; i < 20; ++i) zero.payload[i] = 0;
+  CHECK(decode(zero, out) == Status::invalid_argument);
+  for (const std::uint8_t length : {std::uint8_t{11}, std::uint8_t{13}, std::uint8_t{19}, std::uint8_t{21}}) {
+    Frame cut = f20;
+    cut.length = length;
+    CHECK(decode(cut, out) == Status::invalid_argument);
+  }
+}

@@ -197,3 +197,19 @@ TEST_CASE("the planner's deadline runs on the planning clock, the mission's time
   CHECK(u.plan_time_us == 0);
   CHECK(still.telemetry.last_record().time_us == 5 * kSecond);
 }
+
+TEST_CASE("the planning deadline can be set between missions, never to zero") {
+  const beacon::Scenario mission = beacon::default_scenario();
+  beacon::MissionAdapter adapter(mission);
+  Board board;
+  hal::ManualClock plan_clock(0, 1'000);
+  firmware::MissionLoop<beacon::MissionAdapter, Planner, 32> loop(adapter, small_config(), planner(), board.hal(),
+                                                                  plan_clock);
+  CHECK(loop.set_plan_budget_us(0) == Status::invalid_argument);
+  REQUIRE(loop.set_plan_budget_us(3'000) == Status::ok);
+  REQUIRE(loop.start(23) == Status::ok);
+  const CycleReport r = loop.cycle();
+  CHECK(r.plan_status == Status::deadline_reached);
+  CHECK(r.plan_time_us >= 3'000);
+  CHECK(r.plan_time_us < small_config().plan_budget_us);  // the new budget, not the config's 500 ms
+}

@@ -58,6 +58,7 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
            --seed 3 --dropout 0.2 --outliers 0.05 --steps 14)
 
   add_test(NAME targets_pil_mps2_an500_instructions COMMAND ${here}/pil_instructions_check.sh ${host_sextant} ${image})
+  add_test(NAME targets_pil_mps2_an500_deadline COMMAND ${here}/pil_deadline_check.sh ${host_sextant} ${image})
 
   add_test(NAME targets_soak_mps2_an500 COMMAND ${here}/soak_check.sh ${host_sextant} ${image})
 
@@ -65,8 +66,8 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
            ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux ${image})
   set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_icount_board_timer
                        targets_size_report
-                       targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_soak_mps2_an500
-                       targets_same_actions_x86_aarch64_m7 PROPERTIES LABELS targets)
-  set_tests_properties(targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_soak_mps2_an500
-                       targets_same_actions_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
+                       targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_pil_mps2_an500_deadline
+                       targets_soak_mps2_an500 targets_same_actions_x86_aarch64_m7 PROPERTIES LABELS targets)
+  set_tests_properties(targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_pil_mps2_an500_deadline
+                       targets_soak_mps2_an500 targets_same_actions_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
 endif()

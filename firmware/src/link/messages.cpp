@@ -12,12 +12,16 @@ Status check(const Frame& f, MessageType type) {
 }
 Status finish(const ByteReader& r) { return r.finished() ? Status::ok : Status::invalid_argument; }
 
+// A hello's payload without the optional planning deadline: seed and max_steps.
+constexpr std::size_t kHelloBaseSize = 8 + 4;
+
 }  // namespace
 
 std::size_t encode(const HelloMsg& m, std::span<std::uint8_t> out) {
   ByteWriter w(out);
   w.u64(m.seed);
   w.u32(m.max_steps);
+  if (m.plan_budget_us != 0) w.u64(m.plan_budget_us);
   return finish(w);
 }
 Status decode(const Frame& f, HelloMsg& m) {
@@ -26,6 +30,10 @@ Status decode(const Frame& f, HelloMsg& m) {
   HelloMsg v;
   v.seed = r.u64();
   v.max_steps = r.u32();
+  if (f.length > kHelloBaseSize) {
+    v.plan_budget_us = r.u64();
+    if (v.plan_budget_us == 0) r.fail();
+  }
   if (finish(r) != Status::ok) return Status::invalid_argument;
   m = v;
   return Status::ok;

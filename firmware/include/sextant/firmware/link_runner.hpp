@@ -64,6 +64,9 @@ class LinkRunner {
       switch (board_.wait()) {
         case HostRequest::hello: {
           commit_pending();
+          // The host's deadline for this mission, or the profile's own.
+          const std::uint64_t budget = board_.hello().plan_budget_us;
+          (void)loop_.set_plan_budget_us(budget != 0 ? budget : config_.plan_budget_us);
           started = loop_.start(board_.hello().seed) == Status::ok;
           link::HelloAckMsg ack;
           ack.particles = static_cast<std::uint32_t>(config_.filter_particles);

@@ -162,6 +162,14 @@ class MissionLoop {
     return report;
   }
 
+  // The planning deadline of each cycle from now on (the config's
+  // plan_budget_us); invalid_argument for 0, which would leave no time to plan.
+  Status set_plan_budget_us(std::uint64_t budget_us) {
+    if (budget_us == 0) return Status::invalid_argument;
+    config_.plan_budget_us = budget_us;
+    return Status::ok;
+  }
+
   [[nodiscard]] const Belief& belief() const { return belief_; }
   [[nodiscard]] const Counts& gate_counts() const { return counts_; }
   [[nodiscard]] hal::LoopMode mode() const { return mode_; }

@@ -1,7 +1,8 @@
 #pragma once
 // The messages of the processor-in-the-loop link (payloads of link frames).
 //
-//   host -> firmware: hello (start a mission), tick (one step: the time and
+//   host -> firmware: hello (start a mission, optionally with a planning
+//                     deadline), tick (one step: the time and
 //                     the reading that arrived, if any), shutdown,
 //                     mission_chunk (a part of an uploaded mission;
 //                     mission_upload.hpp)
@@ -43,6 +44,12 @@ enum class MessageType : std::uint8_t {
 struct HelloMsg {
   std::uint64_t seed = 0;       // the mission's random seed (filter and planner)
   std::uint32_t max_steps = 0;  // the host stops after this many ticks
+  // The planning deadline of each cycle on the firmware's planning clock, in
+  // microseconds; 0: the firmware profile's own. It travels only when it is
+  // not 0 (a 20-byte hello instead of 12), so that a hello without it is the
+  // one an image built before the field decodes, and every payload has one
+  // encoding (a 20-byte hello carrying 0 is refused).
+  std::uint64_t plan_budget_us = 0;
 };
 
 struct HelloAckMsg {

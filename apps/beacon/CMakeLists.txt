@@ -13,7 +13,16 @@ target_link_libraries(sextant_app_beacon PUBLIC sextant_core sextant_firmware
 sextant_register_firmware_app(beacon
   LIBRARY sextant_app_beacon
   HEADER "sextant/beacon/firmware_profiles.hpp"
-  PROFILES mcu=sextant::beacon::McuFirmware default=sextant::beacon::DefaultFirmware)
+  PROFILES mcu=sextant::beacon::McuFirmware default=sextant::beacon::DefaultFirmware
+           mcu-sweep=sextant::beacon::McuSweepFirmware)
+# The mcu-sweep profile's planner settings (firmware_profiles.hpp): an image
+# built with SEXTANT_FIRMWARE_PROFILE=mcu-sweep measures one MCU configuration.
+set(SEXTANT_MCU_SWEEP_DEPTH 2 CACHE STRING "mcu-sweep profile: planner depth d (1-3)")
+set(SEXTANT_MCU_SWEEP_OBS_SAMPLES 8 CACHE STRING "mcu-sweep profile: observation samples C (1-16)")
+set(SEXTANT_MCU_SWEEP_PARTICLES 16 CACHE STRING "mcu-sweep profile: tree particles N (1-32)")
+target_compile_definitions(sextant_app_beacon PUBLIC SEXTANT_MCU_SWEEP_DEPTH=${SEXTANT_MCU_SWEEP_DEPTH}
+                           SEXTANT_MCU_SWEEP_OBS_SAMPLES=${SEXTANT_MCU_SWEEP_OBS_SAMPLES}
+                           SEXTANT_MCU_SWEEP_PARTICLES=${SEXTANT_MCU_SWEEP_PARTICLES})
 
 # The host side: scenario files, the simulated world and sensor faults, the
 # in-process firmware on a simulated board, the trajectory plot.

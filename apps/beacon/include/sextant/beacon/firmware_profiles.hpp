@@ -59,6 +59,35 @@ static_assert(fits_types(McuFirmware::kMissionCapacity) &&
               "kMissionCapacity: within the mission's types and the planner's actions");
 static_assert(firmware::TakesMissions<McuFirmware>);
 
+// For choosing the MCU's settings by measurement (docs/benchmarks.md, "The
+// instruction budget on the Cortex-M7"): the mcu profile with the planner's
+// depth, C and tree N taken from the build (the CMake cache variables
+// SEXTANT_MCU_SWEEP_DEPTH, SEXTANT_MCU_SWEEP_OBS_SAMPLES and
+// SEXTANT_MCU_SWEEP_PARTICLES, apps/beacon/CMakeLists.txt; by default the mcu
+// profile's). Same capacities, so the same RAM; an image built with
+// SEXTANT_FIRMWARE_PROFILE=mcu-sweep flies it.
+#ifndef SEXTANT_MCU_SWEEP_DEPTH
+#define SEXTANT_MCU_SWEEP_DEPTH 2
+#endif
+#ifndef SEXTANT_MCU_SWEEP_OBS_SAMPLES
+#define SEXTANT_MCU_SWEEP_OBS_SAMPLES 8
+#endif
+#ifndef SEXTANT_MCU_SWEEP_PARTICLES
+#define SEXTANT_MCU_SWEEP_PARTICLES 16
+#endif
+struct McuSweepFirmware : McuFirmware {
+  static constexpr const char* kName = "mcu-sweep";
+  static constexpr firmware::MissionConfig config() {
+    firmware::MissionConfig c = McuFirmware::config();
+    c.planner.depth = SEXTANT_MCU_SWEEP_DEPTH;
+    c.planner.obs_samples = SEXTANT_MCU_SWEEP_OBS_SAMPLES;
+    c.planner.particles = SEXTANT_MCU_SWEEP_PARTICLES;
+    return c;
+  }
+};
+static_assert(firmware::settings_fit<McuSweepFirmware>(),
+              "SEXTANT_MCU_SWEEP_*: beyond McuProfile's capacities (depth <= 3, C <= 16, N <= 32)");
+
 // Host / onboard computer: 100 filter particles, depth 3, C = 10, N = 20.
 struct DefaultFirmware {
   using Adapter = MissionAdapter;

@@ -6,7 +6,8 @@
 # qemu -icount (sextant bench soak, faults off), and compares each seed with
 # the host default (`sextant run --seed S`, the same seeds): instructions per
 # planning session, goal without collision, mean reward and the mean paired
-# difference. The host runs are kept in OUT/host.jsonl and reused.
+# difference with its standard error (the standard deviation of the 30
+# per-seed differences over sqrt(30)). The host runs are kept in OUT/host.jsonl and reused.
 #   toolchain/mcu_sweep.sh SEXTANT OUT d,C,N [d,C,N ...]
 # e.g. toolchain/mcu_sweep.sh build/host-release/sextant out/sweep 2,8,16 3,8,16
 set -euo pipefail
@@ -43,7 +44,7 @@ host_goal = sum(1 for h in host if h["reached_goal"] and h["collisions"] == 0)
 host_mean = sum(h["total_reward"] for h in host) / len(host)
 print(f"host default (sextant run): goal without collision {host_goal}/{len(host)}, mean reward {host_mean:.1f}")
 print("| d | C | N | instructions per session: median | max | within 60 M | goal without collision (host) "
-      "| mean reward (host) | mean paired difference | stack used |")
+      "| mean reward (host) | mean paired difference (standard error) | stack used |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 for path in sys.argv[2:]:
     m7 = json.load(open(path))
@@ -55,8 +56,10 @@ for path in sys.argv[2:]:
     diff = [p["total_reward"] - h["total_reward"] for p, h in zip(per, host)]
     mean = sum(p["total_reward"] for p in per) / len(per)
     d_mean = sum(diff) / len(diff)
+    se = (sum((x - d_mean) ** 2 for x in diff) / (len(diff) - 1) / len(diff)) ** 0.5
     print(f"| {d} | {c} | {n} | {ins['median']:,.0f} "
           f"| {ins['max']:,.0f} | {'yes' if ins['max_within_budget'] else 'no'} "
           f"| {m7['goal_without_collision']}/{len(per)} ({host_goal}) | {mean:.1f} ({host_mean:.1f}) "
-          f"| {d_mean:+.1f} ({100 * d_mean / host_mean:+.1f}%) | {m7['image_stack_used_bytes']['after_last_mission']:,} B |")
+          f"| {d_mean:+.1f} = {100 * d_mean / host_mean:+.1f}% ({se:.1f}) "
+          f"| {m7['image_stack_used_bytes']['after_last_mission']:,} B |")
 PY

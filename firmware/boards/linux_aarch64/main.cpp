@@ -1,12 +1,15 @@
 // The firmware image for the onboard computer (aarch64 Linux; also builds on
 // the x86 host): the application chosen for the build (firmware/image.hpp) on the mission loop, with the link on
-// stdin/stdout. `sextant pil --target aarch64` starts it under qemu-aarch64 with pipes. It plans on a pool of worker
-// threads, one per online core (at most kImageWorkers; SEXTANT_THREADS=N sets the count), made before the first
-// mission; the actions are the same for every count. Exit codes: 0 after the host's shutdown, 1 if the host went
-// away, 2 if the mission could not start or SEXTANT_THREADS is not a count in [1, kImageWorkers], 70 on a panic.
+// stdin/stdout and the planner's deadline on the monotonic clock. `sextant pil --target aarch64` starts it under
+// qemu-aarch64 with pipes. It plans on a pool of worker threads, one per online core (at most kImageWorkers;
+// SEXTANT_THREADS=N sets the count), made before the first mission; the actions are the same for every count. Exit
+// codes: 0 after the host's shutdown, 1 if the host went away, 2 if the mission could not start or SEXTANT_THREADS is
+// not a count in [1, kImageWorkers], 70 on a panic.
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 
@@ -36,6 +39,17 @@ class StdioStream final : public sextant::hal::ByteStream {
   }
 };
 
+// The computer's monotonic clock: the planning deadline's (the link's clock,
+// the host's tick time, stands still during a cycle).
+class MonotonicClock final : public sextant::hal::Clock {
+ public:
+  [[nodiscard]] std::uint64_t now_us() const override {
+    timespec t{};
+    (void)::clock_gettime(CLOCK_MONOTONIC, &t);
+    return static_cast<std::uint64_t>(t.tv_sec) * 1'000'000u + static_cast<std::uint64_t>(t.tv_nsec) / 1000u;
+  }
+};
+
 void write_stderr(const char* s) { (void)!::write(STDERR_FILENO, s, std::strlen(s)); }
 
 // The board's panic hook: report on stderr (stdout is the link) and stop.
@@ -55,8 +69,9 @@ using Runner = sextant::firmware::LinkRunner<Firmware>;
 constexpr std::size_t kImageWorkers = 8;
 
 StdioStream g_stream;
+MonotonicClock g_plan_clock;
 Firmware::Image g_image;
-Runner g_runner(g_image.adapter, g_stream);
+Runner g_runner(g_image.adapter, g_stream, &g_plan_clock);
 sextant::threads::ThreadPool g_pool;
 sextant::sparse::InlineWorkers<Firmware::Planner, kImageWorkers> g_workers;
 

@@ -92,74 +92,116 @@ TEST_CASE("precise beacon: moves, their noise, and the terminal events") {
   CHECK(m.apply(at(3.9, 0.1), kEast, sparse::NormalPair{2.0, 3.0}).status == kReachedGoal);
 }
 
-TEST_CASE("precise beacon: readings only within range, missed 5% of the time, spread 0.05") {
+TEST_CASE("precise beacon: readings only within range, missed 5% of the time, spread 0.05 with 1% outliers") {
   const PreciseBeaconModel m;
   CHECK(beacon_in_range(2.0, 0.0) == -1);  // the straight route is out of range
+  CHECK(beacon_in_range(0.0, 0.0) == -1);
   CHECK(beacon_in_range(3.0, 0.0) == -1);
-  CHECK(beacon_in_range(2.0, 1.0) == 0);
-  CHECK(beacon_in_range(2.0, -1.0) == 1);
-  CHECK(beacon_in_range(2.0, 0.3) == 0);  // 1.2 m from the north beacon: on the edge
+  CHECK(beacon_in_range(1.5, 1.0) == 0);  // one unit move north of the route
+  CHECK(beacon_in_range(1.5, -1.0) == 1);
+  CHECK(beacon_in_range(1.5, 0.61) == 0);  // the range's edge, 1.2 m
+  CHECK(beacon_in_range(1.5, 0.59) == -1);
   const RandomStream s(5, 9, Purpose::observation);
-  for (std::uint32_t i = 0; i < 200; ++i) CHECK(m.sample_observation(at(0.0, 0.0), kEast, s, i).beacon == -1);
-  constexpr int kDraws = 20000;
-  int misses = 0;
+  for (std::uint32_t i = 0; i < 200; ++i) {
+    const Observation z = m.sample_observation(at(0.0, 0.0), kEast, s, i);
+    CHECK(z.beacon == -1);
+    CHECK(z.status == kActive);
+  }
+  // The status of the state reached is read exactly.
+  CHECK(m.sample_observation(at(3.5, 0.5, kCollided), kEast, s, 0).status == kCollided);
+  CHECK(m.sample_observation(at(5.5, 0.0, kReachedGoal), kEast, s, 0).status == kReachedGoal);
+  constexpr int kDraws = 40000;
+  int misses = 0, outliers = 0, n = 0;
   double sum = 0.0, sum2 = 0.0;
-  int n = 0;
+  const double true_dx = 1.6 - kBeaconX[0];
   for (int i = 0; i < kDraws; ++i) {
-    const Observation z = m.sample_observation(at(2.1, 1.0), kNorth, s, static_cast<std::uint32_t>(i));
+    const Observation z = m.sample_observation(at(1.6, 1.0), kNorth, s, static_cast<std::uint32_t>(i));
     if (z.beacon < 0) {
       ++misses;
       continue;
     }
     CHECK(z.beacon == 0);
-    sum += z.dx;
-    sum2 += z.dx * z.dx;
+    const double e = z.dx - true_dx;
+    if (e > 0.25 || e < -0.25) {  // 5 precise standard deviations
+      ++outliers;
+      continue;
+    }
+    sum += e;
+    sum2 += e * e;
     ++n;
   }
   const double miss_rate = static_cast<double>(misses) / kDraws;
   CHECK(std::fabs(miss_rate - kMissProbability) < 4.0 * std::sqrt(0.05 * 0.95 / kDraws));
+  // An outlier's error on one axis exceeds 0.25 with probability 2 (1 - Phi(0.5)) = 0.617.
+  const double p_far = kOutlierProbability * 0.617;
+  const double read = static_cast<double>(kDraws - misses);
+  CHECK(std::fabs(outliers / read - p_far) < 4.0 * std::sqrt(p_far / read));
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
-  CHECK(std::fabs(mean - 0.1) < 4.0 * kReadingStd / std::sqrt(static_cast<double>(n)));
-  CHECK(std::fabs(sd / kReadingStd - 1.0) < 0.03);
+  CHECK(std::fabs(mean) < 4.0 * kReadingStd / std::sqrt(static_cast<double>(n)));
+  CHECK(std::fabs(sd / kReadingStd - 1.0) < 0.04);
 }
 
-TEST_CASE("precise beacon: the reading's log-likelihood, its constants and its floor") {
+TEST_CASE("precise beacon: the reading's log-likelihood, its constants, its floor and the status") {
   const PreciseBeaconModel m;
-  const Observation none;
+  Observation none;
   CHECK(same(m.log_observation(none, at(0.0, 0.0), kEast), 0.0));
-  CHECK(std::fabs(m.log_observation(none, at(2.0, 1.0), kEast) - std::log(0.05)) < 1e-15);
+  CHECK(std::fabs(m.log_observation(none, at(1.5, 1.0), kEast) - std::log(0.05)) < 1e-15);
   Observation z;
   z.beacon = 0;
   z.dx = 0.03;
-  z.dy = -0.5;
-  const double ex = 0.03 - 0.01, ey = 0.0;
-  const double expected =
-      std::log(0.95) - std::log(2.0 * std::numbers::pi * 0.05 * 0.05) - 0.5 * (ex * ex + ey * ey) / (0.05 * 0.05);
-  CHECK(std::fabs(m.log_observation(z, at(2.01, 1.0), kEast) - expected) < 1e-12);
-  CHECK(same(m.log_observation(z, at(2.0, 1.6), kEast), kLogReadingFloor));  // far off: the floor
-  CHECK(same(m.log_observation(z, at(0.0, 0.0), kEast), kLogReadingFloor));  // out of range
-  CHECK(same(m.log_observation(z, at(2.0, -1.0), kEast), kLogReadingFloor));  // the other beacon's range
+  z.dy = -0.8;
+  const State x = at(kBeaconX[0] + 0.01, 1.0);  // 0.02 m off the reading in x
+  const double e2 = 0.02 * 0.02;
+  const double precise = std::log(0.95 * 0.99) - std::log(2.0 * std::numbers::pi * 0.05 * 0.05) - 0.5 * e2 / (0.05 * 0.05);
+  CHECK(std::fabs(m.log_observation(z, x, kEast) - precise) < 1e-12);
+  // 0.6 m off, in range: the outlier's density is the larger.
+  const State off = at(kBeaconX[0] + 0.03, 1.6);
+  const double outlier = std::log(0.95 * 0.01) - std::log(2.0 * std::numbers::pi * 0.5 * 0.5) - 0.5 * 0.36 / 0.25;
+  CHECK(std::fabs(m.log_observation(z, off, kEast) - outlier) < 1e-12);
+  // Out of range of the beacon read: the outlier's density of the implied position, and the floor far away.
+  const State out = at(0.0, 0.0);
+  const double d2 = (0.0 - (kBeaconX[0] + 0.03)) * (0.0 - (kBeaconX[0] + 0.03)) + (0.0 - 1.0) * (0.0 - 1.0);
+  CHECK(std::fabs(m.log_observation(z, out, kEast) - (std::log(0.95 * 0.01) - std::log(2.0 * std::numbers::pi * 0.25) -
+                                                       0.5 * d2 / 0.25)) < 1e-12);
+  CHECK(same(m.log_observation(z, at(-20.0, 0.0), kEast), kLogReadingFloor));
+  Observation bad = z;
+  bad.beacon = 7;
+  CHECK(same(m.log_observation(bad, x, kEast), kLogReadingFloor));
+  // A status that differs costs far more than any reading, and is finite.
+  Observation bump = none;
+  bump.status = kCollided;
+  CHECK(same(m.log_observation(bump, at(0.0, 0.0), kEast), kLogStatusMismatch));
+  CHECK(same(m.log_observation(bump, at(0.0, 0.0, kCollided), kEast), 0.0));
+  CHECK(kLogStatusMismatch + kLogReadingPeak < kLogReadingFloor + kLogMiss);
 }
 
-TEST_CASE("precise beacon: the frontier value is the known, noise-free route's return") {
+TEST_CASE("precise beacon: the frontier value is the east rollout's return, with its margin in the gap") {
   const PreciseBeaconModel m;
-  CHECK(steps_to_goal(at(0.0, 0.0)) == 5);
-  CHECK(steps_to_goal(at(2.0, 1.0)) == 4);   // 1 south, 3 east
-  CHECK(steps_to_goal(at(3.5, 0.1)) == 2);   // in the gap: east only
-  CHECK(steps_to_goal(at(4.5, 2.5)) == 2);   // 0.5 east and 1.5 south: 2 rounded up
-  CHECK(steps_to_goal(at(4.9, 0.0)) == 1);
-  CHECK(steps_to_goal(at(1e300, 1e300)) == kMaxRouteSteps);
-  CHECK(same(m.terminal_value(at(4.9, 0.0)), 100.0));
-  CHECK(std::fabs(m.terminal_value(at(0.0, 0.0)) - (-1.0 - 0.95 - 0.95 * 0.95 - 0.95 * 0.95 * 0.95 +
-                                                   100.0 * 0.95 * 0.95 * 0.95 * 0.95)) < 1e-12);
+  const double g = 0.95;
+  // From the start on the axis: four steps, then the goal.
+  CHECK(std::fabs(m.terminal_value(at(0.0, 0.0)) - (-1.0 - g - g * g - g * g * g + 100.0 * g * g * g * g)) < 1e-12);
+  // 0.2 m off the axis: the rollout meets the wall on its third move.
+  CHECK(std::fabs(m.terminal_value(at(0.0, 0.2)) - (-1.0 - g - 100.0 * g * g)) < 1e-12);
+  CHECK(std::fabs(m.terminal_value(at(0.0, -0.14)) - m.terminal_value(at(0.0, 0.0))) < 1e-12);
+  // In the gap: out in two moves, or the wall at once outside the margin.
+  CHECK(std::fabs(m.terminal_value(at(3.5, 0.1)) - (-1.0 + 100.0 * g)) < 1e-12);
+  CHECK(same(m.terminal_value(at(3.5, 0.2)), -100.0));
+  // East of the wall: the goal in one move, or never (|y| > 1): the step costs for 400 steps.
+  CHECK(same(m.terminal_value(at(4.5, 0.5)), 100.0));
+  double never = 0.0, gt = 1.0;
+  for (int t = 0; t < kMaxRolloutSteps; ++t) {
+    never += -gt;
+    gt *= g;
+  }
+  CHECK(std::fabs(m.terminal_value(at(4.5, 1.5)) - never) < 1e-9);
   CHECK(same(m.terminal_value(at(5.5, 0.0, kReachedGoal)), 0.0));
   CHECK(same(m.terminal_value(at(3.5, 0.5, kCollided)), 0.0));
   CHECK(same(m.terminal_value(at(3.5, 0.5, kEnded)), 0.0));
 }
 
 TEST_CASE("precise beacon passes the conformance kit") {
-  const State states[] = {at(0.0, 0.0),  at(-0.5, 0.4), at(2.0, 0.0),  at(2.0, 1.0),
-                          at(2.0, -1.0), at(2.1, 0.3),  at(2.9, 0.0),  at(2.9, 0.24),
+  const State states[] = {at(0.0, 0.0),  at(-0.5, 0.4), at(1.0, 0.0),  at(1.5, 1.0),
+                          at(1.5, -1.0), at(1.6, 0.62), at(2.9, 0.0),  at(2.9, 0.24),
                           at(3.5, 0.0),  at(3.9, -0.2), at(4.5, 0.0),  at(4.9, 0.9),
                           at(2.5, 0.3),  at(5.5, 0.0, kReachedGoal), at(3.5, 0.5, kCollided),
                           at(3.5, 0.5, kEnded)};

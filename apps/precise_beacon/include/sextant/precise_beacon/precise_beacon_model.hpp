@@ -6,7 +6,8 @@
 // and none is in range of the straight route to the gap: a robot that goes
 // straight meets the gap with its start uncertainty and hits the wall about
 // half the time; one that detours to read a beacon knows where it is, lines
-// up with small moves and passes.
+// up with small moves and passes. The robot also knows whether it has hit
+// the wall or reached the goal (the observation carries the status).
 //
 // Terminal events: the model interface has no terminal flag, so the state
 // carries a status. Reaching the goal or hitting the wall sets a one-step
@@ -35,9 +36,9 @@ inline constexpr int kNumActions = 9;
 inline constexpr double kSmallStep = 0.25;
 
 // Motion noise per axis, as a standard deviation per metre moved: a unit move
-// drifts by N(0, 0.08^2) on each axis, a small move by a quarter of that, and
+// drifts by N(0, 0.05^2) on each axis, a small move by a quarter of that, and
 // staying does not move at all. Small moves are how a localised robot lines up.
-inline constexpr double kNoisePerMetre = 0.08;
+inline constexpr double kNoisePerMetre = 0.05;
 
 // The wall fills 3 <= x <= 4 except the gap |y| < 0.25: a passage 1 m long and
 // 0.5 m wide. It extends without end to the north and the south.
@@ -54,30 +55,45 @@ inline constexpr double kStartX = 0.0;
 inline constexpr double kStartY = 0.0;
 inline constexpr double kStartStd = 0.4;
 
-// Two beacons, north and south of the approach, readable within 1.2 m: the
-// straight route along y = 0 passes 1.5 m from each, out of range; one unit
-// move north (or south) from x = 2 brings the robot within 0.5 m of one.
+// Two beacons, north and south of the approach and 1.5 m short of the wall,
+// readable within 1.2 m: the straight route along y = 0 passes 1.8 m from
+// each, out of range; one unit move north (or south) from x = 1 or 2 brings
+// the robot within 1 m of one, far enough from the wall that the detour and
+// the way back to the axis cannot touch it.
 inline constexpr std::size_t kNumBeacons = 2;
-inline constexpr double kBeaconX[kNumBeacons] = {2.0, 2.0};
-inline constexpr double kBeaconY[kNumBeacons] = {1.5, -1.5};
+inline constexpr double kBeaconX[kNumBeacons] = {1.5, 1.5};
+inline constexpr double kBeaconY[kNumBeacons] = {1.8, -1.8};
 inline constexpr double kBeaconRange = 1.2;
 inline constexpr double kBeaconRange2 = kBeaconRange * kBeaconRange;
 
-// The reading: the robot's position relative to the beacon, with noise
-// N(0, 0.05^2) per axis, missed (no reading) with probability 0.05 in range.
+// The reading: the robot's position relative to the beacon, missed (no
+// reading) with probability 0.05 in range. A reading is precise, N(0, 0.05^2)
+// per axis, except for one in a hundred, an outlier with N(0, 0.5^2) per
+// axis (a reflection, a multipath echo).
 inline constexpr double kReadingStd = 0.05;
+inline constexpr double kOutlierStd = 0.5;
 inline constexpr double kMissProbability = 0.05;
+inline constexpr double kOutlierProbability = 0.01;
 inline constexpr double kInvReadingVar = 1.0 / (kReadingStd * kReadingStd);
+inline constexpr double kInvOutlierVar = 1.0 / (kOutlierStd * kOutlierStd);
 inline constexpr double kLogMiss = -2.995732273553991;  // log 0.05
-// log(0.95) - log(2 pi 0.05^2): a reading's log density at zero error.
-inline constexpr double kLogReadingPeak = 4.102294186311086;
-// The floor of a reading's log-likelihood: a reading from a beacon the state
-// is out of range of, or more than about 7 standard deviations off. It stands
-// for a small outlier density, so that a reading the particles did not
-// predict reweights nothing instead of zeroing every weight. (The mixture
-// log(a + c) is approximated by max(log a, log c), exact to 1e-9 wherever the
-// two differ by more than 20 and free of libm.)
-inline constexpr double kLogReadingFloor = -20.0;
+// log(0.95 * 0.99) - log(2 pi 0.05^2) and log(0.95 * 0.01) - log(2 pi 0.5^2):
+// the log densities of the two kinds of reading at zero error.
+inline constexpr double kLogReadingPeak = 4.092243850457584;
+inline constexpr double kLogOutlierPeak = -5.1080461856650965;
+// The log-likelihood of a reading is the larger of the two kinds' log
+// densities (the log of their mixture to within log 2, without libm), and at
+// least this floor. The outlier kind is also allowed from a state that is out
+// of the beacon's range: then a reading that no particle predicts still pulls
+// the particles towards the position it implies, rather than leaving every
+// weight equal (a filter of 50 particles would otherwise lose a robot that is
+// two standard deviations from its belief). The floor bounds the weights of
+// particles far from every reading.
+inline constexpr double kLogReadingFloor = -30.0;
+// The log-likelihood added when the observed status is not the state's: far
+// below any reading's, and finite (a false bump of tiny probability), so that
+// a particle set in which every particle disagrees keeps its weights.
+inline constexpr double kLogStatusMismatch = -60.0;
 
 // Rewards: +100 for the goal, -100 for the wall, -1 for every other step.
 inline constexpr double kGoalReward = 100.0;
@@ -102,12 +118,15 @@ struct State {
 };
 
 // A reading: the relative position (x - b) and which beacon b; beacon = -1
-// is "no reading", with dx = dy = 0.
+// is "no reading", with dx = dy = 0. And the status of the state reached:
+// the robot knows whether it has hit the wall or reached the goal (a bump
+// switch, the goal's marker), so its filter drops the particles that would
+// have hit the wall when it did not.
 struct Observation {
   double dx = 0.0;
   double dy = 0.0;
   std::int32_t beacon = -1;
-  std::int32_t reserved = 0;
+  std::int32_t status = kActive;
 };
 
 // The beacon in range of (x, y), or -1. The beacons' ranges do not overlap.
@@ -206,35 +225,49 @@ class PreciseBeaconModel {
     return apply(x, a, draw_noise(stream, index));
   }
 
-  // In range of a beacon: its relative position plus N(0, 0.05^2 I), or no
-  // reading with probability 0.05. Out of range: no reading. The status does
+  // In range of a beacon: its relative position plus N(0, 0.05^2 I) (or an
+  // outlier's N(0, 0.5^2 I)), or no reading with probability 0.05. Out of
+  // range: no reading. The status does
   // not matter (the sensor sees where the robot is).
   Observation sample_observation(const State& x_next, int /*a*/, const RandomStream& stream,
                                  std::uint32_t index) const {
     Observation z;
+    z.status = x_next.status;
     const int b = beacon_in_range(x_next.x, x_next.y);
     if (b < 0) return z;
     const RandomStream draws = stream.derive(index, 0x9EC15Eu);
     if (draws.uniform(0) < kMissProbability) return z;
+    const double spread = draws.uniform(2) < kOutlierProbability ? kOutlierStd : kReadingStd;
     const auto n = draws.normal_pair(1);
     z.beacon = b;
-    z.dx = x_next.x - kBeaconX[static_cast<std::size_t>(b)] + kReadingStd * n[0];
-    z.dy = x_next.y - kBeaconY[static_cast<std::size_t>(b)] + kReadingStd * n[1];
+    z.dx = x_next.x - kBeaconX[static_cast<std::size_t>(b)] + spread * n[0];
+    z.dy = x_next.y - kBeaconY[static_cast<std::size_t>(b)] + spread * n[1];
     return z;
   }
 
   // log O(z | x'): no reading is certain out of range and has probability
-  // 0.05 in range; a reading has the Gaussian's log density (times 0.95)
-  // from the state's beacon, floored at kLogReadingFloor (also for a beacon
-  // the state is not in range of). Never -infinity, so the weights of a
-  // particle set never all vanish.
+  // 0.05 in range; a reading, the larger of its two kinds' log densities
+  // (above), floored; plus kLogStatusMismatch when the status differs. Never
+  // -infinity, so the weights of a particle set never all vanish.
   constexpr double log_observation(const Observation& z, const State& x_next, int /*a*/) const {
+    const double status = z.status == x_next.status ? 0.0 : kLogStatusMismatch;
+    return status + log_reading(z, x_next);
+  }
+
+  // The reading's part of log O(z | x').
+  static constexpr double log_reading(const Observation& z, const State& x_next) {
     const int b = beacon_in_range(x_next.x, x_next.y);
     if (z.beacon < 0) return b < 0 ? 0.0 : kLogMiss;
-    if (b != z.beacon) return kLogReadingFloor;
-    const double ex = z.dx - (x_next.x - kBeaconX[static_cast<std::size_t>(b)]);
-    const double ey = z.dy - (x_next.y - kBeaconY[static_cast<std::size_t>(b)]);
-    const double l = kLogReadingPeak - 0.5 * (ex * ex + ey * ey) * kInvReadingVar;
+    if (z.beacon >= static_cast<std::int32_t>(kNumBeacons)) return kLogReadingFloor;
+    const auto k = static_cast<std::size_t>(z.beacon);
+    const double ex = z.dx - (x_next.x - kBeaconX[k]);
+    const double ey = z.dy - (x_next.y - kBeaconY[k]);
+    const double e2 = ex * ex + ey * ey;
+    double l = kLogOutlierPeak - 0.5 * e2 * kInvOutlierVar;
+    if (b == z.beacon) {
+      const double precise = kLogReadingPeak - 0.5 * e2 * kInvReadingVar;
+      if (precise > l) l = precise;
+    }
     return l > kLogReadingFloor ? l : kLogReadingFloor;
   }
 
@@ -247,12 +280,16 @@ class PreciseBeaconModel {
     }
   }
 
-  // The frontier value (sextant/model/knowledge.hpp): h(x) is the return of
-  // the noise-free known route from the step after x (steps_to_goal below):
-  // -1 for each of its steps but the last, +100 at the goal; 0 once an event
-  // has been paid. It is optimistic (noise and what the robot does not know
-  // cost nothing in it), so it only points the planners east: the wall's
-  // penalty inside the tree is what makes a spread belief costly near the gap.
+  // The frontier value (sextant/model/knowledge.hpp): h(x) is the return,
+  // from the step after x, of always moving east without noise: -1 a step,
+  // then +100 if the robot passes the gap into the goal or -100 when it
+  // meets the wall, where passing needs |y| < kGapHalfWidth - kRolloutMargin
+  // (the drift the rollout leaves out); 0 once an event has been paid.
+  // Averaged over a leaf's particles it is about the chance of passing blind
+  // from there, which is what makes a localised belief worth more than a
+  // spread one at the tree's frontier (a known-position value would make
+  // them equal: the QMDP trap). It is an estimate of a fixed policy's value,
+  // not a bound.
   double terminal_value(const State& x) const;
 
   // The closed loop's end: nothing is left to earn (model_run.hpp).
@@ -261,11 +298,12 @@ class PreciseBeaconModel {
 
 static_assert(model::GenerativeModel<PreciseBeaconModel>);
 
-// The steps a robot that knew its position, and moved without noise, would
-// need to reach the goal from x: the Manhattan length of the route through
-// the gap's centre line (the moves are axis-aligned), rounded up to whole
-// steps, at least 1 and at most kMaxRouteSteps (where 0.95^k is below 1e-8).
-inline constexpr int kMaxRouteSteps = 400;
-int steps_to_goal(const State& x);
+// The east rollout's horizon: far enough for any start the problem can
+// reach (0.95^400 < 1e-8), and a bound on the loop for a particle that never
+// meets the wall or the goal.
+inline constexpr int kMaxRolloutSteps = 400;
+// The rollout's margin inside the gap: about 1.5 standard deviations of the
+// lateral drift of the two unit moves that cross the wall (0.05 sqrt 2).
+inline constexpr double kRolloutMargin = 0.1;
 
 }  // namespace sextant::precise_beacon

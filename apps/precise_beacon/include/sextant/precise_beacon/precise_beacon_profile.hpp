@@ -1,8 +1,8 @@
 #pragma once
 // The planner capacities for precise beacon navigation: its 9 actions are
-// more than the default profile's 4; the other capacities are the default
-// profile's (d <= 4, C, N <= 100), with the pool sized for the tree the
-// problem plans with (1 + 9 C + (9 C)^2 stored nodes at d = 3, C = 8: 5257).
+// more than the default profile's 4 (the adaptive and focused planners keep
+// a 16-bit action mask above 8); the other capacities are the default
+// profile's (d <= 4, C <= 100, N <= 100, a pool of 50000 nodes).
 #include <cstddef>
 
 #include "sextant/sparse/profile_limits.hpp"

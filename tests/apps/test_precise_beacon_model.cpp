@@ -40,18 +40,18 @@ TEST_CASE("precise beacon: sizes, discount and a reward by status") {
 }
 
 TEST_CASE("precise beacon: the wall is hit when a move's segment touches it outside the gap") {
-  CHECK_FALSE(segment_hits_wall(2.5, 0.0, 3.5, 0.0));    // through the gap's centre
-  CHECK_FALSE(segment_hits_wall(2.5, 0.2, 4.5, -0.2));   // across the gap, inside it
-  CHECK(segment_hits_wall(2.5, 0.3, 3.5, 0.3));          // beside the gap
-  CHECK(segment_hits_wall(2.9, 0.0, 3.1, 0.4));          // leaves the gap inside the wall
-  CHECK(segment_hits_wall(2.5, 0.5, 4.5, 0.5));          // would jump the wall
-  CHECK(segment_hits_wall(3.5, 0.0, 3.5, 0.3));          // a north move inside the passage
-  CHECK(segment_hits_wall(3.5, -0.1, 3.5, -0.26));       // a south one
-  CHECK_FALSE(segment_hits_wall(0.0, 5.0, 1.0, 5.0));    // far west
-  CHECK_FALSE(segment_hits_wall(4.5, 3.0, 5.5, 3.0));    // east of the wall
-  CHECK_FALSE(segment_hits_wall(2.0, 0.5, 2.99, 0.5));   // stops short of it
-  CHECK(segment_hits_wall(3.0, 0.25, 3.0, 0.25));        // on its corner
-  CHECK_FALSE(segment_hits_wall(4.2, 0.1, 3.2, -0.1));   // westward, through the gap
+  CHECK_FALSE(segment_hits_wall(2.5, 0.0, 3.5, 0.0));   // through the gap's centre
+  CHECK_FALSE(segment_hits_wall(2.5, 0.2, 4.5, -0.2));  // across the gap, inside it
+  CHECK(segment_hits_wall(2.5, 0.3, 3.5, 0.3));         // beside the gap
+  CHECK(segment_hits_wall(2.9, 0.0, 3.1, 0.4));         // leaves the gap inside the wall
+  CHECK(segment_hits_wall(2.5, 0.5, 4.5, 0.5));         // would jump the wall
+  CHECK(segment_hits_wall(3.5, 0.0, 3.5, 0.3));         // a north move inside the passage
+  CHECK(segment_hits_wall(3.5, -0.1, 3.5, -0.26));      // a south one
+  CHECK_FALSE(segment_hits_wall(0.0, 5.0, 1.0, 5.0));   // far west
+  CHECK_FALSE(segment_hits_wall(4.5, 3.0, 5.5, 3.0));   // east of the wall
+  CHECK_FALSE(segment_hits_wall(2.0, 0.5, 2.99, 0.5));  // stops short of it
+  CHECK(segment_hits_wall(3.0, 0.25, 3.0, 0.25));       // on its corner
+  CHECK_FALSE(segment_hits_wall(4.2, 0.1, 3.2, -0.1));  // westward, through the gap
 }
 
 TEST_CASE("precise beacon: moves, their noise, and the terminal events") {
@@ -152,7 +152,8 @@ TEST_CASE("precise beacon: the reading's log-likelihood, its constants, its floo
   z.dy = -0.8;
   const State x = at(kBeaconX[0] + 0.01, 1.0);  // 0.02 m off the reading in x
   const double e2 = 0.02 * 0.02;
-  const double precise = std::log(0.95 * 0.99) - std::log(2.0 * std::numbers::pi * 0.05 * 0.05) - 0.5 * e2 / (0.05 * 0.05);
+  const double precise =
+      std::log(0.95 * 0.99) - std::log(2.0 * std::numbers::pi * 0.05 * 0.05) - 0.5 * e2 / (0.05 * 0.05);
   CHECK(std::fabs(m.log_observation(z, x, kEast) - precise) < 1e-12);
   // 0.6 m off, in range: the outlier's density is the larger.
   const State off = at(kBeaconX[0] + 0.03, 1.6);
@@ -161,8 +162,8 @@ TEST_CASE("precise beacon: the reading's log-likelihood, its constants, its floo
   // Out of range of the beacon read: the outlier's density of the implied position, and the floor far away.
   const State out = at(0.0, 0.0);
   const double d2 = (0.0 - (kBeaconX[0] + 0.03)) * (0.0 - (kBeaconX[0] + 0.03)) + (0.0 - 1.0) * (0.0 - 1.0);
-  CHECK(std::fabs(m.log_observation(z, out, kEast) - (std::log(0.95 * 0.01) - std::log(2.0 * std::numbers::pi * 0.25) -
-                                                       0.5 * d2 / 0.25)) < 1e-12);
+  CHECK(std::fabs(m.log_observation(z, out, kEast) -
+                  (std::log(0.95 * 0.01) - std::log(2.0 * std::numbers::pi * 0.25) - 0.5 * d2 / 0.25)) < 1e-12);
   CHECK(same(m.log_observation(z, at(-20.0, 0.0), kEast), kLogReadingFloor));
   Observation bad = z;
   bad.beacon = 7;
@@ -200,10 +201,21 @@ TEST_CASE("precise beacon: the frontier value is the east rollout's return, with
 }
 
 TEST_CASE("precise beacon passes the conformance kit") {
-  const State states[] = {at(0.0, 0.0),  at(-0.5, 0.4), at(1.0, 0.0),  at(1.5, 1.0),
-                          at(1.5, -1.0), at(1.6, 0.62), at(2.9, 0.0),  at(2.9, 0.24),
-                          at(3.5, 0.0),  at(3.9, -0.2), at(4.5, 0.0),  at(4.9, 0.9),
-                          at(2.5, 0.3),  at(5.5, 0.0, kReachedGoal), at(3.5, 0.5, kCollided),
+  const State states[] = {at(0.0, 0.0),
+                          at(-0.5, 0.4),
+                          at(1.0, 0.0),
+                          at(1.5, 1.0),
+                          at(1.5, -1.0),
+                          at(1.6, 0.62),
+                          at(2.9, 0.0),
+                          at(2.9, 0.24),
+                          at(3.5, 0.0),
+                          at(3.9, -0.2),
+                          at(4.5, 0.0),
+                          at(4.9, 0.9),
+                          at(2.5, 0.3),
+                          at(5.5, 0.0, kReachedGoal),
+                          at(3.5, 0.5, kCollided),
                           at(3.5, 0.5, kEnded)};
   const model::ConformanceReport r = model::check_conformance(PreciseBeaconModel{}, std::span<const State>(states));
   INFO(r.message);

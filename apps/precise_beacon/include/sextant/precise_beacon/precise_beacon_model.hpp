@@ -101,12 +101,11 @@ inline constexpr double kCollisionReward = -100.0;
 inline constexpr double kStepReward = -1.0;
 inline constexpr double kDiscount = 0.95;
 
-enum Status : std::int32_t {
-  kActive = 0,
-  kReachedGoal = 1,  // pays kGoalReward, then ends
-  kCollided = 2,     // pays kCollisionReward, then ends
-  kEnded = 3,        // absorbing, worth nothing
-};
+// The status of a state.
+inline constexpr std::int32_t kActive = 0;
+inline constexpr std::int32_t kReachedGoal = 1;  // pays kGoalReward, then ends
+inline constexpr std::int32_t kCollided = 2;     // pays kCollisionReward, then ends
+inline constexpr std::int32_t kEnded = 3;        // absorbing, worth nothing
 
 // A position and its status: plain bytes, no padding (the conformance kit
 // compares states byte for byte).

@@ -29,6 +29,7 @@ add_library(sextant_host STATIC
   cli/painted_stack.cpp
   cli/problem_beacon.cpp
   cli/problem_lightdark.cpp
+  cli/problem_precise_beacon.cpp
   cli/problem_tabular.cpp
   cli/problem_rocksample.cpp
   cli/problem_tiger.cpp
@@ -46,6 +47,8 @@ target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant
                       PRIVATE sextant_warnings)
 # The light-dark problems (problem_lightdark.cpp).
 target_link_libraries(sextant_host PUBLIC sextant_app_lightdark)
+# Precise beacon navigation (problem_precise_beacon.cpp).
+target_link_libraries(sextant_host PUBLIC sextant_app_precise_beacon)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -62,6 +62,7 @@ nlohmann::json row_json(const SuiteRow& r) {
                       {"max_iterations", r.max_iterations},
                       {"max_steps", r.max_steps}};
   j["success_rate"] = r.success_rate ? nlohmann::json(*r.success_rate) : nlohmann::json(nullptr);
+  j["success_ci95"] = r.success_ci95 ? nlohmann::json(*r.success_ci95) : nlohmann::json(nullptr);
   j["collisions"] = r.collisions ? nlohmann::json(*r.collisions) : nlohmann::json(nullptr);
   return j;
 }

@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 8> table = {{
+  static constexpr std::array<Problem, 9> table = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -24,6 +24,9 @@ std::span<const Problem> problems() {
        "none (the standard map)", false, plan_rocksample_east, run_rocksample_east},
       {"rocksample11-east", "RockSample(11, 11) with always-east's value at the leaves", "none (the standard map)",
        false, plan_rocksample11_east, run_rocksample11_east},
+      {"precise-beacon",
+       "precise beacon navigation (apps/precise_beacon): read a short-range beacon, then pass a narrow gap",
+       "none (the layout is fixed)", false, plan_precise_beacon, run_precise_beacon, suite_precise_beacon},
   }};
   return table;
 }

@@ -66,5 +66,8 @@ int run_rocksample(const ProblemInput& input, const SparseCliOptions& options, i
 int run_rocksample11(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int plan_precise_beacon(const ProblemInput& input, const SparseCliOptions& options);
+int run_precise_beacon(const ProblemInput& input, const SparseCliOptions& options, int steps);
+std::vector<SuiteRow> suite_precise_beacon(const SuiteOptions& options);
 
 }  // namespace sextant::cli

@@ -207,5 +207,12 @@ template nlohmann::json result_json_for<16>(const std::string&, const sparse::Sp
 template std::string result_text_for<16>(const std::string&, const sparse::SparseResult<16>&,
                                          std::span<const sparse::IterationRecord<16>>, const std::vector<double>&,
                                          double, const sparse::SparseParams&);
+// Precise beacon navigation's 9 actions (precise_beacon_profile.hpp).
+template nlohmann::json result_json_for<9>(const std::string&, const sparse::SparseResult<9>&,
+                                           std::span<const sparse::IterationRecord<9>>, const std::vector<double>&,
+                                           double, const sparse::SparseParams&);
+template std::string result_text_for<9>(const std::string&, const sparse::SparseResult<9>&,
+                                        std::span<const sparse::IterationRecord<9>>, const std::vector<double>&, double,
+                                        const sparse::SparseParams&);
 
 }  // namespace sextant::cli

@@ -71,10 +71,10 @@ inline double ci95_half_width(const std::vector<double>& v, double mean) {
   return 1.96 * std::sqrt(s / static_cast<double>(v.size() - 1)) / std::sqrt(static_cast<double>(v.size()));
 }
 
-template <typename Model, typename Planner>
+template <typename Model, typename Planner, typename P = Profile>
 SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_name, const SuiteOptions& o) {
   using State = typename Model::State;
-  using Belief = sparse::ParticleBelief<State, Profile::kMaxParticles>;
+  using Belief = sparse::ParticleBelief<State, P::kMaxParticles>;
   const Model& model = *p.model;
   SuiteRow row;
   row.problem = p.name;
@@ -108,7 +108,7 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
     }
     (void)belief.normalise();
     if constexpr (requires { planner->reset(); }) planner->reset();
-    sparse::ReplanningLoop<Model, Planner, Profile::kMaxParticles> loop(model, *planner, params, seed);
+    sparse::ReplanningLoop<Model, Planner, P::kMaxParticles> loop(model, *planner, params, seed);
     loop.start(belief);
     double ret = 0.0, g = 1.0;
     bool succeeded = false;
@@ -147,7 +147,11 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
   for (const double r : row.returns) sum += r;
   row.mean_return = row.returns.empty() ? 0.0 : sum / static_cast<double>(row.returns.size());
   row.ci95 = ci95_half_width(row.returns, row.mean_return);
-  if (p.success) row.success_rate = static_cast<double>(successes) / static_cast<double>(o.episodes);
+  if (p.success) {
+    const double rate = static_cast<double>(successes) / static_cast<double>(o.episodes);
+    row.success_rate = rate;
+    row.success_ci95 = 1.96 * std::sqrt(rate * (1.0 - rate) / static_cast<double>(o.episodes));
+  }
   if (p.collision) row.collisions = collisions;
   row.mean_steps = static_cast<double>(steps_total) / static_cast<double>(o.episodes);
   row.median_step_s = median(step_s);
@@ -157,8 +161,9 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
 
 }  // namespace suite_detail
 
-// One row per planner the options name (all by default), in suite order.
-template <typename Model>
+// One row per planner the options name (all by default), in suite order. P:
+// the planners' capacities (the default profile unless the problem has its own).
+template <typename Model, typename P = Profile>
 std::vector<SuiteRow> run_suite_problem(const SuiteProblem<Model>& p, const SuiteOptions& o) {
   std::vector<SuiteRow> rows;
   for (const std::string& name : suite_planner_names()) {
@@ -169,15 +174,15 @@ std::vector<SuiteRow> run_suite_problem(const SuiteProblem<Model>& p, const Suit
     }
     const std::string label = name + p.planner_suffix;
     if (name == "adaptive") {
-      rows.push_back(suite_detail::run_planner<Model, sparse::AdaptiveSparsePlanner<Model, Profile>>(p, label, o));
+      rows.push_back(suite_detail::run_planner<Model, sparse::AdaptiveSparsePlanner<Model, P>, P>(p, label, o));
     } else if (name == "full") {
-      rows.push_back(suite_detail::run_planner<Model, sparse::FullSparsePlanner<Model, Profile>>(p, label, o));
+      rows.push_back(suite_detail::run_planner<Model, sparse::FullSparsePlanner<Model, P>, P>(p, label, o));
     } else if (name == "qmdp") {
-      rows.push_back(suite_detail::run_planner<Model, baseline::QmdpGreedyPolicy<Model, Profile>>(p, label, o));
+      rows.push_back(suite_detail::run_planner<Model, baseline::QmdpGreedyPolicy<Model, P>, P>(p, label, o));
     } else if (name == "open-loop") {
-      rows.push_back(suite_detail::run_planner<Model, baseline::OpenLoopPolicy<Model, Profile>>(p, label, o));
+      rows.push_back(suite_detail::run_planner<Model, baseline::OpenLoopPolicy<Model, P>, P>(p, label, o));
     } else {
-      rows.push_back(suite_detail::run_planner<Model, baseline::RandomPolicy<Model, Profile>>(p, label, o));
+      rows.push_back(suite_detail::run_planner<Model, baseline::RandomPolicy<Model, P>, P>(p, label, o));
     }
   }
   return rows;

@@ -33,6 +33,7 @@ struct SuiteRow {
   double mean_return = 0.0;
   double ci95 = 0.0;                       // half-width of the normal 95% interval of the mean
   std::optional<double> success_rate;      // where the problem defines success
+  std::optional<double> success_ci95;      // half-width of its normal 95% interval, 1.96 sqrt(p (1 - p) / n)
   std::optional<std::int64_t> collisions;  // where the problem has obstacles
   double mean_steps = 0.0;
   double median_step_s = 0.0;  // planning time per step, CPU time of the thread

@@ -31,11 +31,12 @@ expect_contains "$SCRATCH/out" "paired seeds"
 expect_exit 0 bench --help
 expect_contains "$SCRATCH/out" "suite"
 
-# A tiny run: every planner on both problems, as a table.
+# A tiny run: every planner on every problem of the suite, as a table.
 expect_exit 0 bench suite "${tiny[@]}" --seed 5
 for planner in adaptive full qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| lightdark | $planner |"
   expect_contains "$SCRATCH/out" "| tiger | $planner |"
+  expect_contains "$SCRATCH/out" "| precise-beacon | $planner |"
 done
 for planner in adaptive+h qmdp+h open-loop+h; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
 expect_contains "$SCRATCH/err" "suite: lightdark / adaptive: 3/3 episodes"
@@ -51,14 +52,24 @@ assert d["benchmark"] == "suite" and d["episodes"] == 3 and d["seed"] == 5, d
 rows = d["rows"]
 planners = ["adaptive", "full", "qmdp", "open-loop", "random"]
 assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
-    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h"]], rows
-keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "collisions", "mean_steps",
+    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h"]] + [
+    ("precise-beacon", q) for q in planners], rows
+keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
         "max_steps"}
 for r in rows:
     assert set(r) == keys, set(r) ^ keys
     assert r["episodes"] == 3 and r["ci95"] >= 0 and r["memory_bytes"] > 0
     assert 0 <= r["median_step_s"] <= r["p99_step_s"]
+    if r["success_rate"] is None:
+        assert r["success_ci95"] is None
+    else:
+        p = r["success_rate"]
+        assert abs(r["success_ci95"] - 1.96 * math.sqrt(p * (1 - p) / 3)) < 1e-12, r
+    if r["problem"] == "precise-beacon":
+        # The goal or the wall ends an episode: at most one of them each.
+        assert 0 <= r["success_rate"] <= 1 and 0 <= r["collisions"] <= 3 and 1 <= r["mean_steps"] <= 8
+        continue
     assert r["collisions"] is None
     if r["problem"] == "lightdark":
         assert 0 <= r["success_rate"] <= 1 and 1 <= r["mean_steps"] <= 8

@@ -301,7 +301,7 @@ static_assert(model::GenerativeModel<PreciseBeaconModel>);
 // reach (0.95^400 < 1e-8), and a bound on the loop for a particle that never
 // meets the wall or the goal.
 inline constexpr int kMaxRolloutSteps = 400;
-// The rollout's margin inside the gap: about 1.5 standard deviations of the
+// The rollout's margin inside the gap: about 1.4 standard deviations of the
 // lateral drift of the two unit moves that cross the wall (0.05 sqrt 2).
 inline constexpr double kRolloutMargin = 0.1;
 

@@ -55,6 +55,7 @@ int bench_merge(int argc, char** argv) {
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant bench merge", [&]() -> int {
     std::vector<ShardFile> shards;
+    shards.reserve(files.size());
     for (const std::string& path : files) shards.push_back({path, io::read_json_object(path)});
     int count = 0;
     std::vector<bool> seen;

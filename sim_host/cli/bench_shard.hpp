@@ -17,7 +17,7 @@ struct Shard {
 
 // "i/n" with 1 <= i <= n <= 10000; "" when valid, else what was expected.
 inline std::string parse_shard(const std::string& text, Shard& out) {
-  const std::string expected = "expected i/n with integers 1 <= i <= n <= 10000, got '" + text + "'";
+  std::string expected = "expected i/n with integers 1 <= i <= n <= 10000, got '" + text + "'";
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) return expected;
   const std::string a = text.substr(0, slash), b = text.substr(slash + 1);

@@ -7,12 +7,10 @@
 namespace sextant::cli {
 
 // Exit codes of the contract.
-enum ExitCode : int {
-  kExitOk = 0,
-  kExitFailure = 1,   // anything else
-  kExitUsage = 2,     // unknown flag, value out of range
-  kExitBadInput = 3,  // bad input file (the message names file, line and field)
-};
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   // anything else
+inline constexpr int kExitUsage = 2;     // unknown flag, value out of range
+inline constexpr int kExitBadInput = 3;  // bad input file (the message names file, line and field)
 
 // argv[0] is the subcommand's name.
 using CommandFn = int (*)(int argc, char** argv);

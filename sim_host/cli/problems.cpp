@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 9> table = {{
+  static constexpr std::array<Problem, 9> kTable = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -28,7 +28,7 @@ std::span<const Problem> problems() {
        "precise beacon navigation (apps/precise_beacon): read a short-range beacon, then pass a narrow gap",
        "none (the layout is fixed)", false, plan_precise_beacon, run_precise_beacon, suite_precise_beacon},
   }};
-  return table;
+  return kTable;
 }
 
 const Problem* find_problem(std::string_view name) {

@@ -242,7 +242,7 @@ fs::path default_firmware(const std::string& target) {
 }
 
 fs::path firmware_image(const std::string& target, const std::string& path) {
-  const fs::path firmware = path.empty() ? default_firmware(target) : fs::path(path);
+  fs::path firmware = path.empty() ? default_firmware(target) : fs::path(path);
   if (!fs::is_regular_file(firmware)) {
     throw InputError(firmware.string() + ": firmware: expected the " + target + " image (build it: cmake --preset " +
                      (target == "mps2-an500" ? "cortex-m7"

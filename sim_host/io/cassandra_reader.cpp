@@ -59,8 +59,8 @@ bool parse_double(std::string_view text, double& value) {
 
 // One of the three name spaces: states, actions, observations.
 struct NameSpace {
-  NameSpace(const char* keyword_, const char* singular_, int cap_)
-      : keyword(keyword_), singular(singular_), cap(cap_) {}
+  NameSpace(const char* keyword_name, const char* singular_name, int capacity)
+      : keyword(keyword_name), singular(singular_name), cap(capacity) {}
 
   const char* keyword;   // "states"
   const char* singular;  // "state"

@@ -12,7 +12,8 @@ namespace sextant::io {
 nlohmann::json beacon_positions(const std::vector<infospace::Index>& cells, const GridPlacement& placement) {
   nlohmann::json beacons = nlohmann::json::array();
   for (const infospace::Index cell : cells) {
-    const auto row = static_cast<double>(cell / placement.grid);
+    const infospace::Index row_index = cell / placement.grid;  // integer division: the cell's row
+    const auto row = static_cast<double>(row_index);
     const auto col = static_cast<double>(cell % placement.grid);
     beacons.push_back({placement.origin_x + (col + 0.5) * placement.cell_size,
                        placement.origin_y + (row + 0.5) * placement.cell_size});

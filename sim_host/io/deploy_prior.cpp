@@ -40,14 +40,16 @@ DeployPrior make_smooth_prior(int grid, double length_scale, double nugget, std:
   const double bump_width = grid / 3.0;
   Eigen::VectorXd amplitude(n);
   for (Index c = 0; c < n; ++c) {
-    const double x = static_cast<double>(c % grid) + 0.5 - bump_x, y = static_cast<double>(c / grid) + 0.5 - bump_y;
+    const Index row = c / grid;  // integer division: the cell's row
+    const double x = static_cast<double>(c % grid) + 0.5 - bump_x, y = static_cast<double>(row) + 0.5 - bump_y;
     amplitude(c) = 0.6 + std::exp(-(x * x + y * y) / (2.0 * bump_width * bump_width));
   }
   RowMajorMatrix sigma(n, n);
   const double inv_two_l2 = 1.0 / (2.0 * length_scale * length_scale);
   for (Index c = 0; c < n; ++c) {
     for (Index d = 0; d < n; ++d) {
-      const double dx = static_cast<double>(c % grid - d % grid), dy = static_cast<double>(c / grid - d / grid);
+      const Index row_c = c / grid, row_d = d / grid;  // integer division: the cells' rows
+      const double dx = static_cast<double>(c % grid - d % grid), dy = static_cast<double>(row_c - row_d);
       sigma(c, d) = amplitude(c) * amplitude(d) * std::exp(-(dx * dx + dy * dy) * inv_two_l2);
     }
     sigma(c, c) += nugget;

@@ -4,6 +4,7 @@ namespace sextant::planning {
 
 std::vector<std::string> sparse_planner_names() {
   std::vector<std::string> names;
+  names.reserve(sparse::kPlanners.size());
   for (const sparse::PlannerInfo& p : sparse::kPlanners) names.emplace_back(p.name);
   return names;
 }

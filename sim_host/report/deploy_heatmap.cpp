@@ -16,13 +16,13 @@ struct Rgb {
 
 // A perceptually ordered ramp (dark blue -> teal -> yellow), linear between stops.
 Rgb ramp(double t) {
-  static constexpr std::array<Rgb, 5> stops = {
+  static constexpr std::array<Rgb, 5> kStops = {
       {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
-  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(stops.size() - 1);
-  const auto k = std::min<std::size_t>(static_cast<std::size_t>(t), stops.size() - 2);
+  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(kStops.size() - 1);
+  const auto k = std::min<std::size_t>(static_cast<std::size_t>(t), kStops.size() - 2);
   const double f = t - static_cast<double>(k);
-  const Rgb& a = stops[k];
-  const Rgb& b = stops[k + 1];
+  const Rgb& a = kStops[k];
+  const Rgb& b = kStops[k + 1];
   return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
 }
 
@@ -84,7 +84,8 @@ std::string deploy_heatmap_svg(const DeployHeatmapInput& input) {
     }
     for (std::size_t k = 0; k < input.chosen.size(); ++k) {
       const auto c = static_cast<int>(input.chosen[k]);
-      const double cx = left + (c % grid + 0.5) * cell, cy = top + (c / grid + 0.5) * cell;
+      const int row = c / grid;  // integer division: the cell's row
+      const double cx = left + (c % grid + 0.5) * cell, cy = top + (row + 0.5) * cell;
       svg << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << std::max(2.5, 0.42 * cell)
           << "\" fill=\"none\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
       svg << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << std::max(1.5, 0.42 * cell) - 1.2

@@ -212,3 +212,57 @@ TEST_CASE("a hello carries a planning deadline only when it has one, in one enco
     CHECK(decode(cut, out) == Status::invalid_argument);
   }
 }
+
+TEST_CASE("a hello_ack names the image's application and profile only when it has them") {
+  // Without names: the 17 bytes of an ack from before the field.
+  const HelloAckMsg plain{kProtocolVersion, 32, 8, 2, 4096};
+  const Frame f17 = through_the_link(plain, 1);
+  CHECK(f17.length == 17);
+  HelloAckMsg out{};
+  REQUIRE(decode(f17, out) == Status::ok);
+  CHECK(out.application[0] == '\0');
+  CHECK(out.profile[0] == '\0');
+
+  HelloAckMsg named = plain;
+  REQUIRE(set_image_name(named.application, "tiger"));
+  REQUIRE(set_image_name(named.profile, "mcu"));
+  const Frame f = through_the_link(named, 2);
+  CHECK(f.length == 17 + 1 + 5 + 1 + 3);
+  REQUIRE(decode(f, out) == Status::ok);
+  CHECK(std::strcmp(out.application.data(), "tiger") == 0);
+  CHECK(std::strcmp(out.profile.data(), "mcu") == 0);
+  CHECK(out.particles == 32);
+  CHECK(out.workspace_bytes == 4096);
+
+  // Names the field cannot hold are not set.
+  std::array<char, kMaxImageName + 1> field{};
+  CHECK(set_image_name(field, "fifteen-chars-x"));
+  CHECK_FALSE(set_image_name(field, "sixteen-chars-xx"));
+  CHECK(field[0] == '\0');
+  CHECK_FALSE(set_image_name(field, ""));
+  CHECK_FALSE(set_image_name(field, nullptr));
+
+  // An application without a profile has no encoding.
+  HelloAckMsg half = plain;
+  REQUIRE(set_image_name(half.application, "tiger"));
+  std::array<std::uint8_t, kMaxPayload> payload{};
+  CHECK(encode(half, payload) == 0);
+
+  // Refused: a name of length 0 or beyond kMaxImageName, a NUL inside a
+  // name, a missing profile, and any cut or trailing byte.
+  Frame bad = f;
+  bad.payload[17] = 0;
+  CHECK(decode(bad, out) == Status::invalid_argument);
+  bad = f;
+  bad.payload[17] = static_cast<std::uint8_t>(kMaxImageName + 1);
+  CHECK(decode(bad, out) == Status::invalid_argument);
+  bad = f;
+  bad.payload[19] = 0;  // inside "tiger"
+  CHECK(decode(bad, out) == Status::invalid_argument);
+  for (std::size_t length = 18; length <= f.length + 1u; ++length) {
+    if (length == f.length) continue;
+    Frame cut = f;
+    cut.length = static_cast<std::uint8_t>(length);
+    CHECK(decode(cut, out) == Status::invalid_argument);
+  }
+}

@@ -2,6 +2,7 @@
 // frames with garbage, a truncated frame and a repeated tick among them.
 #include <doctest/doctest.h>
 
+#include <string>
 #include <vector>
 
 #include "alloc_guard.hpp"
@@ -77,7 +78,7 @@ TEST_CASE("the firmware loop answers hello and ticks, ignores garbage and repeat
   int code = -1;
   {
     test::AllocationGuard guard;
-    code = runner.run();
+    code = runner.run("beacon");
     CHECK(guard.allocations() == 0);
   }
   CHECK(code == 0);
@@ -99,6 +100,9 @@ TEST_CASE("the firmware loop answers hello and ticks, ignores garbage and repeat
       REQUIRE(link::decode(f, ack) == Status::ok);
       CHECK(ack.particles == 32);
       CHECK(ack.workspace_bytes == LinkRunner<beacon::McuFirmware>::workspace_bytes());
+      // The image's names: the application the runner was given, the profile's own.
+      CHECK(std::string(ack.application.data()) == "beacon");
+      CHECK(std::string(ack.profile.data()) == "mcu");
       ++acks;
     } else if (f.type == static_cast<std::uint8_t>(link::MessageType::telemetry)) {
       ++telemetry;

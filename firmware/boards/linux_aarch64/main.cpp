@@ -105,5 +105,5 @@ int main() {
       write_stderr("firmware: the worker threads did not start; planning on one thread\n");
     }
   }
-  return g_runner.run();
+  return g_runner.run(sextant::firmware::kImageApplication);
 }

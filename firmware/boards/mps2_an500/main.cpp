@@ -66,5 +66,5 @@ int main() {
   sextant::set_panic_handler(board_panic);
   g_uart.enable();
   g_timer.start();
-  return g_runner.run();
+  return g_runner.run(sextant::firmware::kImageApplication);
 }

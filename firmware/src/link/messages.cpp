@@ -14,6 +14,27 @@ Status finish(const ByteReader& r) { return r.finished() ? Status::ok : Status::
 
 // A hello's payload without the optional planning deadline: seed and max_steps.
 constexpr std::size_t kHelloBaseSize = 8 + 4;
+// A hello_ack's payload without the image's names: the version and four counts.
+constexpr std::size_t kHelloAckBaseSize = 1 + 4 * 4;
+
+// A name: its length (1 to kMaxImageName), then its characters (no NUL).
+void put_name(ByteWriter& w, const std::array<char, kMaxImageName + 1>& name) {
+  std::size_t n = 0;
+  while (n < kMaxImageName && name[n] != '\0') ++n;
+  w.u8(static_cast<std::uint8_t>(n));
+  for (std::size_t i = 0; i < n; ++i) w.u8(static_cast<std::uint8_t>(name[i]));
+}
+void get_name(ByteReader& r, std::array<char, kMaxImageName + 1>& name) {
+  const std::size_t n = r.u8();
+  if (n == 0 || n > kMaxImageName) {
+    r.fail();
+    return;
+  }
+  for (std::size_t i = 0; r.ok() && i < n; ++i) {
+    name[i] = static_cast<char>(r.u8());
+    if (name[i] == '\0') r.fail();
+  }
+}
 
 }  // namespace
 
@@ -39,6 +60,18 @@ Status decode(const Frame& f, HelloMsg& m) {
   return Status::ok;
 }
 
+bool set_image_name(std::array<char, kMaxImageName + 1>& field, const char* name) {
+  field = {};
+  if (name == nullptr) return false;
+  std::size_t n = 0;
+  while (name[n] != '\0') {
+    if (++n > kMaxImageName) return false;
+  }
+  if (n == 0) return false;
+  for (std::size_t i = 0; i < n; ++i) field[i] = name[i];
+  return true;
+}
+
 std::size_t encode(const HelloAckMsg& m, std::span<std::uint8_t> out) {
   ByteWriter w(out);
   w.u8(m.protocol_version);
@@ -46,6 +79,11 @@ std::size_t encode(const HelloAckMsg& m, std::span<std::uint8_t> out) {
   w.u32(m.obs_samples);
   w.u32(m.depth);
   w.u32(m.workspace_bytes);
+  if (m.application[0] != '\0') {
+    if (m.profile[0] == '\0') return 0;
+    put_name(w, m.application);
+    put_name(w, m.profile);
+  }
   return finish(w);
 }
 Status decode(const Frame& f, HelloAckMsg& m) {
@@ -57,6 +95,10 @@ Status decode(const Frame& f, HelloAckMsg& m) {
   v.obs_samples = r.u32();
   v.depth = r.u32();
   v.workspace_bytes = r.u32();
+  if (f.length > kHelloAckBaseSize) {
+    get_name(r, v.application);
+    get_name(r, v.profile);
+  }
   if (finish(r) != Status::ok) return Status::invalid_argument;
   m = v;
   return Status::ok;

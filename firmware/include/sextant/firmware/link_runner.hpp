@@ -58,7 +58,11 @@ class LinkRunner {
         loop_(adapter, config_, planner_, hal::Hal<typename Adapter::Reading>{sensor_, board_, board_, board_},
               plan_clock != nullptr ? *plan_clock : static_cast<const hal::Clock&>(board_)) {}
 
-  int run() {
+  // `application`: the name the application registered for the images
+  // (firmware/image.hpp's kImageApplication), which each hello_ack carries
+  // with the profile's kName so that the host can refuse an image of another
+  // application; null sends neither (the ack of an image before the names).
+  int run(const char* application = nullptr) {
     bool started = false;
     for (;;) {
       switch (board_.wait()) {
@@ -73,6 +77,10 @@ class LinkRunner {
           ack.obs_samples = static_cast<std::uint32_t>(config_.planner.obs_samples);
           ack.depth = static_cast<std::uint32_t>(config_.planner.depth);
           ack.workspace_bytes = static_cast<std::uint32_t>(workspace_bytes());
+          if (link::set_image_name(ack.application, application) &&
+              !link::set_image_name(ack.profile, Firmware::kName)) {
+            ack.application = {};  // a profile name the ack cannot carry: neither travels
+          }
           board_.send_hello_ack(ack);
           if (!started) {
             board_.log(hal::LogLevel::error, "mission settings out of range: not started");

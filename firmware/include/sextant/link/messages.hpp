@@ -52,13 +52,28 @@ struct HelloMsg {
   std::uint64_t plan_budget_us = 0;
 };
 
+// The longest application or profile name a hello_ack carries.
+inline constexpr std::size_t kMaxImageName = 15;
+
 struct HelloAckMsg {
   std::uint8_t protocol_version = kProtocolVersion;
   std::uint32_t particles = 0;        // the firmware's profile: filter particles N
   std::uint32_t obs_samples = 0;      // planner observation samples C
   std::uint32_t depth = 0;            // planner depth
   std::uint32_t workspace_bytes = 0;  // sizeof the mission's whole state
+  // Which application and firmware profile the image runs (NUL-terminated,
+  // each 1 to kMaxImageName characters), so that a host flying another
+  // problem refuses the image instead of sending it readings it would
+  // misread. The pair travels only when the application is named (17 bytes
+  // without it, the ack of an image built before the field, which ran
+  // beacon); a named application with an empty profile cannot be encoded.
+  std::array<char, kMaxImageName + 1> application{};
+  std::array<char, kMaxImageName + 1> profile{};
 };
+
+// Copies `name` into an ack's name field; false (the field left empty) when
+// it is null, empty or longer than kMaxImageName.
+bool set_image_name(std::array<char, kMaxImageName + 1>& field, const char* name);
 
 inline constexpr std::size_t kMaxReadingBytes = 64;
 

@@ -3,3 +3,5 @@
 // this library's build rather than a user's. The concept is checked in the
 // header itself.
 #include "sextant/tiger/tiger_model.hpp"
+// The firmware profile too: the images compile it under the same flags.
+#include "sextant/tiger/firmware_profiles.hpp"

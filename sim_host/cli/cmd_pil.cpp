@@ -9,6 +9,8 @@
 //                        (a quick check of the link path).
 // Before the hello, the scenario's mission is uploaded over the link
 // (link/mission_upload.hpp); the firmware flies it from that hello on.
+// A problem whose world is its model (--problem tiger) flies its own
+// application's image on that world instead (model_pil.hpp).
 // Same JSON as `sextant run` (docs/cli.md), plus the firmware's planning
 // times from its telemetry, and on mps2-an500 (qemu -icount) the
 // instructions per planning session (plan_instructions.hpp).
@@ -63,7 +65,27 @@ int cmd_pil(int argc, char** argv) {
   if (const std::optional<int> code = parse_arguments(app, argc, argv)) return *code;
 
   return run_guarded("pil", [&]() -> int {
-    (void)closed_loop_problem(problem, "pil");
+    const Problem& chosen = closed_loop_problem(problem, "pil", false, true);
+    // Whole microseconds on the image's clock; a positive deadline below 1 us is 1 us.
+    const std::uint64_t plan_budget_us =
+        deadline_ms > 0.0 ? std::max<std::uint64_t>(1, std::llround(deadline_ms * 1000.0)) : 0;
+    if (!chosen.closed_loop) {
+      // The problem's image flies on a world that is its model (model_pil.hpp).
+      const beacon::host::FaultFlags& f = fault_flags;
+      if (f.dropout || f.outlier || f.nan || f.stuck || f.delay || f.delay_steps) {
+        throw UsageError("--dropout/--outliers/--nan/--stuck/--delay: the beacon sensor's faults; the " +
+                         std::string(chosen.name) + " mission reads its model's observations unfaulted");
+      }
+      PilOptions po;
+      po.target = target;
+      po.firmware_path = firmware_path;
+      po.steps = steps > 0 ? steps : 10;
+      po.seed = seed;
+      po.timeout_s = timeout_s;
+      po.plan_budget_us = plan_budget_us;
+      po.json = json;
+      return chosen.pil_model(ProblemInput{scenario_path, ""}, po);
+    }
     beacon::host::ScenarioFile file;
     if (!scenario_path.empty()) file = beacon::host::read_scenario(scenario_path);
     std::vector<std::uint8_t> mission = mission_for_images(file);
@@ -75,9 +97,7 @@ int cmd_pil(int argc, char** argv) {
     const std::filesystem::path firmware = firmware_image(target, firmware_path);
     RemoteOptions remote_options;
     remote_options.timeout_s = timeout_s;
-    // Whole microseconds on the image's clock; a positive deadline below 1 us is 1 us.
-    if (deadline_ms > 0.0)
-      remote_options.plan_budget_us = std::max<std::uint64_t>(1, std::llround(deadline_ms * 1000.0));
+    remote_options.plan_budget_us = plan_budget_us;
     RemoteFirmware remote(emulator_command(target, firmware), target, std::move(mission), remote_options);
     const beacon::host::LoopResult result = beacon::host::run_closed_loop(file.scenario, options, remote);
     nlohmann::json out = beacon::host::loop_result_json(result, remote.describe());

@@ -17,7 +17,7 @@ int cmd_problems(int argc, char** argv) {
     for (const Problem& p : problems()) {
       nlohmann::json commands = {"plan"};
       if (p.closed_loop || p.run_model != nullptr) commands.push_back("run");
-      if (p.closed_loop) commands.push_back("pil");
+      if (p.closed_loop || p.pil_model != nullptr) commands.push_back("pil");
       list.push_back({{"name", p.name}, {"summary", p.summary}, {"inputs", p.inputs}, {"commands", commands}});
     }
     print_json({{"problems", list}});
@@ -26,7 +26,7 @@ int cmd_problems(int argc, char** argv) {
   for (const Problem& p : problems()) {
     std::printf("%-10s %s\n%-10s   input: %s; commands: plan%s\n", std::string(p.name).c_str(),
                 std::string(p.summary).c_str(), "", std::string(p.inputs).c_str(),
-                p.closed_loop ? ", run, pil" : (p.run_model != nullptr ? ", run" : ""));
+                p.closed_loop || p.pil_model != nullptr ? ", run, pil" : (p.run_model != nullptr ? ", run" : ""));
   }
   return kExitOk;
 }

@@ -203,7 +203,7 @@ int cmd_run(int argc, char** argv) {
       // The problem flies on a board whose world is its model: the beacon
       // world's options do not apply.
       if (!out_dir.empty()) throw UsageError("--out: the " + std::string(chosen.name) + " mission writes no plots");
-      if (profile != "default")
+      if (profile != "default" && chosen.run_model_mcu == nullptr)
         throw UsageError("--profile: the " + std::string(chosen.name) + " mission takes the planner flags");
       const beacon::host::FaultFlags& f = fault_flags;
       if (f.dropout || f.outlier || f.nan || f.stuck || f.delay || f.delay_steps) {
@@ -211,6 +211,7 @@ int cmd_run(int argc, char** argv) {
                          std::string(chosen.name) + " mission reads its model's observations unfaulted");
       }
       const ProblemInput input{scenario_path, pomdp_path};
+      if (profile == "mcu") return chosen.run_model_mcu(input, o, steps > 0 ? steps : 10);
       return chosen.run_model(input, o, steps > 0 ? steps : 10);
     }
     if (!pomdp_path.empty()) throw UsageError("--pomdp: the beacon mission reads a --scenario, not a .POMDP file");

@@ -23,12 +23,14 @@ namespace sextant::cli {
 
 // P: the planner's and the filter's capacities (the default profile unless
 // the problem has its own); filter_particles: the filter's size, 0 for
-// --particles. A model with terminal(x) ends the mission when the true state
-// is terminal (nothing is left to earn there).
+// --particles. `fixed`: the whole mission's settings instead of the planner
+// flags and filter_particles (`--profile mcu`: a firmware profile's config(),
+// with o.planner naming its planner). A model with terminal(x) ends the
+// mission when the true state is terminal (nothing is left to earn there).
 template <model::GenerativeModel Model, typename InitialState, typename P = Profile>
 int run_model_mission(const std::string& problem, const Model& model, InitialState initial,
                       const typename Model::State& truth, const SparseCliOptions& o, int steps,
-                      int filter_particles = 0) {
+                      int filter_particles = 0, const firmware::MissionConfig* fixed = nullptr) {
   if (o.deadline_ms > 0.0) {
     throw UsageError("--deadline-ms: the " + problem +
                      " mission runs on simulated time (its board's clock stands "
@@ -42,6 +44,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
   firmware::MissionConfig config;
   config.planner = to_params(o);
   config.filter_particles = filter_particles > 0 ? filter_particles : o.particles;
+  if (fixed != nullptr) config = *fixed;
 
   std::vector<int> actions;
   double total = 0.0, discounted = 0.0, discount = 1.0, planning_s = 0.0;

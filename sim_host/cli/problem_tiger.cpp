@@ -1,9 +1,11 @@
 // Tiger for `sextant plan`: the hand-written generative model of apps/tiger
 // (the smallest example of the model interface), from the uniform belief.
 #include "cli_common.hpp"
+#include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
+#include "sextant/tiger/firmware_profiles.hpp"
 #include "sextant/tiger/tiger_model.hpp"
 #include "suite_runner.hpp"
 
@@ -35,8 +37,31 @@ int run_tiger(const ProblemInput& input, const SparseCliOptions& o, int steps) {
     throw UsageError("--problem tiger: takes no --scenario or --pomdp (the model is fixed; see apps/tiger)");
   }
   static const tiger::TigerModel model;
-  const auto uniform = [](const RandomStream& stream, std::uint32_t i) { return static_cast<int>(stream.below(i, 2)); };
-  return run_model_mission("tiger", model, uniform, tiger::kTigerLeft, o, steps);
+  return run_model_mission("tiger", model, tiger::UniformTiger{}, tiger::kTigerLeft, o, steps);
+}
+
+// `run --profile mcu`: what the tiger image runs (tiger::McuFirmware), in
+// process; the planner flags do not apply.
+int run_tiger_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  if (!input.pomdp.empty() || !input.scenario.empty()) {
+    throw UsageError("--problem tiger: takes no --scenario or --pomdp (the model is fixed; see apps/tiger)");
+  }
+  using Firmware = tiger::McuFirmware;
+  static const tiger::TigerModel model;
+  SparseCliOptions image = o;
+  image.planner = "adaptive";  // Firmware::Planner
+  static constexpr firmware::MissionConfig kConfig = Firmware::config();
+  return run_model_mission<tiger::TigerModel, tiger::UniformTiger, Firmware::Profile>(
+      "tiger", model, tiger::UniformTiger{}, tiger::kTigerLeft, image, steps, 0, &kConfig);
+}
+
+// `pil --problem tiger`: the tiger image behind the link, the model's world on the host.
+int pil_tiger(const ProblemInput& input, const PilOptions& o) {
+  if (!input.pomdp.empty() || !input.scenario.empty()) {
+    throw UsageError("--problem tiger: takes no --scenario or --pomdp (the model is fixed; see apps/tiger)");
+  }
+  static const tiger::TigerModel model;
+  return pil_model_mission<tiger::McuFirmware>("tiger", "tiger", model, tiger::kTigerLeft, o);
 }
 
 // The suite's Tiger: episodes of 20 steps from a tiger placed by the seed
@@ -46,7 +71,7 @@ std::vector<SuiteRow> suite_tiger(const SuiteOptions& o) {
   SuiteProblem<tiger::TigerModel> p;
   p.name = "tiger";
   p.model = &model;
-  p.sample_initial = [](const RandomStream& stream, std::uint32_t i) { return static_cast<int>(stream.below(i, 2)); };
+  p.sample_initial = tiger::UniformTiger{};
   p.depth = 2;
   p.obs_samples = 10;
   p.particles = 30;

@@ -13,7 +13,7 @@ std::span<const Problem> problems() {
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
        "--pomdp FILE (required)", false, plan_tabular, run_tabular},
       {"tiger", "the Tiger problem as a hand-written generative model (apps/tiger): listen or open a door",
-       "none (the model is fixed)", false, plan_tiger, run_tiger, suite_tiger},
+       "none (the model is fixed)", false, plan_tiger, run_tiger, suite_tiger, pil_tiger, run_tiger_mcu},
       {"lightdark", "LightDark1D of POMDPModels.jl (apps/lightdark): localise in the light, walk home, declare",
        "none (the model is fixed)", false, plan_lightdark, run_lightdark, suite_lightdark},
       {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
@@ -57,9 +57,12 @@ void add_problem_option(CLI::App& app, std::string& problem) {
       ->check(CLI::IsMember(problem_names()));
 }
 
-const Problem& closed_loop_problem(const std::string& name, const char* command, bool model_world_ok) {
+const Problem& closed_loop_problem(const std::string& name, const char* command, bool model_world_ok,
+                                   bool model_image_ok) {
   const Problem& p = chosen_problem(name.empty() ? std::string("beacon") : name, ProblemInput{});
-  const auto flies = [&](const Problem& q) { return q.closed_loop || (model_world_ok && q.run_model != nullptr); };
+  const auto flies = [&](const Problem& q) {
+    return q.closed_loop || (model_world_ok && q.run_model != nullptr) || (model_image_ok && q.pil_model != nullptr);
+  };
   if (!flies(p)) {
     std::string with;
     for (const Problem& q : problems()) {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pil_options.hpp"
 #include "sparse_cli.hpp"
 #include "suite_types.hpp"
 
@@ -34,6 +35,12 @@ struct Problem {
   // problem's model, one row per planner (suite_runner.hpp); nullptr keeps
   // the problem out of the suite.
   std::vector<SuiteRow> (*suite)(const SuiteOptions& options) = nullptr;
+  // `sextant pil` on the application's firmware image, the world being the
+  // model on the host (cli/model_pil.hpp); nullptr when no image flies it.
+  int (*pil_model)(const ProblemInput& input, const PilOptions& options) = nullptr;
+  // `sextant run --profile mcu`: the image's settings in process, the same
+  // actions as pil_model for the same seed; nullptr: run takes the planner flags only.
+  int (*run_model_mcu)(const ProblemInput& input, const SparseCliOptions& options, int steps) = nullptr;
 };
 
 std::span<const Problem> problems();
@@ -45,8 +52,10 @@ const Problem& chosen_problem(const std::string& name, const ProblemInput& input
 // Registers --problem on a command that flies missions (`run`, `pil`).
 void add_problem_option(CLI::App& app, std::string& problem);
 // The problem a mission command names; UsageError when it has no closed loop
-// (for `run`, a model-world loop counts: `model_world_ok`).
-const Problem& closed_loop_problem(const std::string& name, const char* command, bool model_world_ok = false);
+// (for `run`, a model-world loop counts: `model_world_ok`; for `pil`, a
+// model-world image: `model_image_ok`).
+const Problem& closed_loop_problem(const std::string& name, const char* command, bool model_world_ok = false,
+                                   bool model_image_ok = false);
 
 // The entries (one file each).
 int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
@@ -59,6 +68,8 @@ int plan_rocksample11_east(const ProblemInput& input, const SparseCliOptions& op
 int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_tiger(const SuiteOptions& options);
+int run_tiger_mcu(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int pil_tiger(const ProblemInput& input, const PilOptions& options);
 int plan_lightdark(const ProblemInput& input, const SparseCliOptions& options);
 int run_lightdark(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_lightdark(const SuiteOptions& options);

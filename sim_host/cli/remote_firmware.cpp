@@ -31,7 +31,7 @@ RemoteFirmware::~RemoteFirmware() { kill_child(); }
 
 void RemoteFirmware::start(std::uint64_t seed, std::uint32_t max_steps) {
   if (pid_ < 0) spawn();
-  upload();
+  const bool uploaded = upload();
   send(link::HelloMsg{seed, max_steps, options_.plan_budget_us});
   link::Frame f = wait_for(link::MessageType::hello_ack, "hello_ack");
   if (link::decode(f, ack_) != Status::ok) throw std::runtime_error("pil: malformed hello_ack from the firmware");
@@ -39,6 +39,21 @@ void RemoteFirmware::start(std::uint64_t seed, std::uint32_t max_steps) {
     throw std::runtime_error("pil: firmware speaks link protocol " + std::to_string(ack_.protocol_version) +
                              ", the host " + std::to_string(link::kProtocolVersion));
   }
+  if (application() != options_.application) {
+    throw std::runtime_error("pil: the firmware runs the " + application() + " application (profile " + profile() +
+                             "), not " + options_.application + ": give --firmware the " + options_.application +
+                             " image");
+  }
+  if (!uploaded)
+    throw std::runtime_error("pil: the firmware refused the mission: " +
+                             std::string(link::to_string(link::MissionResult::not_supported)));
+}
+
+std::string RemoteFirmware::application() const {
+  return ack_.application[0] != '\0' ? std::string(ack_.application.data()) : std::string("beacon");
+}
+std::string RemoteFirmware::profile() const {
+  return ack_.profile[0] != '\0' ? std::string(ack_.profile.data()) : std::string("mcu");
 }
 
 beacon::host::CycleOutput RemoteFirmware::cycle(const link::TickMsg& tick) {
@@ -85,7 +100,8 @@ void RemoteFirmware::shutdown() {
 
 nlohmann::json RemoteFirmware::describe() const {
   return {
-      {"profile", "mcu"},
+      {"application", application()},
+      {"profile", profile()},
       {"planner", "adaptive"},
       {"particles", ack_.particles},
       {"obs_samples", ack_.obs_samples},
@@ -97,7 +113,10 @@ nlohmann::json RemoteFirmware::describe() const {
 }
 
 // Sends the mission in chunks and waits for the firmware's one answer.
-void RemoteFirmware::upload() {
+// False when the image takes no missions: start() then asks its hello_ack
+// which application it runs, the likelier mistake to report.
+bool RemoteFirmware::upload() {
+  if (mission_.empty()) return true;
   const std::size_t chunks = link::mission_chunk_count(mission_.size());
   if (chunks == 0) throw std::runtime_error("pil: the mission does not fit an upload");
   for (std::size_t i = 0; i < chunks; ++i) send(link::mission_chunk(mission_, beacon::kMissionFormat, 1, i));
@@ -105,7 +124,8 @@ void RemoteFirmware::upload() {
   if (link::decode(wait_for(link::MessageType::mission_ack, "mission_ack"), ack) != Status::ok) {
     throw std::runtime_error("pil: malformed mission_ack from the firmware");
   }
-  if (ack.result == link::MissionResult::accepted) return;
+  if (ack.result == link::MissionResult::accepted) return true;
+  if (ack.result == link::MissionResult::not_supported) return false;
   std::string why = std::string("pil: the firmware refused the mission: ") + link::to_string(ack.result);
   if (ack.result == link::MissionResult::rejected_field) {
     const beacon::MissionField field = beacon::field_from_id(ack.field);
@@ -241,10 +261,19 @@ fs::path default_firmware(const std::string& target) {
   return self.parent_path() / "sextant_firmware_linux";
 }
 
-fs::path firmware_image(const std::string& target, const std::string& path) {
-  const fs::path firmware = path.empty() ? default_firmware(target) : fs::path(path);
+fs::path default_firmware(const std::string& target, const std::string& application) {
+  fs::path image = default_firmware(target);
+  if (application == "beacon") return image;
+  const std::string extension = image.extension().string();
+  image.replace_filename(image.stem().string() + "_" + application + extension);
+  return image;
+}
+
+fs::path firmware_image(const std::string& target, const std::string& path, const std::string& application) {
+  const fs::path firmware = path.empty() ? default_firmware(target, application) : fs::path(path);
   if (!fs::is_regular_file(firmware)) {
-    throw InputError(firmware.string() + ": firmware: expected the " + target + " image (build it: cmake --preset " +
+    throw InputError(firmware.string() + ": firmware: expected the " + target + " image" +
+                     (application == "beacon" ? std::string() : " of " + application) + " (build it: cmake --preset " +
                      (target == "mps2-an500" ? "cortex-m7"
                       : target == "aarch64"  ? "aarch64"
                                              : "host-debug") +

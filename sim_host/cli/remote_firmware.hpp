@@ -31,11 +31,16 @@ struct RemoteOptions {
   // The planning deadline per cycle sent with each hello, on the image's
   // planning clock; 0: none sent, the image's profile keeps its own.
   std::uint64_t plan_budget_us = 0;
+  // The application the image must run (its hello_ack's name): start()
+  // refuses another, naming both, before any tick. An image whose ack names
+  // none was built before the names and runs beacon.
+  std::string application = "beacon";
 };
 
 class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
  public:
-  // `mission`: the bytes of the mission codec, uploaded before every hello.
+  // `mission`: the bytes of the mission codec, uploaded before every hello
+  // (empty: none, for an application that takes no missions).
   RemoteFirmware(std::vector<std::string> argv, std::string target, std::vector<std::uint8_t> mission,
                  RemoteOptions options);
   ~RemoteFirmware() override;
@@ -47,13 +52,17 @@ class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
   void stop() override;
   nlohmann::json describe() const override;
 
+  // What the image said it runs in its last hello_ack (beacon and mcu for
+  // an image that names neither).
+  [[nodiscard]] std::string application() const;
+  [[nodiscard]] std::string profile() const;
   // Sends the shutdown, waits for the image to exit 0 (throws otherwise).
   void shutdown();
   // What the image wrote on stderr (capture_stderr, after shutdown).
   [[nodiscard]] const std::string& child_stderr() const { return child_stderr_; }
 
  private:
-  void upload();
+  bool upload();
   void spawn();
   void kill_child();
   template <typename Message>
@@ -83,7 +92,8 @@ class RemoteFirmware final : public beacon::host::FirmwareEndpoint {
 std::filesystem::path default_firmware(const std::string& target);
 // `path` (or the default when empty), checked to exist: InputError naming
 // the preset to build otherwise.
-std::filesystem::path firmware_image(const std::string& target, const std::string& path);
+std::filesystem::path firmware_image(const std::string& target, const std::string& path,
+                                     const std::string& application = "beacon");
 // How to start the image: the emulator's command line, or the image itself.
 // The M7 image runs under qemu's -icount shift=0: virtual time advances by
 // 1 ns per instruction executed, so the image's board timer (its planning

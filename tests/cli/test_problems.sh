@@ -72,8 +72,10 @@ expect_contains "$SCRATCH/err" "problems with one: beacon"
 # cli/model_run.hpp): tiger and tabular fly `run`; the same seed gives the
 # same actions, and the Tiger's robot listens before it opens a door.
 expect_exit 0 problems --json
-json_get '[p["commands"] for p in d["problems"] if p["name"] == "tiger"][0] == ["plan", "run"]' | grep -q True \
-  || fail "tiger flies run"
+json_get '[p["commands"] for p in d["problems"] if p["name"] == "tiger"][0] == ["plan", "run", "pil"]' \
+  | grep -q True || fail "tiger flies run and pil"
+json_get '[p["commands"] for p in d["problems"] if p["name"] == "tabular"][0] == ["plan", "run"]' | grep -q True \
+  || fail "tabular flies run"
 mission=(--depth 2 --obs-samples 10 --particles 30 --seed 5 --steps 8 --json)
 expect_exit 0 run --problem tiger "${mission[@]}"
 cp "$SCRATCH/out" "$SCRATCH/tiger_run.json"

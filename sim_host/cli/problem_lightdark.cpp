@@ -4,9 +4,11 @@
 // and open-loop on the model with its terminal value (rows "...+h"): the same
 // problem, with the known-position value at the planners' frontier.
 #include "cli_common.hpp"
+#include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
+#include "sextant/lightdark/firmware_profiles.hpp"
 #include "sextant/lightdark/lightdark1d.hpp"
 #include "suite_runner.hpp"
 
@@ -24,9 +26,7 @@ void refuse_inputs(const ProblemInput& input) {
 }
 
 // Draw i of b0 = N(2, 3^2).
-LightDarkState draw_start(const RandomStream& stream, std::uint32_t i) {
-  return LightDarkState{lightdark::kStartMean + lightdark::kStartStd * stream.normal(i), 0, 0};
-}
+LightDarkState draw_start(const RandomStream& stream, std::uint32_t i) { return lightdark::StartDraw{}(stream, i); }
 
 constexpr std::uint64_t kStartKey = 0x11D4A4Bull;
 
@@ -56,6 +56,28 @@ int run_lightdark(const ProblemInput& input, const SparseCliOptions& o, int step
   static const LightDark1D model;
   const LightDarkState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
   return run_model_mission("lightdark", model, draw_start, truth, o, steps);
+}
+
+// `run --profile mcu`: what the lightdark image runs (lightdark::McuFirmware),
+// in process, from the same true start; the planner flags do not apply.
+int run_lightdark_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  refuse_inputs(input);
+  using Firmware = lightdark::McuFirmware;
+  static const LightDark1D model;
+  const LightDarkState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  SparseCliOptions image = o;
+  image.planner = "adaptive";  // Firmware::Planner
+  static constexpr firmware::MissionConfig kConfig = Firmware::config();
+  return run_model_mission<LightDark1D, lightdark::StartDraw, Firmware::Profile>(
+      "lightdark", model, lightdark::StartDraw{}, truth, image, steps, 0, &kConfig);
+}
+
+// `pil --problem lightdark`: the lightdark image behind the link, the model's world on the host.
+int pil_lightdark(const ProblemInput& input, const PilOptions& o) {
+  refuse_inputs(input);
+  static const LightDark1D model;
+  const LightDarkState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return pil_model_mission<lightdark::McuFirmware>("lightdark", "lightdark", model, truth, o);
 }
 
 namespace {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sextant pil --problem tiger: the tiger image (next to this sextant) flies on
+# sextant pil --problem tiger (and lightdark): the tiger image (next to this sextant) flies on
 # a world that is the model, on the host, and gives the actions of the same
 # mission in process with the image's settings (run --profile mcu); an image
 # of another application is refused before any tick, both named (docs/cli.md).
@@ -26,6 +26,20 @@ for seed in 1 5; do
 done
 # The comparison must be able to fail: the actions depend on the seed.
 [[ "${flown[0]}" != "${flown[1]}" ]] || fail "seeds 1 and 5 fly the same actions: the comparison shows nothing"
+# LightDark1D, whose reading is a double: the same actions and reward as in process.
+lightdark_image="$dir/sextant_firmware_linux_lightdark"
+[[ -x "$lightdark_image" ]] || fail "the native lightdark firmware $lightdark_image is not built"
+for seed in 1 2; do
+  expect_exit 0 pil --problem lightdark --target native --seed "$seed" --steps 16 --json
+  expect_contains "$SCRATCH/out" '"application":"lightdark"'
+  pil=$(extract "$SCRATCH/out")
+  expect_exit 0 run --problem lightdark --profile mcu --seed "$seed" --steps 16 --json
+  run=$(extract "$SCRATCH/out")
+  [[ -n "$pil" && "$pil" == "$run" ]] || fail "lightdark seed $seed: pil and run --profile mcu differ: $pil vs $run"
+done
+expect_exit 1 pil --problem lightdark --target native --firmware "$tiger_image" --steps 3
+expect_contains "$SCRATCH/err" "the firmware runs the tiger application (profile mcu), not lightdark"
+
 # Every action is one of Tiger's three, and a planned cycle was timed by the image.
 expect_exit 0 pil --problem tiger --target native --seed 2 --steps 6 --json
 grep -qE '"actions":\[([012],?)+\]' "$SCRATCH/out" || fail "actions outside Tiger's: $(cat "$SCRATCH/out")"
@@ -44,7 +58,7 @@ expect_exit 2 pil --problem tiger --target native --scenario "$SEXTANT_SOURCE_DI
 expect_exit 2 pil --problem tiger --target native --dropout 0.1
 # A problem with no image: a usage error naming those that have one.
 expect_exit 2 pil --problem tabular --target native
-expect_contains "$SCRATCH/err" "problems with one: beacon, tiger"
+expect_contains "$SCRATCH/err" "problems with one: beacon, tiger, lightdark"
 # sextant problems lists pil among tiger's commands.
 expect_exit 0 problems --json
 grep -qF '"commands":["plan","run","pil"],"inputs":"none (the model is fixed)","name":"tiger"' "$SCRATCH/out" ||

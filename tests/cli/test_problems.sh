@@ -66,7 +66,7 @@ expect_contains "$SCRATCH/err" "needs a Cassandra .POMDP file"
 expect_exit 2 run --problem tiger --dropout 0.5
 expect_contains "$SCRATCH/err" "unfaulted"
 expect_exit 2 pil --problem tabular --target native
-expect_contains "$SCRATCH/err" "problems with one: beacon"
+expect_contains "$SCRATCH/err" "problems with one: beacon, tiger, lightdark"
 
 # A mission on a board whose world is the model (the firmware's mission loop,
 # cli/model_run.hpp): tiger and tabular fly `run`; the same seed gives the

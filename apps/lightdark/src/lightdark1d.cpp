@@ -10,3 +10,5 @@ static_assert(model::GenerativeModel<LightDark1DWithTerminalValue>);
 static_assert(model::HasTerminalValue<LightDark1DWithTerminalValue>);
 
 }  // namespace sextant::lightdark
+// The firmware profile too: the images compile it under the same flags.
+#include "sextant/lightdark/firmware_profiles.hpp"

@@ -79,7 +79,11 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
     add_test(NAME targets_same_actions_lightdark_x86_aarch64_m7 COMMAND ${here}/compare_model_actions.sh
              ${host_sextant} lightdark ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux_lightdark
              $<TARGET_FILE:sextant_firmware_mps2_an500_lightdark>)
-    set_tests_properties(targets_same_actions_lightdark_x86_aarch64_m7 PROPERTIES LABELS targets SKIP_RETURN_CODE 77)
+    add_test(NAME targets_nm_firmware_lightdark_links_no_heap
+             COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:sextant_firmware_mps2_an500_lightdark>)
+    set_tests_properties(targets_same_actions_lightdark_x86_aarch64_m7 targets_nm_firmware_lightdark_links_no_heap
+                         PROPERTIES LABELS targets)
+    set_tests_properties(targets_same_actions_lightdark_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
   endif()
   set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_icount_board_timer
                        targets_size_report

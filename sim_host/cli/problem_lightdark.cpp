@@ -37,14 +37,9 @@ int plan_lightdark(const ProblemInput& input, const SparseCliOptions& o) {
   static const LightDark1D model;
   // b0: N draws from N(2, 3^2), equally weighted, from the seed.
   sparse::ParticleBelief<LightDarkState, Profile::kMaxParticles> root;
-  const auto n = static_cast<std::size_t>(o.particles);
-  root.set_size(n);
   const RandomStream stream(o.seed, kStartKey, Purpose::problem);
-  for (std::size_t i = 0; i < n; ++i) {
-    root.state(i) = draw_start(stream, static_cast<std::uint32_t>(i));
-    root.set_log_weight(i, 0.0);
-  }
-  (void)root.normalise();
+  (void)root.assign_drawn(static_cast<std::size_t>(o.particles),
+                          [&](std::size_t i) { return draw_start(stream, static_cast<std::uint32_t>(i)); });
   return plan_session(model, root, o);
 }
 

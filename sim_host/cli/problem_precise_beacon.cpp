@@ -44,14 +44,9 @@ int plan_precise_beacon(const ProblemInput& input, const SparseCliOptions& o) {
   refuse_inputs(input);
   static const PreciseBeaconModel model;
   sparse::ParticleBelief<PbState, PreciseBeaconProfile::kMaxParticles> root;
-  const auto n = static_cast<std::size_t>(o.particles);
-  root.set_size(n);
   const RandomStream stream(o.seed, kStartKey, Purpose::problem);
-  for (std::size_t i = 0; i < n; ++i) {
-    root.state(i) = draw_start(stream, static_cast<std::uint32_t>(i));
-    root.set_log_weight(i, 0.0);
-  }
-  (void)root.normalise();
+  (void)root.assign_drawn(static_cast<std::size_t>(o.particles),
+                          [&](std::size_t i) { return draw_start(stream, static_cast<std::uint32_t>(i)); });
   return plan_session<PreciseBeaconModel, PreciseBeaconProfile>(model, root, o);
 }
 

@@ -31,12 +31,7 @@ int plan_on(const Model& model, const ProblemInput& input, const char* name, con
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
   static_assert(kConfigs <= RockSampleProfile::kMaxParticles);
   static sparse::ParticleBelief<rocksample::State, RockSampleProfile::kMaxParticles> root;
-  root.set_size(kConfigs);
-  for (std::uint32_t i = 0; i < kConfigs; ++i) {
-    root.state(i) = model.start(static_cast<std::uint16_t>(i));
-    root.set_log_weight(i, 0.0);
-  }
-  (void)root.normalise();
+  (void)root.assign_drawn(kConfigs, [&](std::size_t i) { return model.start(static_cast<std::uint16_t>(i)); });
   return plan_session<Model, RockSampleProfile>(model, root, o);
 }
 

@@ -19,13 +19,7 @@ int plan_tiger(const ProblemInput& input, const SparseCliOptions& o) {
   // b0 uniform: the N particles split evenly, equally weighted (an odd N
   // puts the extra particle on tiger-left).
   sparse::ParticleBelief<int, Profile::kMaxParticles> root;
-  const auto n = static_cast<std::size_t>(o.particles);
-  root.set_size(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    root.state(i) = static_cast<int>(i % 2);
-    root.set_log_weight(i, 0.0);
-  }
-  (void)root.normalise();
+  (void)root.assign_drawn(static_cast<std::size_t>(o.particles), [](std::size_t i) { return static_cast<int>(i % 2); });
   return plan_session(model, root, o);
 }
 

@@ -100,13 +100,9 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
     const RandomStream start(seed, kWorldKey, Purpose::world);
     State truth = p.sample_initial(start, 0);
     Belief belief;
-    belief.set_size(static_cast<std::size_t>(row.particles));
     const RandomStream prior(seed, kWorldKey + 1, Purpose::filter);
-    for (std::size_t i = 0; i < belief.size(); ++i) {
-      belief.state(i) = p.sample_initial(prior, static_cast<std::uint32_t>(i));
-      belief.set_log_weight(i, 0.0);
-    }
-    (void)belief.normalise();
+    (void)belief.assign_drawn(static_cast<std::size_t>(row.particles),
+                              [&](std::size_t i) { return p.sample_initial(prior, static_cast<std::uint32_t>(i)); });
     if constexpr (requires { planner->reset(); }) planner->reset();
     sparse::ReplanningLoop<Model, Planner, P::kMaxParticles> loop(model, *planner, params, seed);
     loop.start(belief);

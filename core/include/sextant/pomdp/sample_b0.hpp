@@ -26,13 +26,9 @@ inline int b0_state(const TabularPomdp& pomdp, double u) {
 template <std::size_t Capacity>
 void sample_root_from_b0(const TabularPomdp& pomdp, int n, std::uint64_t seed,
                          sparse::ParticleBelief<int, Capacity>& root) {
-  root.set_size(static_cast<std::size_t>(n));
   const RandomStream draw(seed, 0xB0ull, Purpose::filter);
-  for (int i = 0; i < n; ++i) {
-    root.state(static_cast<std::size_t>(i)) = b0_state(pomdp, draw.uniform(static_cast<std::uint32_t>(i)));
-    root.set_log_weight(static_cast<std::size_t>(i), 0.0);
-  }
-  (void)root.normalise();
+  (void)root.assign_drawn(static_cast<std::size_t>(n),
+                          [&](std::size_t i) { return b0_state(pomdp, draw.uniform(static_cast<std::uint32_t>(i))); });
 }
 
 }  // namespace sextant

@@ -42,6 +42,18 @@ class ParticleBelief {
     for (std::size_t i = 0; i < size_; ++i) states_[i] = xs[i];
     set_uniform_weights();
   }
+  // n particles, particle i = draw(i) (i of type std::size_t), equally
+  // weighted: log-weights of 0, then normalise(), so that every sampled
+  // belief gets the same weights bit for bit, however it is drawn.
+  template <typename Draw>
+  Status assign_drawn(std::size_t n, Draw&& draw) {
+    set_size(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      states_[i] = draw(i);
+      log_weights_[i] = 0.0;
+    }
+    return normalise();
+  }
   // Sets the size; states and log-weights are then written by the caller, who
   // calls normalise() before reading weights.
   void set_size(std::size_t n) {

@@ -42,12 +42,7 @@ class ModelAdapter {
                                sparse::ParticleBelief<typename M::State, N>& belief) const {
     if (n == 0 || n > N) return Status::invalid_argument;
     const RandomStream stream(seed, kInitialKey, Purpose::filter);
-    belief.set_size(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      belief.state(i) = initial_(stream, static_cast<std::uint32_t>(i));
-      belief.set_log_weight(i, 0.0);
-    }
-    return belief.normalise();
+    return belief.assign_drawn(n, [&](std::size_t i) { return initial_(stream, static_cast<std::uint32_t>(i)); });
   }
 
   template <typename Belief>

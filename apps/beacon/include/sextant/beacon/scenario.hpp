@@ -46,13 +46,10 @@ Status sample_initial_belief(const Scenario& m, std::size_t n, std::uint64_t see
   double l[2][2];
   if (n == 0 || n > N || !cholesky2(m.initial_cov, l)) return Status::invalid_argument;
   const RandomStream stream(seed, 0x1417ull, Purpose::filter);
-  belief.set_size(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  return belief.assign_drawn(n, [&](std::size_t i) {
     const sparse::NormalPair e = sparse::normal_pair(stream, static_cast<std::uint32_t>(i));
-    belief.state(i) = {m.initial_mean.x + l[0][0] * e.first, m.initial_mean.y + l[1][0] * e.first + l[1][1] * e.second};
-    belief.set_log_weight(i, 0.0);
-  }
-  return belief.normalise();
+    return Point2{m.initial_mean.x + l[0][0] * e.first, m.initial_mean.y + l[1][0] * e.first + l[1][1] * e.second};
+  });
 }
 
 }  // namespace sextant::beacon

@@ -44,6 +44,7 @@ nlohmann::json plan_time_json(const std::vector<std::uint64_t>& times_us, std::s
 
 nlohmann::json instructions_json(const std::vector<std::uint64_t>& times_us) {
   std::vector<double> instructions;
+  instructions.reserve(times_us.size());
   for (const std::uint64_t us : times_us) instructions.push_back(static_cast<double>(us * kInstructionsPerUs));
   const double med = median(instructions);
   const double max = instructions.empty() ? 0.0 : *std::max_element(instructions.begin(), instructions.end());

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 RemoteFirmware::RemoteFirmware(std::vector<std::string> argv, std::string target, std::vector<std::uint8_t> mission,
                                RemoteOptions options)
-    : argv_(std::move(argv)), target_(std::move(target)), mission_(std::move(mission)), options_(options) {}
+    : argv_(std::move(argv)), target_(std::move(target)), mission_(std::move(mission)), options_(std::move(options)) {}
 
 RemoteFirmware::~RemoteFirmware() { kill_child(); }
 

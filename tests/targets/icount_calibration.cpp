@@ -10,26 +10,13 @@
 #include <cstdint>
 
 #include "cmsdk_timer.hpp"
+#include "semihost.hpp"
 #include "sextant/hal/counter_clock.hpp"
 
 namespace {
 
-void debug_write(const char* text) {
-  register int r0 __asm("r0") = 0x04;  // SYS_WRITE0
-  register const char* r1 __asm("r1") = text;
-  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-}
-
-void debug_write_number(std::uint64_t n) {
-  char digits[24];
-  int i = 23;
-  digits[i] = '\0';
-  do {
-    digits[--i] = static_cast<char>('0' + n % 10);
-    n /= 10;
-  } while (n != 0 && i > 0);
-  debug_write(digits + i);
-}
+using sextant::board::debug_write;
+using sextant::board::debug_write_number;
 
 // `iterations` times a two-instruction loop (subs, bne): 2 * iterations instructions.
 void spin(std::uint32_t iterations) {

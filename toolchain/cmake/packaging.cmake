@@ -73,7 +73,7 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7")
   # the qemu wrapper it names, so that an image can be built and run from the
   # install tree alone.
   set(_board ${PROJECT_SOURCE_DIR}/firmware/boards/mps2_an500)
-  install(FILES ${_board}/mps2_an500.ld ${_board}/cmsdk_uart.hpp ${_board}/cmsdk_timer.hpp DESTINATION ${SEXTANT_MPS2_INSTALL_DIR})
+  install(FILES ${_board}/mps2_an500.ld ${_board}/cmsdk_uart.hpp ${_board}/cmsdk_timer.hpp ${_board}/semihost.hpp DESTINATION ${SEXTANT_MPS2_INSTALL_DIR})
   install(FILES ${PROJECT_SOURCE_DIR}/toolchain/cortex-m7.cmake ${PROJECT_SOURCE_DIR}/toolchain/cross-common.cmake
           DESTINATION ${CMAKE_INSTALL_DATADIR}/sextant/toolchain)
   install(PROGRAMS ${PROJECT_SOURCE_DIR}/toolchain/qemu-mps2-an500.sh

@@ -10,6 +10,7 @@
 
 #include "cmsdk_timer.hpp"
 #include "cmsdk_uart.hpp"
+#include "semihost.hpp"
 #include "sextant/firmware/image.hpp"
 
 namespace {
@@ -31,13 +32,8 @@ class UartStream final : public sextant::hal::ByteStream {
   sextant::board::CmsdkUart* uart_;
 };
 
-// Semihosting SYS_WRITE0: a NUL-terminated string to the debug console,
-// without newlib's stdio (which would allocate its buffers).
-void debug_write(const char* text) {
-  register int r0 __asm("r0") = 0x04;
-  register const char* r1 __asm("r1") = text;
-  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-}
+// The panic's text goes to the semihosting debug console.
+using sextant::board::debug_write;
 
 void board_panic(const char* message, const char* file, int) {
   debug_write("firmware panic: ");

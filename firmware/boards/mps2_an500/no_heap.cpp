@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "semihost.hpp"
+
 extern "C" void* _sbrk(std::ptrdiff_t) {
   errno = ENOMEM;
   return reinterpret_cast<void*>(-1);
@@ -37,22 +39,8 @@ extern std::uint32_t __stack_top;
 namespace {
 constexpr std::uint32_t kPaint = 0xDEADBEEFu;
 
-void debug_write(const char* text) {
-  register int r0 __asm("r0") = 0x04;  // SYS_WRITE0
-  register const char* r1 __asm("r1") = text;
-  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-}
-
-void debug_write_number(std::uint32_t n) {
-  char digits[12];
-  int i = 11;
-  digits[i] = '\0';
-  do {
-    digits[--i] = static_cast<char>('0' + n % 10);
-    n /= 10;
-  } while (n != 0 && i > 0);
-  debug_write(digits + i);
-}
+using sextant::board::debug_write;
+using sextant::board::debug_write_number;
 
 void report_stack_use() {
   const std::uint32_t* p = &__heap_limit;
@@ -85,9 +73,5 @@ extern "C" [[noreturn]] void _exit(int code) {
     int code;
   } block{0x20026u, code};  // ADP_Stopped_ApplicationExit
   report_stack_use();
-  for (;;) {
-    register int r0 __asm("r0") = 0x20;  // SYS_EXIT_EXTENDED
-    register void* r1 __asm("r1") = &block;
-    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-  }
+  for (;;) sextant::board::semihost(sextant::board::kSysExitExtended, &block);
 }

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "semihost.hpp"
+
 extern "C" {
 // Linker script symbols.
 extern std::uint32_t __stack_top;
@@ -40,16 +42,6 @@ void enable_fpu() {
   __asm volatile("dsb\n\tisb" ::: "memory");
 }
 
-// A semihosting call (ARM's "bkpt 0xAB" convention): operation in r0, the
-// parameter block's address in r1, the result back in r0.
-int semihost(int operation, void* block) {
-  register int r0 __asm("r0") = operation;
-  register void* r1 __asm("r1") = block;
-  __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
-  return r0;
-}
-
-constexpr int kSysGetCmdline = 0x15;
 constexpr int kMaxArgs = 16;
 char g_cmdline[512];
 char* g_argv[kMaxArgs + 1];
@@ -61,7 +53,7 @@ int read_arguments() {
     char* buffer;
     int length;
   } block{g_cmdline, static_cast<int>(sizeof(g_cmdline))};
-  if (semihost(kSysGetCmdline, &block) != 0) return 0;
+  if (sextant::board::semihost(sextant::board::kSysGetCmdline, &block) != 0) return 0;
   int argc = 0;
   char* p = g_cmdline;
   while (*p != '\0' && argc < kMaxArgs) {

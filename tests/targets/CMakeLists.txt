@@ -62,29 +62,23 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
 
   add_test(NAME targets_soak_mps2_an500 COMMAND ${here}/soak_check.sh ${host_sextant} ${image})
 
-  add_test(NAME targets_same_actions_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant}
-           ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux ${image})
+  add_test(NAME targets_same_actions_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant} beacon
+           ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux ${image}
+           4 14 --dropout 0.2 --outliers 0.05)
   # A problem whose world is its model, on its own images (firmware/images.cmake).
-  if(TARGET sextant_firmware_mps2_an500_tiger)
-    add_test(NAME targets_same_actions_tiger_x86_aarch64_m7 COMMAND ${here}/compare_model_actions.sh ${host_sextant}
-             tiger ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux_tiger
-             $<TARGET_FILE:sextant_firmware_mps2_an500_tiger>)
-    add_test(NAME targets_nm_firmware_tiger_links_no_heap
-             COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:sextant_firmware_mps2_an500_tiger>)
-    set_tests_properties(targets_same_actions_tiger_x86_aarch64_m7 targets_nm_firmware_tiger_links_no_heap
-                         PROPERTIES LABELS targets)
-    set_tests_properties(targets_same_actions_tiger_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
-  endif()
-  if(TARGET sextant_firmware_mps2_an500_lightdark)
-    add_test(NAME targets_same_actions_lightdark_x86_aarch64_m7 COMMAND ${here}/compare_model_actions.sh
-             ${host_sextant} lightdark ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux_lightdark
-             $<TARGET_FILE:sextant_firmware_mps2_an500_lightdark>)
-    add_test(NAME targets_nm_firmware_lightdark_links_no_heap
-             COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:sextant_firmware_mps2_an500_lightdark>)
-    set_tests_properties(targets_same_actions_lightdark_x86_aarch64_m7 targets_nm_firmware_lightdark_links_no_heap
-                         PROPERTIES LABELS targets)
-    set_tests_properties(targets_same_actions_lightdark_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
-  endif()
+  foreach(app tiger lightdark)
+    if(TARGET sextant_firmware_mps2_an500_${app})
+      add_test(NAME targets_same_actions_${app}_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant}
+               ${app} ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux_${app}
+               ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux_${app}
+               $<TARGET_FILE:sextant_firmware_mps2_an500_${app}> 3 12)
+      add_test(NAME targets_nm_firmware_${app}_links_no_heap
+               COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:sextant_firmware_mps2_an500_${app}>)
+      set_tests_properties(targets_same_actions_${app}_x86_aarch64_m7 targets_nm_firmware_${app}_links_no_heap
+                           PROPERTIES LABELS targets)
+      set_tests_properties(targets_same_actions_${app}_x86_aarch64_m7 PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
   set_tests_properties(targets_nm_firmware_links_no_heap targets_nm_check_catches_malloc targets_icount_board_timer
                        targets_size_report
                        targets_pil_mps2_an500 targets_pil_mps2_an500_instructions targets_pil_mps2_an500_deadline

@@ -4,15 +4,12 @@
 # (ctest: skipped) when the host's sextant is not built: a cross preset's
 # ctest finds it in another preset's build tree.
 #   pil_check.sh SEXTANT TARGET IMAGE [extra sextant pil flags]
-set -euo pipefail
 sextant=$1
 target=$2
 image=$3
 shift 3
-if [ ! -x "$sextant" ]; then
-  echo "skipped: host sextant not built ($sextant); build the host-debug preset first (toolchain/test.sh does)" >&2
-  exit 77
-fi
+source "$(dirname "$0")/lib.sh"
+skip_unless_built "$sextant" "host sextant" host-debug
 out=$("$sextant" pil --target "$target" --firmware "$image" --json "$@")
 echo "$out"
 case "$out" in

@@ -7,15 +7,10 @@
 # reaches leaves the mission's actions as they are without one. Exits 77
 # (ctest: skipped) when the host's sextant is not built.
 #   pil_deadline_check.sh SEXTANT IMAGE
-set -euo pipefail
 sextant=$1
 image=$2
-if [ ! -x "$sextant" ]; then
-  echo "skipped: host sextant not built ($sextant); build the host-debug preset first (toolchain/test.sh does)" >&2
-  exit 77
-fi
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
+source "$(dirname "$0")/lib.sh"
+skip_unless_built "$sextant" "host sextant" host-debug
 flags=(--target mps2-an500 --firmware "$image" --seed 3 --steps 14 --json)
 "$sextant" pil "${flags[@]}" >"$scratch/none.json"
 "$sextant" pil "${flags[@]}" --deadline-ms 0.3 >"$scratch/short.json"

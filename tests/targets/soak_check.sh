@@ -6,15 +6,10 @@
 # the image's stack report stays inside its reserve. Exits 77 (skipped) when
 # the host's sextant is not built.
 #   soak_check.sh SEXTANT IMAGE
-set -euo pipefail
 sextant=$1
 image=$2
-if [ ! -x "$sextant" ]; then
-  echo "skipped: host sextant not built ($sextant); build the host-debug preset first (toolchain/test.sh does)" >&2
-  exit 77
-fi
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
+source "$(dirname "$0")/lib.sh"
+skip_unless_built "$sextant" "host sextant" host-debug
 "$sextant" bench soak --target mps2-an500 --firmware "$image" --missions 10 --progress-every 0 --json >"$scratch/m7.json"
 "$sextant" bench soak --target host --missions 10 --deadline-ms 60000 --progress-every 0 --json >"$scratch/host.json"
 python3 - "$scratch/m7.json" "$scratch/host.json" <<'PY'

@@ -2,13 +2,16 @@
 // docs/lightdark.md). `plan` and `run` plan on the model exactly as
 // POMDPModels.jl defines it; the suite also runs the adaptive planner, QMDP
 // and open-loop on the model with its terminal value (rows "...+h"): the same
-// problem, with the known-position value at the planners' frontier.
+// problem, with the known-position value at the planners' frontier, and the
+// tree planners with frontier policies at the leaves (rows "...+p", also the
+// problem `lightdark-policies` of plan and run).
 #include "cli_common.hpp"
 #include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
 #include "sextant/lightdark/firmware_profiles.hpp"
+#include "sextant/lightdark/frontier_policies.hpp"
 #include "sextant/lightdark/lightdark1d.hpp"
 #include "suite_runner.hpp"
 
@@ -16,6 +19,7 @@ namespace sextant::cli {
 namespace {
 
 using lightdark::LightDark1D;
+using lightdark::LightDark1DWithFrontierPolicies;
 using lightdark::LightDark1DWithTerminalValue;
 using lightdark::LightDarkState;
 
@@ -32,9 +36,11 @@ constexpr std::uint64_t kStartKey = 0x11D4A4Bull;
 
 }  // namespace
 
-int plan_lightdark(const ProblemInput& input, const SparseCliOptions& o) {
+namespace {
+
+template <typename Model>
+int plan_on(const Model& model, const ProblemInput& input, const SparseCliOptions& o) {
   refuse_inputs(input);
-  static const LightDark1D model;
   // b0: N draws from N(2, 3^2), equally weighted, from the seed.
   sparse::ParticleBelief<LightDarkState, Profile::kMaxParticles> root;
   const RandomStream stream(o.seed, kStartKey, Purpose::problem);
@@ -46,11 +52,29 @@ int plan_lightdark(const ProblemInput& input, const SparseCliOptions& o) {
 // The closed loop: the true start is a draw of b0 from the seed; the filter's
 // particles are other draws of it. The world keeps the end state once the
 // robot has declared, so the steps after it pay nothing.
-int run_lightdark(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+template <typename Model>
+int run_on(const Model& model, const char* name, const ProblemInput& input, const SparseCliOptions& o, int steps) {
   refuse_inputs(input);
-  static const LightDark1D model;
   const LightDarkState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
-  return run_model_mission("lightdark", model, draw_start, truth, o, steps);
+  return run_model_mission(name, model, draw_start, truth, o, steps);
+}
+
+const LightDark1D kPlain;
+const LightDark1DWithFrontierPolicies kWithPolicies;
+
+}  // namespace
+
+int plan_lightdark(const ProblemInput& input, const SparseCliOptions& o) { return plan_on(kPlain, input, o); }
+int run_lightdark(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  return run_on(kPlain, "lightdark", input, o, steps);
+}
+
+// The same problem with the frontier policies at the tree's leaves.
+int plan_lightdark_policies(const ProblemInput& input, const SparseCliOptions& o) {
+  return plan_on(kWithPolicies, input, o);
+}
+int run_lightdark_policies(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  return run_on(kWithPolicies, "lightdark-policies", input, o, steps);
 }
 
 // `run --profile mcu`: what the lightdark image runs (lightdark::McuFirmware),
@@ -89,7 +113,11 @@ SuiteProblem<Model> suite_problem(const Model& model) {
   };
   p.depth = 3;
   p.obs_samples = 10;
-  p.particles = 50;
+  // The filter's particles too: transitions are deterministic, so nothing
+  // spreads a filter's particles again, and with 50 the planners declare
+  // wrongly more often, on a belief the filter has narrowed too far
+  // (docs/lightdark.md).
+  p.particles = 100;
   p.max_iterations = 200;
   p.max_steps = 60;  // 0.9^60 < 0.002: a declaration later than that is worth less than 0.02
   return p;
@@ -109,6 +137,13 @@ std::vector<SuiteRow> suite_lightdark(const SuiteOptions& o) {
   h.only_planners = {"adaptive", "qmdp", "open-loop"};
   const std::vector<SuiteRow> more = run_suite_problem(h, o);
   rows.insert(rows.end(), more.begin(), more.end());
+  // The tree planners again, with the frontier policies at the leaves (rows
+  // "...+p"): walks into the light and home that the tree may hand over to.
+  SuiteProblem<LightDark1DWithFrontierPolicies> policies = suite_problem(kWithPolicies);
+  policies.planner_suffix = "+p";
+  policies.only_planners = {"adaptive", "full"};
+  const std::vector<SuiteRow> with_p = run_suite_problem(policies, o);
+  rows.insert(rows.end(), with_p.begin(), with_p.end());
   return rows;
 }
 

@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 9> kTable = {{
+  static constexpr std::array<Problem, 10> kTable = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -17,6 +17,9 @@ std::span<const Problem> problems() {
       {"lightdark", "LightDark1D of POMDPModels.jl (apps/lightdark): localise in the light, walk home, declare",
        "none (the model is fixed)", false, plan_lightdark, run_lightdark, suite_lightdark, pil_lightdark,
        run_lightdark_mcu},
+      {"lightdark-policies",
+       "LightDark1D with frontier policies at the leaves: walks into the light and home the tree may hand over to",
+       "none (the model is fixed)", false, plan_lightdark_policies, run_lightdark_policies},
       {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
        "none (the standard map)", false, plan_rocksample, run_rocksample},
       {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",

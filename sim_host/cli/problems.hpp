@@ -73,6 +73,8 @@ int pil_tiger(const ProblemInput& input, const PilOptions& options);
 int plan_lightdark(const ProblemInput& input, const SparseCliOptions& options);
 int run_lightdark(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_lightdark(const SuiteOptions& options);
+int plan_lightdark_policies(const ProblemInput& input, const SparseCliOptions& options);
+int run_lightdark_policies(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_lightdark_mcu(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int pil_lightdark(const ProblemInput& input, const PilOptions& options);
 int run_rocksample(const ProblemInput& input, const SparseCliOptions& options, int steps);

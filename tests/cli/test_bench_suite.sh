@@ -38,7 +38,7 @@ for planner in adaptive full qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| tiger | $planner |"
   expect_contains "$SCRATCH/out" "| precise-beacon | $planner |"
 done
-for planner in adaptive+h qmdp+h open-loop+h; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
+for planner in adaptive+h qmdp+h open-loop+h adaptive+p full+p; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
 expect_contains "$SCRATCH/err" "suite: lightdark / adaptive: 3/3 episodes"
 
 # JSON: one row per problem and planner with the documented keys; success
@@ -52,7 +52,7 @@ assert d["benchmark"] == "suite" and d["episodes"] == 3 and d["seed"] == 5, d
 rows = d["rows"]
 planners = ["adaptive", "full", "qmdp", "open-loop", "random"]
 assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
-    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h"]] + [
+    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]] + [
     ("precise-beacon", q) for q in planners], rows
 keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",

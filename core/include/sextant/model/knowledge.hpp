@@ -53,6 +53,33 @@
 //       draw, and L(x, k) <= R(x, a0) + gamma * L(step(x, a0, .), k - 1) for
 //       the blind policy's action a0. The conformance kit checks both on
 //       sampled states.
+//
+//   int frontier_policy_count() const;
+//   double frontier_policy_value(const State& x, int k) const;
+//       L_k(x), k < frontier_policy_count() <= kMaxFrontierPolicies: a lower
+//       bound on the expected discounted return of the k-th of a few fixed
+//       policies of the POMDP, started from the state x of a posterior at
+//       the tree's deepest level d in place of its last decision. A policy
+//       here may act on the observations it makes itself ("walk into the
+//       light, read, walk back as far as the reading says"), but not on the
+//       belief the tree hands it, so its value from a belief is the belief's
+//       mean of a function of the state. The leaf value becomes
+//           V(b_d) = max( max_a r(b_d, a) + gamma * E[h(x)],  max_k E_{x ~ b_d}[L_k(x)] ),
+//       a maximum of functions linear in the belief, as the actions' terms
+//       are: the robot may end the tree with a last action or by handing over
+//       to one of the policies, whichever the belief favours. This is the
+//       frontier that values information a policy can use later, which no
+//       state-by-state terminal value can (docs/lightdark.md).
+// What it does to the guarantees. The planners' bounds treat each policy as
+// one more choice of the leaf's decision: the max over the options at an
+// original leaf, their max or min at an informed one (docs/algorithm.md
+// section 3). The argument of section 3 holds unchanged, so the certified
+// bounds bracket the value of the depth-d tree with this leaf, as without
+// the hook; and as every option is a policy the robot can run (when h is a
+// policy's value or absent), the leaf never claims more than some runnable
+// plan earns. A model with frontier policies must have rewards that depend
+// on the action (state_only_reward() false), and the focused planner, whose
+// cheap bounds know no bound on the policies' values, refuses it.
 #include "sextant/model/generative_model.hpp"
 
 namespace sextant::model {
@@ -70,6 +97,16 @@ concept HasUpperBound = requires(const M& m, const typename M::State& x, int ste
 template <typename M>
 concept HasLowerBound = requires(const M& m, const typename M::State& x, int steps_to_go) {
   { m.lower_bound(x, steps_to_go) } -> std::convertible_to<double>;
+};
+
+// The most frontier policies a model may give: the engine caches their values
+// for the propagated particles of the deepest level.
+inline constexpr int kMaxFrontierPolicies = 16;
+
+template <typename M>
+concept HasFrontierPolicies = requires(const M& m, const typename M::State& x, int k) {
+  { m.frontier_policy_count() } -> std::convertible_to<int>;
+  { m.frontier_policy_value(x, k) } -> std::convertible_to<double>;
 };
 
 }  // namespace sextant::model

@@ -68,7 +68,9 @@ class FocusedSparsePlanner {
     const typename Engine::Session session(engine_);
     Result result;
     stats_ = {};
-    if (!engine_.begin(model, params, deadline) || root.size() == 0) {
+    // Its cheap bounds have no bound on frontier policies' values (model/knowledge.hpp).
+    constexpr bool kFrontierPolicies = model::HasFrontierPolicies<Model>;
+    if (kFrontierPolicies || !engine_.begin(model, params, deadline) || root.size() == 0) {
       result.status = Status::invalid_argument;
       return result;
     }

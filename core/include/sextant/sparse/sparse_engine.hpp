@@ -57,7 +57,23 @@ inline double lane_sum(const double* v, std::size_t n) {
   return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
 }
 
-// Max and min of max_a r(b, a) / min_a r(b, a) at a leaf (depth d).
+// The frontier policies' values L_q(x) of the propagated particles of one
+// level (model/knowledge.hpp): every leaf of a propagated node reweights the
+// same particles, so they are computed once per node, not once per leaf.
+template <std::size_t N, bool kEnabled>
+struct FrontierPolicyCache {};
+template <std::size_t N>
+struct FrontierPolicyCache<N, true> {
+  std::array<double, N* static_cast<std::size_t>(model::kMaxFrontierPolicies)> values{};
+  int count = 0;   // the model's policies
+  int level = -1;  // the level whose propagated particles `values` holds; -1: none
+  const double* row(std::size_t m) const {
+    return values.data() + m * static_cast<std::size_t>(model::kMaxFrontierPolicies);
+  }
+};
+
+// Max and min of max_a r(b, a) / min_a r(b, a) at a leaf (depth d); with
+// frontier policies (model/knowledge.hpp), over the actions and the policies.
 struct LeafValue {
   double max = 0.0;
   double min = 0.0;
@@ -126,6 +142,12 @@ class SparseEngine {
     state_only_ = model.state_only_reward();
     discount_ = model.discount();
     inv_c_ = 1.0 / static_cast<double>(params.obs_samples);
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      policies_.level = -1;
+      // The leaf's extra options need the per-action leaf loop.
+      policies_.count = model.frontier_policy_count();
+      if (policies_.count < 0 || policies_.count > model::kMaxFrontierPolicies || state_only_) return false;
+    }
     return params.depth >= 1 && params.depth <= Profile::kMaxDepth && params.obs_samples >= 1 &&
            params.obs_samples <= Profile::kMaxObsSamples && params.particles >= 1 &&
            static_cast<std::size_t>(params.particles) <= kN && num_actions_ >= 1 && num_actions_ <= kA;
@@ -209,6 +231,9 @@ class SparseEngine {
   // state) by action a. Needs prepare(k).
   void propagate_all(int k, int a) {
     Level& l = levels_[k];
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      if (k == policies_.level) policies_.level = -1;
+    }
     if (l.delta) {
       l.prop_size = static_cast<std::size_t>(params_.particles);
       for (std::size_t i = 0; i < l.prop_size; ++i) l.prop[i] = model_->apply(l.delta_state, a, l.noise[i]);
@@ -286,6 +311,8 @@ class SparseEngine {
     }
     const bool failed = !std::isfinite(top);
     if (failed) ++weight_failures_;
+    if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
+    [[maybe_unused]] double policy[model::kMaxFrontierPolicies] = {};  // sum of w L_q(x)
     double r[kA] = {};
     double total = 0.0;
     double terminal = 0.0;  // sum of w h(x) (non-state-only rewards; else inside prop_reward)
@@ -298,6 +325,10 @@ class SparseEngine {
       } else {
         for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
         if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
+        if constexpr (model::HasFrontierPolicies<Model>) {
+          const double* values = policies_.row(m);
+          for (int q = 0; q < policies_.count; ++q) policy[q] += w * values[q];
+        }
       }
     }
     LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -312,6 +343,13 @@ class SparseEngine {
     }
     if (per_action != nullptr) {
       for (int b = computed; b < num_actions_; ++b) per_action[b] = per_action[0];
+    }
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      for (int q = 0; q < policies_.count; ++q) {
+        const double vq = policy[q] / total;
+        v.max = vq > v.max ? vq : v.max;
+        v.min = vq < v.min ? vq : v.min;
+      }
     }
     return v;
   }
@@ -337,6 +375,13 @@ class SparseEngine {
       v.max = r > v.max ? r : v.max;
       v.min = r < v.min ? r : v.min;
       if (per_action != nullptr) per_action[b] = r;
+    }
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      for (int q = 0; q < policies_.count; ++q) {
+        const double vq = model_->frontier_policy_value(x, q);
+        v.max = vq > v.max ? vq : v.max;
+        v.min = vq < v.min ? vq : v.min;
+      }
     }
     return v;
   }
@@ -383,6 +428,10 @@ class SparseEngine {
     state_only_ = main.state_only_;
     discount_ = main.discount_;
     inv_c_ = main.inv_c_;
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      policies_.count = main.policies_.count;
+      policies_.level = -1;
+    }
     aborted_ = false;
     weight_failures_ = 0;
     levels_[k] = main.levels_[k];
@@ -470,6 +519,17 @@ class SparseEngine {
   }
 
   std::array<Level, Profile::kMaxDepth + 1> levels_{};
+  void cache_policy_values(int k) {
+    if (policies_.level == k) return;
+    const Level& l = levels_[k];
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      double* row = policies_.values.data() + m * static_cast<std::size_t>(model::kMaxFrontierPolicies);
+      for (int q = 0; q < policies_.count; ++q) row[q] = model_->frontier_policy_value(l.prop[m], q);
+    }
+    policies_.level = k;
+  }
+  // Empty (and taking no room) for a model without frontier policies.
+  [[no_unique_address]] FrontierPolicyCache<kN, model::HasFrontierPolicies<Model>> policies_{};
   std::array<double, kN> scratch_log_weights_{};
   std::array<double, kNoise> scratch_rewards_{};
   std::array<State, kNoise> scratch_states_{};

@@ -25,6 +25,7 @@
 #include <span>
 
 #include "sextant/base/deadline.hpp"
+#include "sextant/base/executor.hpp"
 #include "sextant/base/pool.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/pomdp/belief_ops.hpp"
@@ -63,18 +64,48 @@ class AdaptiveExactPlanner {
   static constexpr int kMaxActions = Profile::kMaxActions;
   static constexpr int kMaxDepth = Profile::kMaxDepth;
 
+ private:
+  static constexpr std::size_t kBeliefLevels = static_cast<std::size_t>(kMaxDepth) + 2;
+
+ public:
+  // One worker's scratch for the parallel refinement: the beliefs along a
+  // path and the on-demand recursion, as the planner's own.
+  struct WorkerScratch {
+    double beliefs[kBeliefLevels * kMaxStates];
+    double predicted[kBeliefLevels * kMaxStates];
+    double recursion[full_workspace_doubles(kMaxStates, kMaxDepth + 1)];
+    Handle path[kMaxDepth + 2];
+  };
+  // The parallel workspace, allocated by the caller before planning. The
+  // nodes one iteration switches are independent (each is a collapsed leaf
+  // of the stored tree), so their new values are computed as tasks, task i
+  // into values[i * stride, (i + 1) * stride), and then put into the tree in
+  // the serial order: the same nodes, handles and numbers as without it.
+  struct Workers {
+    Executor* executor = nullptr;
+    std::span<WorkerScratch> scratch;  // one per executor worker
+    std::span<double> values;          // at least switch_values_doubles(model, options)
+  };
+  // Doubles of Workers::values a plan call with these needs.
+  static std::size_t switch_values_doubles(const TabularPomdp& model, const AdaptiveOptions& options) {
+    return static_cast<std::size_t>(options.switch_per_iteration > 0 ? options.switch_per_iteration : 0) *
+           switch_stride(model);
+  }
+
   // Plans from the model's initial belief. The observer (may be null) sees
-  // every iteration, iteration 0 being the initial topology.
+  // every iteration, iteration 0 being the initial topology. With workers,
+  // each iteration's switches are evaluated on their executor; a workspace
+  // that does not fit gives Outcome::invalid.
   AdaptiveResult plan(const TabularPomdp& model, const AdaptiveOptions& options, const Deadline& deadline,
-                      IterationObserver* observer) {
+                      IterationObserver* observer, Workers* workers = nullptr) {
     const FractionTopology init(options.initial_original_fraction, options.seed);
-    return plan_from(model, options, init, deadline, observer);
+    return plan_from(model, options, init, deadline, observer, workers);
   }
 
   // Plans from a caller-chosen initial topology (tests, and reproducing
   // particular trees such as the counterexample of docs/algorithm.md section 3).
   AdaptiveResult plan_from(const TabularPomdp& model, const AdaptiveOptions& options, const TopologyInit& init,
-                           const Deadline& deadline, IterationObserver* observer);
+                           const Deadline& deadline, IterationObserver* observer, Workers* workers = nullptr);
 
   // Root bounds after the last plan call, one per action.
   std::span<const double> root_ub() const { return {root_ub_, static_cast<std::size_t>(num_actions_)}; }
@@ -91,8 +122,6 @@ class AdaptiveExactPlanner {
   }
 
  private:
-  static constexpr std::size_t kBeliefLevels = static_cast<std::size_t>(kMaxDepth) + 2;
-
   struct PosteriorNode {
     std::uint64_t key = 0;
     double prob = 1.0;   // P(this child | parent propagated node)
@@ -142,9 +171,26 @@ class AdaptiveExactPlanner {
   std::span<double> predicted_at(int level) {
     return {predicted_ + static_cast<std::size_t>(level) * kMaxStates, static_cast<std::size_t>(num_states_)};
   }
+  // Where a walk down a path keeps its beliefs: the planner's own arrays, or
+  // a worker's scratch.
+  struct Levels {
+    double* beliefs;
+    double* predicted;
+    Handle* path;
+    std::span<double> recursion;
+  };
+  Levels own_levels() { return {beliefs_, predicted_, path_, {recursion_, sizeof(recursion_) / sizeof(double)}}; }
+  static Levels levels_of(WorkerScratch& s) {
+    return {s.beliefs, s.predicted, s.path, {s.recursion, sizeof(s.recursion) / sizeof(double)}};
+  }
+  std::span<double> level(double* base, int index) const {
+    return {base + static_cast<std::size_t>(index) * kMaxStates, static_cast<std::size_t>(num_states_)};
+  }
   // Writes the belief of posterior node u into belief_at(depth(u)).
-  void regenerate_belief(Handle u);
-  void set_delta(std::span<double> belief, int x) {
+  void regenerate_belief(Handle u) { regenerate_into(u, own_levels()); }
+  // The same into s.beliefs; reads the tree only.
+  void regenerate_into(Handle u, const Levels& s) const;
+  static void set_delta(std::span<double> belief, int x) {
     for (double& p : belief) p = 0.0;
     belief[static_cast<std::size_t>(x)] = 1.0;
   }
@@ -155,8 +201,16 @@ class AdaptiveExactPlanner {
   bool expand_posterior(Handle u, const TopologyInit& init, bool& any_original);
   bool evaluate_propagated(Handle p, const TopologyInit& init, bool& any_original);
   bool materialize_children(Handle p, const TopologyInit& init, bool& any_original);
-  void collapse_values(PropagatedNode& node, int depth);
-  void on_demand_original_values(PropagatedNode& node, int depth, bool children_informed);
+  void collapse_values(PropagatedNode& node, int depth) {
+    collapse_into(node.reward, predicted_at(depth), depth, posteriors_[node.parent].informed, node.ub, node.lb);
+  }
+  void collapse_into(double reward, std::span<const double> pred, int depth, bool informed, double& ub,
+                     double& lb) const;
+  void on_demand_original_values(PropagatedNode& node, int depth, bool children_min) {
+    on_demand_into(belief_at(depth), node.action, depth, children_min, own_levels().recursion, node.ub, node.lb);
+  }
+  void on_demand_into(std::span<const double> belief, int action, int depth, bool children_min, std::span<double> work,
+                      double& ub, double& lb) const;
   void combine_posterior(PosteriorNode& u);
   bool combine_propagated(PropagatedNode& p);  // from stored children; returns whether (ub, lb) changed
   void release_children(Handle p);
@@ -167,6 +221,19 @@ class AdaptiveExactPlanner {
 
   // --- refinement ---------------------------------------------------------
   bool switch_to_original(Handle p);
+  // The parallel refinement (exact_adaptive_switch.hpp): compute_switch
+  // writes what switch_to_original would compute for p, reading the tree
+  // only; apply_switch puts it into the tree exactly as switch_to_original.
+  static std::size_t switch_stride(const TabularPomdp& model) {
+    const std::size_t per_child = 3 + 3 * static_cast<std::size_t>(model.num_actions > 0 ? model.num_actions : 0);
+    const std::size_t children = static_cast<std::size_t>(model.num_observations > 0 ? model.num_observations : 0);
+    return children * per_child > 2 ? children * per_child : 2;
+  }
+  class SwitchBatch;
+  bool workers_fit(const Workers& w, const TabularPomdp& model, const AdaptiveOptions& options) const;
+  std::size_t switch_in_parallel(const Candidate* chosen, std::size_t n, Workers& workers);
+  void compute_switch(Handle p, const Levels& s, std::span<double> out) const;
+  bool apply_switch(Handle p, std::span<const double> in);
   void propagate_up(Handle p);
   // Candidates are the collapsed simplified nodes with a gap. Their scores
   // never change, so they wait in a max-heap (gap) or a bag (random) and each
@@ -222,3 +289,4 @@ class AdaptiveExactPlanner {
 }  // namespace sextant::exact
 
 #include "sextant/pomdp/exact_adaptive_impl.hpp"
+#include "sextant/pomdp/exact_adaptive_switch.hpp"

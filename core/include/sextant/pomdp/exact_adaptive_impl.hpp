@@ -20,8 +20,9 @@ inline std::uint64_t posterior_key(std::uint64_t propagated_key_value, bool delt
 template <class Profile>
 AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& model, const AdaptiveOptions& options,
                                                         const TopologyInit& init, const Deadline& deadline,
-                                                        IterationObserver* observer) {
+                                                        IterationObserver* observer, Workers* workers) {
   if (!fits(model, options)) return invalid_result();
+  if (workers != nullptr && !workers_fit(*workers, model, options)) return invalid_result();
   model_ = &model;
   num_states_ = model.num_states;
   num_actions_ = model.num_actions;
@@ -95,11 +96,15 @@ AdaptiveResult AdaptiveExactPlanner<Profile>::plan_from(const TabularPomdp& mode
       break;
     }
     std::size_t switched = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (switch_to_original(Handle{chosen[i].prop})) {
-        ++switched;
-      } else {
-        push_candidate(Handle{chosen[i].prop});  // still simplified: keep it for later
+    if (workers != nullptr) {
+      switched = switch_in_parallel(chosen, n, *workers);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (switch_to_original(Handle{chosen[i].prop})) {
+          ++switched;
+        } else {
+          push_candidate(Handle{chosen[i].prop});  // still simplified: keep it for later
+        }
       }
     }
     if (switched == 0) {
@@ -162,28 +167,28 @@ void AdaptiveExactPlanner<Profile>::build_value_tables() {
 }
 
 template <class Profile>
-void AdaptiveExactPlanner<Profile>::regenerate_belief(Handle u) {
+void AdaptiveExactPlanner<Profile>::regenerate_into(Handle u, const Levels& s) const {
   // Collect the path root -> u, then replay it forwards.
   int n = 0;
   for (Handle h = u; h.valid();) {
-    path_[n++] = h;
+    s.path[n++] = h;
     const PosteriorNode& node = posteriors_[h];
     h = node.parent.valid() ? propagated_[node.parent].parent : Handle{};
   }
   const TabularPomdp& m = *model_;
-  std::span<double> b0 = belief_at(0);
+  std::span<double> b0 = level(s.beliefs, 0);
   for (int x = 0; x < num_states_; ++x) b0[static_cast<std::size_t>(x)] = m.initial_belief[static_cast<std::size_t>(x)];
   for (int i = n - 2; i >= 0; --i) {
-    const PosteriorNode& child = posteriors_[path_[i]];
+    const PosteriorNode& child = posteriors_[s.path[i]];
     const int t = child.depth - 1;
-    std::span<double> next = belief_at(child.depth);
+    std::span<double> next = level(s.beliefs, child.depth);
     if (child.delta) {
       set_delta(next, child.label);
       continue;
     }
     const int a = propagated_[child.parent].action;
-    predict(m, a, belief_at(t), predicted_at(t));
-    const double pz = observation_joint(m, a, child.label, predicted_at(t), next);
+    predict(m, a, level(s.beliefs, t), level(s.predicted, t));
+    const double pz = observation_joint(m, a, child.label, level(s.predicted, t), next);
     const double inv = 1.0 / pz;
     for (double& p : next) p *= inv;
   }
@@ -320,8 +325,8 @@ bool AdaptiveExactPlanner<Profile>::materialize_children(Handle p, const Topolog
 }
 
 template <class Profile>
-void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int depth) {
-  const std::span<double> pred = predicted_at(depth);
+void AdaptiveExactPlanner<Profile>::collapse_into(double reward, std::span<const double> pred, int depth, bool informed,
+                                                  double& ub, double& lb) const {
   const double* vmax = v_max_ + static_cast<std::size_t>(depth + 1) * kMaxStates;
   const double* vmin = v_min_ + static_cast<std::size_t>(depth + 1) * kMaxStates;
   double future_max = 0.0, future_min = 0.0;
@@ -329,9 +334,9 @@ void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int de
     future_max += pred[static_cast<std::size_t>(y)] * vmax[y];
     future_min += pred[static_cast<std::size_t>(y)] * vmin[y];
   }
-  node.ub = node.reward + gamma_ * future_max;
-  node.lb = node.reward + gamma_ * future_min;
-  if (lb_rule_ == LbRule::blind && !posteriors_[node.parent].informed) {
+  ub = reward + gamma_ * future_max;
+  lb = reward + gamma_ * future_min;
+  if (lb_rule_ == LbRule::blind && !informed) {
     // The POMDP policy "act a now, then repeat a' whatever is observed" is
     // worth r + gamma sum_x' b^-(x') W_a'(x'): a lower bound on Q*(b, a), and
     // one at least as high as the worst policy's.
@@ -340,18 +345,18 @@ void AdaptiveExactPlanner<Profile>::collapse_values(PropagatedNode& node, int de
           v_fixed_ + (static_cast<std::size_t>(b) * (kMaxDepth + 1) + static_cast<std::size_t>(depth + 1)) * kMaxStates;
       double future = 0.0;
       for (int y = 0; y < num_states_; ++y) future += pred[static_cast<std::size_t>(y)] * fixed[y];
-      const double lb = node.reward + gamma_ * future;
-      if (lb > node.lb) node.lb = lb;
+      const double fixed_lb = reward + gamma_ * future;
+      if (fixed_lb > lb) lb = fixed_lb;
     }
   }
 }
 
 template <class Profile>
-void AdaptiveExactPlanner<Profile>::on_demand_original_values(PropagatedNode& node, int depth, bool children_min) {
-  const std::span<double> work{recursion_, sizeof(recursion_) / sizeof(double)};
-  const std::span<const double> belief = belief_at(depth);
-  node.ub = original_action_value(*model_, belief, node.action, depth, depth_, Op::max, work);
-  node.lb = children_min ? original_action_value(*model_, belief, node.action, depth, depth_, Op::min, work) : node.ub;
+void AdaptiveExactPlanner<Profile>::on_demand_into(std::span<const double> belief, int action, int depth,
+                                                   bool children_min, std::span<double> work, double& ub,
+                                                   double& lb) const {
+  ub = original_action_value(*model_, belief, action, depth, depth_, Op::max, work);
+  lb = children_min ? original_action_value(*model_, belief, action, depth, depth_, Op::min, work) : ub;
 }
 
 template <class Profile>

@@ -6,15 +6,18 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_exact_threads.hpp"
 #include "bench_stats.hpp"
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
 #include "planning/exact_session.hpp"
+#include "planning/planner_threads.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -26,6 +29,7 @@ struct BenchArgs {
   int actions = 2;
   int observations = 20;
   double min_time_ms = 20.0;
+  std::vector<int> threads{1};
   bool json = false;
 };
 
@@ -83,6 +87,12 @@ int bench_exact(int argc, char** argv) {
   app.add_option("--min-time-ms", args.min_time_ms, "repeat each timed run for at least this long, in [0, 10000]")
       ->check(finite_range(0.0, 10000.0))
       ->capture_default_str();
+  app.add_option("--threads", args.threads,
+                 "worker threads of both planners, each in [1, 64] (default 1: the tables of docs/benchmarks.md); a\n"
+                 "list such as 1,2 times every count on the same seeds, adds the speed-up table, and checks that\n"
+                 "every count gives the first count's results")
+      ->check(CLI::Range(1, static_cast<int>(kMaxExecutorWorkers)))
+      ->delimiter(',');
   app.add_flag("--json", args.json, "print one JSON object on stdout");
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
 
@@ -95,6 +105,22 @@ int bench_exact(int argc, char** argv) {
     };
     const auto planner = planning::make_host_planner();
     const double min_s = args.min_time_ms / 1e3;
+    // One pool per thread count, each with the adaptive planner's workspace,
+    // made before any planning.
+    const std::size_t n_counts = args.threads.size();
+    std::vector<std::unique_ptr<planning::PlannerThreads>> pools;
+    std::vector<std::unique_ptr<planning::AdaptiveWorkers>> adaptive_workers;
+    {
+      const io::PomdpTables shape = io::make_random_pomdp(args.states, args.actions, args.observations, 1);
+      exact::AdaptiveOptions widest;
+      widest.switch_per_iteration = 5;  // every configuration's
+      const std::size_t values = planning::HostExactPlanner::switch_values_doubles(shape.view(), widest);
+      for (const int n : args.threads) {
+        pools.push_back(std::make_unique<planning::PlannerThreads>(static_cast<std::size_t>(n)));
+        adaptive_workers.push_back(std::make_unique<planning::AdaptiveWorkers>(pools.back()->executor(), values));
+      }
+    }
+    ExactThreadsTable threads_table(args.threads);
     nlohmann::json rows = nlohmann::json::array();
     std::ostringstream table;
     table << "| L | configuration | full median CPU ms | adaptive median CPU ms | speed-up (ratio of medians) "
@@ -107,14 +133,22 @@ int bench_exact(int argc, char** argv) {
       const std::size_t n_configs = std::size(configs);
       std::vector<std::vector<double>> wall(n_configs), cpu(n_configs), ratios(n_configs), iterations(n_configs);
       std::vector<int> certified(n_configs, 0), agree(n_configs, 0);
+      threads_table.start_depth(depth, n_configs + 1);
       for (int seed = 1; seed <= args.seeds; ++seed) {
         const io::PomdpTables tables =
             io::make_random_pomdp(args.states, args.actions, args.observations, static_cast<std::uint64_t>(seed));
         const TabularPomdp model = tables.view();
         planning::FullRun full;
-        const Timing full_t = time_per_run([&] { full = planning::run_full(model, depth); }, min_s);
+        const Timing full_t =
+            time_per_run([&] { full = planning::run_full(model, depth, pools[0]->executor()); }, min_s);
         full_wall.push_back(full_t.wall_s);
         full_cpu.push_back(full_t.cpu_s);
+        threads_table.add(0, 0, full_t.wall_s, true);
+        for (std::size_t k = 1; k < n_counts; ++k) {
+          planning::FullRun other;
+          const Timing t = time_per_run([&] { other = planning::run_full(model, depth, pools[k]->executor()); }, min_s);
+          threads_table.add(0, k, t.wall_s, other.q == full.q);
+        }
         for (std::size_t c = 0; c < n_configs; ++c) {
           exact::AdaptiveOptions options;
           options.depth = depth;
@@ -124,7 +158,27 @@ int bench_exact(int argc, char** argv) {
           options.switch_per_iteration = configs[c].switches;
           options.seed = static_cast<std::uint64_t>(seed);
           planning::AdaptiveRun run;
-          const Timing t = time_per_run([&] { run = planning::run_adaptive(*planner, model, options, false); }, min_s);
+          const Timing t = time_per_run(
+              [&] { run = planning::run_adaptive(*planner, model, options, false, 0.0, adaptive_workers[0]->get()); },
+              min_s);
+          const std::vector<double> ub(planner->root_ub().begin(), planner->root_ub().end());
+          const std::vector<double> lb(planner->root_lb().begin(), planner->root_lb().end());
+          threads_table.add(c + 1, 0, t.wall_s, true);
+          for (std::size_t k = 1; k < n_counts; ++k) {
+            planning::AdaptiveRun other;
+            const Timing tk = time_per_run(
+                [&] {
+                  other = planning::run_adaptive(*planner, model, options, false, 0.0, adaptive_workers[k]->get());
+                },
+                min_s);
+            const bool same = other.result.action == run.result.action &&
+                              other.result.iterations == run.result.iterations &&
+                              other.result.original_nodes == run.result.original_nodes &&
+                              other.result.stored_posterior_nodes == run.result.stored_posterior_nodes &&
+                              std::equal(ub.begin(), ub.end(), planner->root_ub().begin()) &&
+                              std::equal(lb.begin(), lb.end(), planner->root_lb().begin());
+            threads_table.add(c + 1, k, tk.wall_s, same);
+          }
           wall[c].push_back(t.wall_s);
           cpu[c].push_back(t.cpu_s);
           ratios[c].push_back(full_t.cpu_s / t.cpu_s);
@@ -159,6 +213,7 @@ int bench_exact(int argc, char** argv) {
                         {"certified_equal_argmax", agree[c]},
                         {"seeds", args.seeds}});
       }
+      threads_table.finish_depth([&](std::size_t p) { return p == 0 ? std::string("full") : configs[p - 1].name; });
     }
     if (args.json) {
       print_json({{"benchmark", "exact"},
@@ -166,12 +221,19 @@ int bench_exact(int argc, char** argv) {
                   {"states", args.states},
                   {"actions", args.actions},
                   {"observations", args.observations},
-                  {"rows", rows}});
+                  {"threads", args.threads},
+                  {"rows", rows},
+                  {"thread_rows", threads_table.json()}});
     } else {
-      std::cout << "machine: " << cpu_model() << " (one thread; CPU = this thread's CPU time, wall = elapsed)\n"
+      const std::string threads_note =
+          args.threads[0] == 1 ? "one thread" : std::to_string(args.threads[0]) + " threads";
+      std::cout << "machine: " << cpu_model() << " (" << threads_note
+                << "; CPU = this thread's CPU time, wall = elapsed)\n"
                 << "problems: |X| = " << args.states << ", |A| = " << args.actions << ", |Z| = " << args.observations
                 << ", seeds 1.." << args.seeds << ", rewards uniform in [0, 1], discount 0.95\n\n"
                 << table.str();
+      if (n_counts > 1)
+        std::cout << "\nwall-clock time per thread count, on the same seeds:\n\n" << threads_table.text();
     }
     return kExitOk;
   });

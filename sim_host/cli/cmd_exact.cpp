@@ -27,7 +27,7 @@ struct ExactArgs {
   int stored_depth = -1;
   double deadline_ms = 0.0;
   std::uint64_t seed = 1;
-  int threads = 0;  // 0: every core (the full planner; the adaptive one plans on one thread)
+  int threads = 0;  // 0: every core
   bool json = false;
 };
 
@@ -84,7 +84,8 @@ void print_adaptive_text(const io::PomdpTables& tables, const ExactArgs& args, c
             << " stored posterior nodes, " << fixed(run.time_s * 1e3, 3) << " ms\n";
 }
 
-nlohmann::json adaptive_json(const io::PomdpTables& tables, const ExactArgs& args, const planning::AdaptiveRun& run) {
+nlohmann::json adaptive_json(const io::PomdpTables& tables, const ExactArgs& args, const planning::AdaptiveRun& run,
+                             std::size_t threads) {
   const exact::AdaptiveResult& r = run.result;
   nlohmann::json iterations = nlohmann::json::array();
   for (const planning::IterationRecord& it : run.iterations) {
@@ -110,7 +111,7 @@ nlohmann::json adaptive_json(const io::PomdpTables& tables, const ExactArgs& arg
           {"original_nodes", r.original_nodes},
           {"capacity_limited", r.capacity_limited},
           {"memory_bytes", sizeof(planning::HostExactPlanner)},
-          {"threads", 1},
+          {"threads", threads},
           {"iterations", iterations}};
 }
 
@@ -168,9 +169,9 @@ int cmd_exact(int argc, char** argv) {
   return run_guarded("exact", [&]() -> int {
     const io::PomdpTables tables = io::read_cassandra_pomdp(args.pomdp);
     const TabularPomdp model = tables.view();
+    planning::PlannerThreads threads(args.threads > 0 ? static_cast<std::size_t>(args.threads)
+                                                      : planning::default_threads());
     if (args.planner == "full") {
-      planning::PlannerThreads threads(args.threads > 0 ? static_cast<std::size_t>(args.threads)
-                                                        : planning::default_threads());
       const planning::FullRun run = planning::run_full(model, args.depth, threads.executor());
       if (args.json) {
         print_json({{"planner", "full"},
@@ -206,9 +207,12 @@ int cmd_exact(int argc, char** argv) {
       throw InputError(args.pomdp + ": " + why);
     }
     const auto planner = planning::make_host_planner();
-    const planning::AdaptiveRun run = planning::run_adaptive(*planner, model, options, true, args.deadline_ms / 1e3);
+    planning::AdaptiveWorkers workers(threads.executor(),
+                                      planning::HostExactPlanner::switch_values_doubles(model, options));
+    const planning::AdaptiveRun run =
+        planning::run_adaptive(*planner, model, options, true, args.deadline_ms / 1e3, workers.get());
     if (args.json) {
-      print_json(adaptive_json(tables, args, run));
+      print_json(adaptive_json(tables, args, run, threads.threads()));
     } else {
       print_adaptive_text(tables, args, run);
     }

@@ -83,13 +83,21 @@ FullRun run_full(const TabularPomdp& model, int depth, Executor* executor) {
   return run;
 }
 
+AdaptiveWorkers::AdaptiveWorkers(Executor* executor, std::size_t values) {
+  if (executor == nullptr || executor->workers() <= 1) return;
+  // Written before read: `new T[n]` leaves the pages untouched until then.
+  scratch_.reset(new HostExactPlanner::WorkerScratch[executor->workers()]);
+  values_.assign(values, 0.0);
+  workers_ = {executor, {scratch_.get(), executor->workers()}, values_};
+}
+
 AdaptiveRun run_adaptive(HostExactPlanner& planner, const TabularPomdp& model, const exact::AdaptiveOptions& options,
-                         bool record_iterations, double deadline_s) {
+                         bool record_iterations, double deadline_s, HostExactPlanner::Workers* workers) {
   AdaptiveRun run;
   const auto start = Clock::now();
   Recorder recorder(run.iterations, start);
   const WallDeadline deadline(start, deadline_s);
-  run.result = planner.plan(model, options, deadline, record_iterations ? &recorder : nullptr);
+  run.result = planner.plan(model, options, deadline, record_iterations ? &recorder : nullptr, workers);
   run.time_s = seconds_since(start);
   return run;
 }

@@ -45,10 +45,28 @@ std::string adaptive_planner_limits(const TabularPomdp& model, const exact::Adap
 // exact::solve_full): the same q for every worker count.
 FullRun run_full(const TabularPomdp& model, int depth, Executor* executor = nullptr);
 
+// The adaptive planner's parallel workspace on `executor` (its workers'
+// scratch and the switch slots), allocated here, before planning. get() is
+// what run_adaptive takes: null without an executor or with one worker (the
+// serial planner). `values` doubles: HostExactPlanner::switch_values_doubles
+// of the largest plan it serves.
+class AdaptiveWorkers {
+ public:
+  AdaptiveWorkers(Executor* executor, std::size_t values);
+  HostExactPlanner::Workers* get() { return scratch_ ? &workers_ : nullptr; }
+
+ private:
+  std::unique_ptr<HostExactPlanner::WorkerScratch[]> scratch_;
+  std::vector<double> values_;
+  HostExactPlanner::Workers workers_;
+};
+
 // `record_iterations` false skips the per-iteration log (benchmarks: it
-// would be measured too).
+// would be measured too). With `workers`, each iteration's switches are
+// tasks on its executor: the same result.
 AdaptiveRun run_adaptive(HostExactPlanner& planner, const TabularPomdp& model, const exact::AdaptiveOptions& options,
-                         bool record_iterations = true, double deadline_s = 0.0);
+                         bool record_iterations = true, double deadline_s = 0.0,
+                         HostExactPlanner::Workers* workers = nullptr);
 
 // The planner workspace lives on the heap of the host tool, allocated once.
 std::unique_ptr<HostExactPlanner> make_host_planner();

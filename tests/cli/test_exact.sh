@@ -41,8 +41,8 @@ expect_contains "$SCRATCH/out" "not a guaranteed bound"
 expect_exit 0 exact --pomdp "$tiger" --depth 2
 expect_contains "$SCRATCH/out" "certified: listen"
 
-# The full planner on worker threads: the same Q* for every count, and the
-# JSON says how many planned; the adaptive planner plans on one.
+# Both planners on worker threads: the same results for every count, and the
+# JSON says how many planned.
 expect_exit 0 random-pomdp --states 12 --actions 3 --observations 3 --seed 4
 cp "$SCRATCH/out" "$SCRATCH/random12.pomdp"
 for n in 1 2 3; do
@@ -51,8 +51,21 @@ for n in 1 2 3; do
   json_get 'd["q"]' >"$SCRATCH/q-$n"
 done
 cmp -s "$SCRATCH/q-1" "$SCRATCH/q-2" && cmp -s "$SCRATCH/q-1" "$SCRATCH/q-3" || fail "exact --threads: Q* differs"
-expect_exit 0 exact --pomdp "$tiger" --depth 2 --threads 2 --json
-[[ "$(json_get 'd["threads"]')" == 1 ]] || fail "the adaptive exact planner plans on one thread"
+# Adaptive: everything but the times, every iteration's bounds and counts included.
+without_times='{k: v for k, v in d.items() if k != "time_s" and k != "threads"} | {"iterations": [{k: v for k, v in it.items() if k != "time_s"} for it in d["iterations"]]}'
+expect_exit 0 random-pomdp --states 3 --actions 2 --observations 20 --seed 2
+cp "$SCRATCH/out" "$SCRATCH/experiment1.pomdp"
+for args in "--pomdp $SCRATCH/random12.pomdp --depth 4" "--pomdp $SCRATCH/experiment1.pomdp --depth 3" \
+  "--pomdp $SCRATCH/experiment1.pomdp --depth 3 --strategy random --stored-depth 1" "--pomdp $tiger --depth 4"; do
+  for n in 1 2 3; do
+    expect_exit 0 exact $args --threads "$n" --json
+    [[ "$(json_get 'd["threads"]')" == "$n" ]] || fail "exact $args --threads $n: threads"
+    json_get "$without_times" >"$SCRATCH/adaptive-$n"
+  done
+  json_get 'len(d["iterations"]) > 1' | grep -q True || fail "exact $args: no refinement to compare"
+  cmp -s "$SCRATCH/adaptive-1" "$SCRATCH/adaptive-2" && cmp -s "$SCRATCH/adaptive-1" "$SCRATCH/adaptive-3" ||
+    fail "exact $args --threads: the adaptive results differ"
+done
 expect_exit 2 exact --pomdp "$tiger" --depth 2 --threads 0
 
 # Usage errors: 2. Bad files: 3, naming the file.

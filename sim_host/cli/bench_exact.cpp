@@ -57,6 +57,20 @@ Timing time_per_run(F&& run, double min_s) {
   return {elapsed / reps, (thread_cpu_seconds() - cpu_start) / reps};
 }
 
+// The parallel code path on the calling thread alone, its batches timed:
+// the share of a session spent outside them is the serial fraction (Amdahl's
+// s), which no thread count shortens.
+class TimedSerialExecutor final : public Executor {
+ public:
+  [[nodiscard]] std::size_t workers() const override { return 1; }
+  void run(TaskBatch& batch, std::size_t count) override {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t t = 0; t < count; ++t) batch.run(t, 0);
+    batch_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  double batch_s = 0.0;
+};
+
 struct Config {
   const char* name;
   exact::Strategy strategy;
@@ -110,17 +124,20 @@ int bench_exact(int argc, char** argv) {
     const std::size_t n_counts = args.threads.size();
     std::vector<std::unique_ptr<planning::PlannerThreads>> pools;
     std::vector<std::unique_ptr<planning::AdaptiveWorkers>> adaptive_workers;
-    {
-      const io::PomdpTables shape = io::make_random_pomdp(args.states, args.actions, args.observations, 1);
-      exact::AdaptiveOptions widest;
-      widest.switch_per_iteration = 5;  // every configuration's
-      const std::size_t values = planning::HostExactPlanner::switch_values_doubles(shape.view(), widest);
-      for (const int n : args.threads) {
-        pools.push_back(std::make_unique<planning::PlannerThreads>(static_cast<std::size_t>(n)));
-        adaptive_workers.push_back(std::make_unique<planning::AdaptiveWorkers>(pools.back()->executor(), values));
-      }
+    exact::AdaptiveOptions widest;
+    widest.switch_per_iteration = 5;  // every configuration's
+    const std::size_t values = planning::HostExactPlanner::switch_values_doubles(
+        io::make_random_pomdp(args.states, args.actions, args.observations, 1).view(), widest);
+    for (const int n : args.threads) {
+      pools.push_back(std::make_unique<planning::PlannerThreads>(static_cast<std::size_t>(n)));
+      adaptive_workers.push_back(std::make_unique<planning::AdaptiveWorkers>(pools.back()->executor(), values));
     }
     ExactThreadsTable threads_table(args.threads);
+    TimedSerialExecutor timed;
+    std::unique_ptr<planning::HostExactPlanner::WorkerScratch> one_scratch(
+        new planning::HostExactPlanner::WorkerScratch);
+    std::vector<double> one_values(values);
+    planning::HostExactPlanner::Workers one_worker{&timed, {one_scratch.get(), 1}, one_values};
     nlohmann::json rows = nlohmann::json::array();
     std::ostringstream table;
     table << "| L | configuration | full median CPU ms | adaptive median CPU ms | speed-up (ratio of medians) "
@@ -178,6 +195,11 @@ int bench_exact(int argc, char** argv) {
                               std::equal(ub.begin(), ub.end(), planner->root_ub().begin()) &&
                               std::equal(lb.begin(), lb.end(), planner->root_lb().begin());
             threads_table.add(c + 1, k, tk.wall_s, same);
+          }
+          if (n_counts > 1) {
+            timed.batch_s = 0.0;
+            const planning::AdaptiveRun one = planning::run_adaptive(*planner, model, options, false, 0.0, &one_worker);
+            threads_table.add_serial_fraction(c + 1, 1.0 - timed.batch_s / one.time_s);
           }
           wall[c].push_back(t.wall_s);
           cpu[c].push_back(t.cpu_s);

@@ -27,7 +27,7 @@ struct ExactArgs {
   int stored_depth = -1;
   double deadline_ms = 0.0;
   std::uint64_t seed = 1;
-  int threads = 0;  // 0: every core
+  int threads = 0;  // 0: every core for the full planner, one for the adaptive one
   bool json = false;
 };
 
@@ -169,8 +169,11 @@ int cmd_exact(int argc, char** argv) {
   return run_guarded("exact", [&]() -> int {
     const io::PomdpTables tables = io::read_cassandra_pomdp(args.pomdp);
     const TabularPomdp model = tables.view();
-    planning::PlannerThreads threads(args.threads > 0 ? static_cast<std::size_t>(args.threads)
-                                                      : planning::default_threads());
+    // Unasked, the adaptive planner plans on one thread: its refinement's
+    // tasks are too small to gain from more on the problems measured
+    // (docs/benchmarks.md, the exact planners on worker threads).
+    const std::size_t unasked = args.planner == "full" ? planning::default_threads() : 1;
+    planning::PlannerThreads threads(args.threads > 0 ? static_cast<std::size_t>(args.threads) : unasked);
     if (args.planner == "full") {
       const planning::FullRun run = planning::run_full(model, args.depth, threads.executor());
       if (args.json) {

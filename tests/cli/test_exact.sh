@@ -67,6 +67,9 @@ for args in "--pomdp $SCRATCH/random12.pomdp --depth 4" "--pomdp $SCRATCH/experi
     fail "exact $args --threads: the adaptive results differ"
 done
 expect_exit 2 exact --pomdp "$tiger" --depth 2 --threads 0
+# Unasked, the adaptive planner plans on one thread (its tasks are too small to gain).
+expect_exit 0 exact --pomdp "$tiger" --depth 2 --json
+[[ "$(json_get 'd["threads"]')" == "1" ]] || fail "exact: the adaptive planner's default thread count is not 1"
 
 # Usage errors: 2. Bad files: 3, naming the file.
 expect_exit 2 exact --pomdp "$tiger" --depth 99

@@ -33,7 +33,7 @@ if(SEXTANT_TARGET STREQUAL "host")
       -I${PROJECT_SOURCE_DIR}/apps/beacon/include)
   add_test(NAME core_profile_limits_at_limit COMMAND ${limits_compile} -DSPARSE_PARTICLES=65536 -DSPARSE_ACTIONS=16
            -DSPARSE_DEPTH=255 -DSPARSE_STORED_DEPTH=255 -DEXACT_ACTIONS=32767 -DEXACT_DEPTH=255
-           -DFIRMWARE_ACTIONS=8 -DFIRMWARE_FILTER_PARTICLES=32 ${limits_source})
+           -DFIRMWARE_ACTIONS=8 -DFIRMWARE_FILTER_PARTICLES=100 ${limits_source})
   set_tests_properties(core_profile_limits_at_limit PROPERTIES LABELS core)
   # name | definitions | what the compiler must say
   set(limit_cases
@@ -44,7 +44,7 @@ if(SEXTANT_TARGET STREQUAL "host")
     "exact_actions|-DEXACT_ACTIONS=32768|kMaxActions: PropagatedNode::action is 16-bit"
     "exact_depth|-DEXACT_DEPTH=256|kMaxDepth: PosteriorNode::depth is 8-bit"
     "beacon_actions|-DFIRMWARE_ACTIONS=3|kMaxActions: the application's actions must fit the profile"
-    "filter_particles|-DFIRMWARE_FILTER_PARTICLES=33|filter_particles: at most kMaxFilterParticles")
+    "filter_particles|-DFIRMWARE_FILTER_PARTICLES=101|filter_particles: at most kMaxFilterParticles")
   foreach(case IN LISTS limit_cases)
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 limit_name)

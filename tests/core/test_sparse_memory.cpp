@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "alloc_guard.hpp"
+#include "sextant/beacon/firmware_profiles.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -24,10 +25,12 @@ using DefaultAdaptive = AdaptiveSparsePlanner<BeaconModel, DefaultProfile>;
 using DefaultFull = FullSparsePlanner<BeaconModel, DefaultProfile>;
 
 // Everything the MCU mission holds in RAM besides the stack: the planner,
-// the robot's belief, the mission parameters.
+// the robot's belief (at the mcu firmware's filter capacity, larger than the
+// planner's), the mission parameters.
 constexpr std::size_t kMcuBudget = 512 * 1024;
-constexpr std::size_t kMcuMissionBytes =
-    sizeof(McuAdaptive) + sizeof(ParticleBelief<Point2, McuProfile::kMaxParticles>) + sizeof(beacon::Scenario);
+constexpr std::size_t kMcuMissionBytes = sizeof(McuAdaptive) +
+                                         sizeof(ParticleBelief<Point2, beacon::McuFirmware::kMaxFilterParticles>) +
+                                         sizeof(beacon::Scenario);
 static_assert(kMcuMissionBytes < kMcuBudget / 2, "the MCU profile must leave half of the 512 KiB free");
 
 TEST_CASE("workspace sizes of the default and the MCU profile") {

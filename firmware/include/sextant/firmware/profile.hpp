@@ -5,11 +5,15 @@
 //   using Profile = ...;   the planner capacities (sparse/profile_*.hpp)
 //   using Planner = ...;   the planner type, over Adapter::Model and Profile
 //   static constexpr const char* kName;
+//   static constexpr std::size_t kMaxFilterParticles;  the filter's capacity
 //   static constexpr MissionConfig config();  the run-time settings
-// The filter's capacity is the profile's particle capacity, not a second
-// number. settings_fit<Firmware>() checks at compile time that the settings
-// fit the capacities: on a board a misfit would only show as a planner
-// refusing every step.
+// The filter's capacity is by default the profile's particle capacity
+// (kMaxFilterParticles<Profile>); a profile may give its filter more, since
+// the planner draws its tree's N particles from the filter's and a filter
+// particle costs a few bytes where a planner particle is held at every depth.
+// settings_fit<Firmware>() checks at compile time that the settings fit the
+// capacities: on a board a misfit would only show as a planner refusing every
+// step.
 #include <concepts>
 #include <cstddef>
 
@@ -29,7 +33,7 @@ concept FirmwareProfile = requires {
   { F::kMaxFilterParticles } -> std::convertible_to<std::size_t>;
 };
 
-// The filter's capacity of a firmware profile over capacities `Profile`.
+// The filter's capacity of a firmware profile over capacities `Profile`, unless it says otherwise.
 template <typename Profile>
 inline constexpr std::size_t kMaxFilterParticles = Profile::kMaxParticles;
 
@@ -41,8 +45,7 @@ constexpr bool settings_fit() {
     static_assert(Firmware::Adapter::kMaxActions <= Profile::kMaxActions,
                   "kMaxActions: the application's actions must fit the profile");
   }
-  static_assert(Firmware::kMaxFilterParticles == kMaxFilterParticles<Profile>,
-                "kMaxFilterParticles: the filter holds the profile's kMaxParticles");
+  static_assert(Firmware::kMaxFilterParticles >= 1, "kMaxFilterParticles: at least one particle");
   static_assert(kSettings.filter_particles >= 1 &&
                     static_cast<std::size_t>(kSettings.filter_particles) <= Firmware::kMaxFilterParticles,
                 "filter_particles: at most kMaxFilterParticles");

@@ -35,7 +35,11 @@ struct McuFirmware {
   using Image = BeaconImage;
   using Profile = sparse::McuProfile;
   using Planner = sparse::AdaptiveSparsePlanner<BeaconModel, Profile>;
-  static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
+  // Room for the host's filter (50 particles in `sextant run`, 100 in
+  // DefaultFirmware) at 32 bytes a particle. The planner's capacity stays
+  // McuProfile's 32: its workspace holds a particle set at every depth, and
+  // 100 there would take it from 236 KB to 260 KB of the 512 KiB.
+  static constexpr std::size_t kMaxFilterParticles = 100;
   static constexpr const char* kName = "mcu";
   // The MCU holds fewer beacons and obstacles than the application allows:
   // every obstacle is a term of each of the planner's reward evaluations and
@@ -61,9 +65,9 @@ static_assert(firmware::TakesMissions<McuFirmware>);
 
 // For choosing the MCU's settings by measurement (docs/benchmarks.md, "The
 // instruction budget on the Cortex-M7"): the mcu profile with the planner's
-// depth, C and tree N taken from the build (the CMake cache variables
-// SEXTANT_MCU_SWEEP_DEPTH, SEXTANT_MCU_SWEEP_OBS_SAMPLES and
-// SEXTANT_MCU_SWEEP_PARTICLES, apps/beacon/CMakeLists.txt; by default the mcu
+// depth, C and tree N, the filter's particles, the iteration budget and the
+// leaf expectation taken from the build (the CMake cache variables
+// SEXTANT_MCU_SWEEP_*, apps/beacon/CMakeLists.txt; by default the mcu
 // profile's). Same capacities, so the same RAM; an image built with
 // SEXTANT_FIRMWARE_PROFILE=mcu-sweep flies it.
 #ifndef SEXTANT_MCU_SWEEP_DEPTH
@@ -75,6 +79,15 @@ static_assert(firmware::TakesMissions<McuFirmware>);
 #ifndef SEXTANT_MCU_SWEEP_PARTICLES
 #define SEXTANT_MCU_SWEEP_PARTICLES 16
 #endif
+#ifndef SEXTANT_MCU_SWEEP_FILTER_PARTICLES
+#define SEXTANT_MCU_SWEEP_FILTER_PARTICLES 32
+#endif
+#ifndef SEXTANT_MCU_SWEEP_ITERATIONS
+#define SEXTANT_MCU_SWEEP_ITERATIONS 50
+#endif
+#ifndef SEXTANT_MCU_SWEEP_LEAF_EXPECTATION
+#define SEXTANT_MCU_SWEEP_LEAF_EXPECTATION 0
+#endif
 struct McuSweepFirmware : McuFirmware {
   static constexpr const char* kName = "mcu-sweep";
   static constexpr firmware::MissionConfig config() {
@@ -82,11 +95,15 @@ struct McuSweepFirmware : McuFirmware {
     c.planner.depth = SEXTANT_MCU_SWEEP_DEPTH;
     c.planner.obs_samples = SEXTANT_MCU_SWEEP_OBS_SAMPLES;
     c.planner.particles = SEXTANT_MCU_SWEEP_PARTICLES;
+    c.filter_particles = SEXTANT_MCU_SWEEP_FILTER_PARTICLES;
+    c.planner.max_iterations = SEXTANT_MCU_SWEEP_ITERATIONS;
+    c.planner.leaf_expectation = SEXTANT_MCU_SWEEP_LEAF_EXPECTATION != 0;
     return c;
   }
 };
 static_assert(firmware::settings_fit<McuSweepFirmware>(),
-              "SEXTANT_MCU_SWEEP_*: beyond McuProfile's capacities (depth <= 3, C <= 16, N <= 32)");
+              "SEXTANT_MCU_SWEEP_*: beyond the capacities (depth <= 3, C <= 16, N <= 32, filter <= 100, "
+              "iterations <= 200)");
 
 // Host / onboard computer: 100 filter particles, depth 3, C = 10, N = 20.
 struct DefaultFirmware {

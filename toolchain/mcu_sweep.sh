@@ -1,18 +1,23 @@
 #!/usr/bin/env bash
-# The MCU configuration sweep of docs/benchmarks.md: for each planner setting
-# d,C,N it builds an M7 image with the mcu-sweep profile (the mcu profile's
-# capacities and filter, apps/beacon/include/sextant/beacon/firmware_profiles.hpp)
-# into build/m7-sweep-dDcCnN, flies the default mission on seeds 1-30 under
-# qemu -icount (sextant bench soak, faults off), and compares each seed with
-# the host default (`sextant run --seed S`, the same seeds): instructions per
-# planning session, goal without collision, mean reward and the mean paired
-# difference with its standard error (the standard deviation of the 30
-# per-seed differences over sqrt(30)). The host runs are kept in OUT/host.jsonl and reused.
-#   toolchain/mcu_sweep.sh SEXTANT OUT d,C,N [d,C,N ...]
-# e.g. toolchain/mcu_sweep.sh build/host-release/sextant out/sweep 2,8,16 3,8,16
+# The MCU configuration sweep of docs/benchmarks.md: for each setting it builds
+# an M7 image with the mcu-sweep profile (the mcu profile's capacities,
+# apps/beacon/include/sextant/beacon/firmware_profiles.hpp) in build/m7-sweep
+# (one build tree, reconfigured per setting, so only the application's files
+# recompile; each image is kept as OUT/NAME.elf), flies the default mission on
+# seeds 1-30 under qemu -icount (sextant bench soak, faults off), and compares
+# each seed with the host default (`sextant run --seed S`, the same seeds):
+# instructions per planning session, goal without collision, mean reward and
+# the mean paired difference with its standard error (the standard deviation
+# of the 30 per-seed differences over sqrt(30)). The host runs are kept in
+# OUT/host.jsonl and reused.
+#   toolchain/mcu_sweep.sh SEXTANT OUT d,C,N[,F[,I[,L]]] ...
+# d, C, N: the planner's depth, observation samples and tree particles; F: the
+# filter's particles (default 32), I: the iteration budget (default 50), L: 1
+# for the leaf expectation (default 0). NAME is dDcCnNfFiIlL.
+# e.g. toolchain/mcu_sweep.sh build/host-release/sextant out/sweep 3,10,20 3,10,20,50
 set -euo pipefail
 if [ $# -lt 3 ]; then
-  echo "usage: $0 SEXTANT OUT d,C,N [d,C,N ...]" >&2
+  echo "usage: $0 SEXTANT OUT d,C,N[,F[,I[,L]]] ..." >&2
   exit 2
 fi
 sextant=$(realpath "$1")
@@ -27,13 +32,19 @@ if [ ! -s "$out/host.jsonl" ]; then
 fi
 results=()
 for cfg in "$@"; do
-  IFS=, read -r d c n <<<"$cfg"
-  name=d${d}c${c}n${n}
-  dir=build/m7-sweep-$name
+  IFS=, read -r d c n f i l <<<"$cfg"
+  f=${f:-32} i=${i:-50} l=${l:-0}
+  for v in "$d" "$c" "$n" "$f" "$i" "$l"; do
+    case $v in '' | *[!0-9]*) echo "$0: '$cfg': expected d,C,N[,F[,I[,L]]], whole numbers" >&2; exit 2 ;; esac
+  done
+  name=d${d}c${c}n${n}f${f}i${i}l${l}
+  dir=build/m7-sweep
   cmake --preset cortex-m7 -B "$dir" -DSEXTANT_FIRMWARE_PROFILE=mcu-sweep -DSEXTANT_MCU_SWEEP_DEPTH="$d" \
-    -DSEXTANT_MCU_SWEEP_OBS_SAMPLES="$c" -DSEXTANT_MCU_SWEEP_PARTICLES="$n" >"$out/$name.configure.log"
-  cmake --build "$dir" -j1 --target sextant_firmware_mps2_an500 >"$out/$name.build.log"
-  "$sextant" bench soak --target mps2-an500 --firmware "$dir/sextant_firmware_mps2_an500.elf" --missions $seeds \
+    -DSEXTANT_MCU_SWEEP_OBS_SAMPLES="$c" -DSEXTANT_MCU_SWEEP_PARTICLES="$n" -DSEXTANT_MCU_SWEEP_FILTER_PARTICLES="$f" \
+    -DSEXTANT_MCU_SWEEP_ITERATIONS="$i" -DSEXTANT_MCU_SWEEP_LEAF_EXPECTATION="$l" >"$out/$name.configure.log"
+  nice -n 10 cmake --build "$dir" -j1 --target sextant_firmware_mps2_an500 >"$out/$name.build.log"
+  cp "$dir/sextant_firmware_mps2_an500.elf" "$out/$name.elf"
+  "$sextant" bench soak --target mps2-an500 --firmware "$out/$name.elf" --missions $seeds \
     --dropout 0 --outliers 0 --stuck 0 --delay 0 --nan 0 --progress-every 0 --json >"$out/$name.json"
   results+=("$out/$name.json")
 done
@@ -43,12 +54,12 @@ host = [json.loads(line) for line in open(sys.argv[1])]
 host_goal = sum(1 for h in host if h["reached_goal"] and h["collisions"] == 0)
 host_mean = sum(h["total_reward"] for h in host) / len(host)
 print(f"host default (sextant run): goal without collision {host_goal}/{len(host)}, mean reward {host_mean:.1f}")
-print("| d | C | N | instructions per session: median | max | within 60 M | goal without collision (host) "
-      "| mean reward (host) | mean paired difference (standard error) | stack used |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+print("| d | C | N | filter | iterations | leaf expectation | instructions per session: median | max | within 60 M "
+      "| goal without collision (host) | mean reward (host) | mean paired difference (standard error) | stack used |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for path in sys.argv[2:]:
     m7 = json.load(open(path))
-    d, c, n = re.search(r"d(\d+)c(\d+)n(\d+)\.json$", path).groups()
+    d, c, n, f, i, l = re.search(r"d(\d+)c(\d+)n(\d+)f(\d+)i(\d+)l(\d+)\.json$", path).groups()
     fw, ins = m7["firmware"], m7["instructions_per_plan"]
     assert (fw["depth"], fw["obs_samples"]) == (int(d), int(c)), (path, fw)
     per = m7["per_mission"]
@@ -57,7 +68,7 @@ for path in sys.argv[2:]:
     mean = sum(p["total_reward"] for p in per) / len(per)
     d_mean = sum(diff) / len(diff)
     se = (sum((x - d_mean) ** 2 for x in diff) / (len(diff) - 1) / len(diff)) ** 0.5
-    print(f"| {d} | {c} | {n} | {ins['median']:,.0f} "
+    print(f"| {d} | {c} | {n} | {f} | {i} | {'yes' if l == '1' else 'no'} | {ins['median']:,.0f} "
           f"| {ins['max']:,.0f} | {'yes' if ins['max_within_budget'] else 'no'} "
           f"| {m7['goal_without_collision']}/{len(per)} ({host_goal}) | {mean:.1f} ({host_mean:.1f}) "
           f"| {d_mean:+.1f} = {100 * d_mean / host_mean:+.1f}% ({se:.1f}) "

@@ -17,10 +17,10 @@ sextant_register_firmware_app(beacon
            mcu-sweep=sextant::beacon::McuSweepFirmware)
 # The mcu-sweep profile's planner settings (firmware_profiles.hpp): an image
 # built with SEXTANT_FIRMWARE_PROFILE=mcu-sweep measures one MCU configuration.
-set(SEXTANT_MCU_SWEEP_DEPTH 2 CACHE STRING "mcu-sweep profile: planner depth d (1-3)")
-set(SEXTANT_MCU_SWEEP_OBS_SAMPLES 8 CACHE STRING "mcu-sweep profile: observation samples C (1-16)")
-set(SEXTANT_MCU_SWEEP_PARTICLES 16 CACHE STRING "mcu-sweep profile: tree particles N (1-32)")
-set(SEXTANT_MCU_SWEEP_FILTER_PARTICLES 32 CACHE STRING "mcu-sweep profile: filter particles (1-100)")
+set(SEXTANT_MCU_SWEEP_DEPTH 3 CACHE STRING "mcu-sweep profile: planner depth d (1-3)")
+set(SEXTANT_MCU_SWEEP_OBS_SAMPLES 11 CACHE STRING "mcu-sweep profile: observation samples C (1-16)")
+set(SEXTANT_MCU_SWEEP_PARTICLES 28 CACHE STRING "mcu-sweep profile: tree particles N (1-32)")
+set(SEXTANT_MCU_SWEEP_FILTER_PARTICLES 50 CACHE STRING "mcu-sweep profile: filter particles (1-100)")
 set(SEXTANT_MCU_SWEEP_ITERATIONS 50 CACHE STRING "mcu-sweep profile: planner iteration budget (0-200)")
 set(SEXTANT_MCU_SWEEP_LEAF_EXPECTATION 0 CACHE STRING "mcu-sweep profile: leaf expectation (0 or 1)")
 target_compile_definitions(sextant_app_beacon PUBLIC SEXTANT_MCU_SWEEP_DEPTH=${SEXTANT_MCU_SWEEP_DEPTH}

@@ -28,8 +28,11 @@ struct BeaconImage {
   MissionAdapter adapter{scenario};
 };
 
-// MCU: 32 filter particles, the adaptive planner with depth 2, C = 8 and
-// N = 16 in the tree (McuProfile capacities: N <= 32, C <= 16, depth <= 3).
+// MCU: 50 filter particles (the host default's), the adaptive planner with
+// depth 3, C = 11 and N = 28 in the tree (McuProfile capacities: N <= 32,
+// C <= 16, depth <= 3): the setting of the sweep in docs/benchmarks.md that
+// decides as well as the host default within the M7's instruction budget
+// (at most 40 M instructions a session of the 60 M).
 struct McuFirmware {
   using Adapter = MissionAdapter;
   using Image = BeaconImage;
@@ -49,10 +52,10 @@ struct McuFirmware {
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
-    c.filter_particles = 32;
-    c.planner.depth = 2;
-    c.planner.obs_samples = 8;
-    c.planner.particles = 16;
+    c.filter_particles = 50;
+    c.planner.depth = 3;
+    c.planner.obs_samples = 11;
+    c.planner.particles = 28;
     c.planner.max_iterations = 50;
     return c;
   }
@@ -71,16 +74,16 @@ static_assert(firmware::TakesMissions<McuFirmware>);
 // profile's). Same capacities, so the same RAM; an image built with
 // SEXTANT_FIRMWARE_PROFILE=mcu-sweep flies it.
 #ifndef SEXTANT_MCU_SWEEP_DEPTH
-#define SEXTANT_MCU_SWEEP_DEPTH 2
+#define SEXTANT_MCU_SWEEP_DEPTH 3
 #endif
 #ifndef SEXTANT_MCU_SWEEP_OBS_SAMPLES
-#define SEXTANT_MCU_SWEEP_OBS_SAMPLES 8
+#define SEXTANT_MCU_SWEEP_OBS_SAMPLES 11
 #endif
 #ifndef SEXTANT_MCU_SWEEP_PARTICLES
-#define SEXTANT_MCU_SWEEP_PARTICLES 16
+#define SEXTANT_MCU_SWEEP_PARTICLES 28
 #endif
 #ifndef SEXTANT_MCU_SWEEP_FILTER_PARTICLES
-#define SEXTANT_MCU_SWEEP_FILTER_PARTICLES 32
+#define SEXTANT_MCU_SWEEP_FILTER_PARTICLES 50
 #endif
 #ifndef SEXTANT_MCU_SWEEP_ITERATIONS
 #define SEXTANT_MCU_SWEEP_ITERATIONS 50

@@ -37,6 +37,7 @@ struct SoakOptions {
   int missions = 1000;
   std::uint64_t seed = 1;
   double deadline_ms = 50.0;
+  bool tick_clock = false;  // host: the board's clock is the mission's tick time alone, no real time
   std::string profile = "mcu";
   std::string planner = "adaptive";
   std::string scenario_path;
@@ -110,7 +111,7 @@ std::unique_ptr<beacon::host::FirmwareEndpoint> in_process_firmware(const beacon
   const sparse::PlannerKind planner = *sparse::find_planner(o.planner);  // checked by --planner
   return beacon::host::make_in_process_firmware(
       sc.scenario, mcu ? beacon::host::ProfileKind::mcu : beacon::host::ProfileKind::default_profile, planner, config,
-      true);
+      !o.tick_clock);
 }
 
 // Flies the missions on `fw`. The deadline counts only in process: behind
@@ -140,7 +141,7 @@ SoakTotals soak(const beacon::host::ScenarioFile& sc, const beacon::host::FaultC
       lo.on_cycle = [&](const beacon::host::CycleInfo& c) {
         const double ms = c.wall_s * 1000.0;
         totals.cycle_ms.push_back(ms);
-        if (in_process && ms > o.deadline_ms) ++totals.overruns;
+        if (in_process && !o.tick_clock && ms > o.deadline_ms) ++totals.overruns;
       };
       const beacon::host::LoopResult r = beacon::host::run_closed_loop(sc.scenario, lo, fw);
       clock_us += static_cast<std::uint64_t>(lo.steps + 1) * lo.period_us;
@@ -210,7 +211,8 @@ nlohmann::json report(const SoakTotals& t, const SoakOptions& o, const beacon::h
   j["profile"] = o.profile;
   j["planner"] = o.planner;
   j["target"] = o.target;
-  j["deadline_ms"] = o.target == "host" ? nlohmann::json(o.deadline_ms) : nlohmann::json(nullptr);
+  j["deadline_ms"] = o.target == "host" && !o.tick_clock ? nlohmann::json(o.deadline_ms) : nlohmann::json(nullptr);
+  j["clock"] = o.target != "host" ? "the image's" : (o.tick_clock ? "tick time" : "tick time and real time in a cycle");
   j["fault_mix"] = beacon::host::faults_to_json(faults);
   j["faults_injected"] = beacon::host::to_json(t.faults);
   j["goal_without_collision"] = successes;
@@ -293,6 +295,10 @@ int bench_soak(int argc, char** argv) {
   app.add_option("--timeout", o.timeout_s, "seconds to wait for each answer of the image")
       ->check(finite_range(1.0, 3600.0));
   add_fault_flags(app, o.faults);
+  app.add_flag("--tick-clock", o.tick_clock,
+               "--target host: the board's clock is the mission's tick time alone (no real time: the planner runs "
+               "to its iteration budget, as the images do), for comparisons that must not depend on this "
+               "machine's speed");
   app.add_flag("--json", o.json, "one JSON object on stdout");
   if (auto code = parse_arguments(app, argc, argv)) return *code;
   return run_guarded("sextant bench soak", [&]() -> int {
@@ -304,6 +310,8 @@ int bench_soak(int argc, char** argv) {
     const beacon::host::FaultConfig faults = beacon::host::apply_fault_flags(base, o.faults);
 
     const bool in_process = o.target == "host";
+    if (o.tick_clock && (!in_process || app.count("--deadline-ms") > 0))
+      throw UsageError("--tick-clock: only --target host, and without --deadline-ms (no real time, no deadline)");
     if (!in_process) {
       // The images fly what they were built with: the mcu profile's adaptive
       // planner, by its iteration budget.
@@ -360,7 +368,9 @@ int bench_soak(int argc, char** argv) {
     std::printf("soak: %d missions (seeds %llu..%llu) on %s, %s profile, %s planner", o.missions,
                 static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed + o.missions - 1),
                 o.target.c_str(), o.profile.c_str(), o.planner.c_str());
-    if (in_process) {
+    if (in_process && o.tick_clock) {
+      std::printf(", on tick time by the iteration budget\n");
+    } else if (in_process) {
       std::printf(", deadline %.1f ms\n", o.deadline_ms);
     } else {
       std::printf(", by the images' iteration budget\n");

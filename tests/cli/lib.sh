@@ -38,3 +38,7 @@ expect_exit() {
 expect_contains() {
   grep -qF -- "$2" "$1" || fail "$(basename "$1") does not contain '$2': $(head -c 500 "$1")"
 }
+
+# json_get EXPR: prints the Python expression EXPR over d, the JSON object of
+# $SCRATCH/out (the last run's stdout).
+json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }

@@ -3,7 +3,6 @@
 # error.
 source "$(dirname "$0")/lib.sh"
 
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 
 expect_exit 0 bench exact --depths 2,3 --seeds 3 --min-time-ms 0 --threads 1,2,3 --json
 [[ "$(json_get 'd["threads"]')" == "[1, 2, 3]" ]] || fail "threads: $(json_get 'd["threads"]')"

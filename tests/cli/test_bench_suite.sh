@@ -4,7 +4,6 @@
 # same seed and others for another seed; --out writes the charts.
 source "$(dirname "$0")/lib.sh"
 
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 tiny=(--episodes 3 --depth 2 --obs-samples 4 --particles 10 --max-iterations 20 --max-steps 8)
 
 # Validation: each bad value is a usage error naming what is wrong.

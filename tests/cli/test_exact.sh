@@ -3,7 +3,6 @@
 source "$(dirname "$0")/lib.sh"
 
 tiger="$SEXTANT_SOURCE_DIR/examples/tiger.pomdp"
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 
 # Full planner: Q*(b0, listen) at L = 3 is the published 1.79554421875.
 expect_exit 0 exact --pomdp "$tiger" --depth 3 --planner full --json

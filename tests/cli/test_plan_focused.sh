@@ -4,7 +4,6 @@
 # deadline that still yields an action, and the missions of `run`.
 source "$(dirname "$0")/lib.sh"
 
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 small=(--depth 2 --obs-samples 8 --particles 8 --seed 3)
 
 expect_exit 0 plan --planner full "${small[@]}" --json

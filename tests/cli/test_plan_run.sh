@@ -3,7 +3,6 @@
 # codes for bad input (3) and usage errors (2). Small trees keep it quick.
 source "$(dirname "$0")/lib.sh"
 
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 small=(--depth 2 --obs-samples 8 --particles 8 --seed 3)
 
 expect_exit 0 plan --planner full "${small[@]}" --json

@@ -7,7 +7,6 @@
 # are usage errors.
 source "$(dirname "$0")/lib.sh"
 
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 small=(--depth 1 --obs-samples 2 --particles 20 --seed 2)
 
 expect_exit 0 problems

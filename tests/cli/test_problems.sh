@@ -6,7 +6,6 @@
 # errors (exit 2) that say why.
 source "$(dirname "$0")/lib.sh"
 
-json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
 small=(--depth 2 --obs-samples 8 --particles 8 --seed 3)
 tiger="$SEXTANT_SOURCE_DIR/examples/tiger.pomdp"
 

@@ -31,11 +31,12 @@ assert 0 < s["after_first_mission"] < s["stack_bytes"] // 8, s
 assert all(m["stack_high_water_bytes"] == s["after_first_mission"] for m in per), [m["stack_high_water_bytes"] for m in per]
 PY
 
-# Nothing carries over: without faults and with a deadline the planner never
-# reaches, each mission of a soak flies exactly as a fresh `run` of its seed.
-expect_exit 0 bench soak --missions 4 --deadline-ms 10000 --dropout 0 --outliers 0 --stuck 0 --delay 0 --nan 0 \
+# Nothing carries over: without faults and on tick time alone (no real time,
+# so no deadline), each mission of a soak flies exactly as a fresh `run` of its seed.
+expect_exit 0 bench soak --missions 4 --tick-clock --dropout 0 --outliers 0 --stuck 0 --delay 0 --nan 0 \
   --progress-every 0 --json
 cp "$SCRATCH/out" "$SCRATCH/soak.json"
+json_get 'd["clock"] == "tick time" and d["deadline_ms"] is None' | grep -q True || fail "--tick-clock: clock or deadline_ms"
 for seed in 1 2 3 4; do
   expect_exit 0 run --profile mcu --seed "$seed" --json
   python3 - "$SCRATCH/soak.json" "$SCRATCH/out" "$seed" <<'PY' || fail "soak mission $seed differs from run --seed $seed"
@@ -72,6 +73,10 @@ else
 fi
 
 # Bad input is refused by name.
+expect_exit 2 bench soak --tick-clock --deadline-ms 20
+expect_contains "$SCRATCH/err" "--tick-clock"
+expect_exit 2 bench soak --tick-clock --target native
+expect_contains "$SCRATCH/err" "--tick-clock"
 expect_exit 2 bench soak --missions 0
 expect_contains "$SCRATCH/err" "--missions"
 expect_exit 2 bench soak --dropout 2

@@ -11,7 +11,7 @@ image=$2
 source "$(dirname "$0")/lib.sh"
 skip_unless_built "$sextant" "host sextant" host-debug
 "$sextant" bench soak --target mps2-an500 --firmware "$image" --missions 10 --progress-every 0 --json >"$scratch/m7.json"
-"$sextant" bench soak --target host --missions 10 --deadline-ms 60000 --progress-every 0 --json >"$scratch/host.json"
+"$sextant" bench soak --target host --missions 10 --tick-clock --progress-every 0 --json >"$scratch/host.json"
 python3 - "$scratch/m7.json" "$scratch/host.json" <<'PY'
 import json, sys
 m7, host = (json.load(open(p)) for p in sys.argv[1:3])

@@ -5,7 +5,7 @@
 file(GLOB SEXTANT_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SEXTANT_CORE_TESTS})
   get_filename_component(stem ${source} NAME_WE)
-  if(stem STREQUAL "test_thread_count_equality")
+  if(stem STREQUAL "test_thread_count_equality" OR stem STREQUAL "test_focused_threads")
     # The Linux targets' thread pool (firmware/threads) against the serial
     # planners; the MCU has no threads.
     if(TARGET sextant_threads)

@@ -27,6 +27,12 @@
 // full) or when the deadline passes. Any stop returns the leader, its regret
 // bound and whether it is certified: a deadline never leaves the robot
 // without an action.
+//
+// With workers (sparse/workers.hpp) an expansion's C children, or its C exact
+// leaves, are the tasks of one batch: the pool nodes are allocated first, in
+// the serial order, each task builds and bounds its own node (or writes its
+// leaf's value to its own slot), and the leaves are summed in child order, so
+// every number is the serial planner's.
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -36,6 +42,7 @@
 #include "sextant/sparse/focused_bounds.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
+#include "sextant/sparse/workers.hpp"
 
 namespace sextant::sparse {
 
@@ -60,12 +67,19 @@ class FocusedSparsePlanner {
   using Result = SparseResult<kA>;
   static constexpr const char* kName = "focused";  // reports name the planner by this
 
+  // The parallel workspace: one task per child of an expansion, its value
+  // (an exact leaf's) in the task's slot.
+  using Workers = SparseWorkers<Engine, double, static_cast<std::size_t>(Profile::kMaxObsSamples)>;
+
   // One planning session from `root`; no heap. The deadline is read before
   // every trial and must be a named object (a temporary does not bind).
+  // With `workers` (attached to an executor) each expansion runs on its
+  // workers; the result is the same.
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline& deadline) {
+              const Deadline& deadline, Workers* workers = nullptr) {
     const typename Engine::Session session(engine_);
+    const WorkersScope scope(*this, workers);
     Result result;
     stats_ = {};
     if (!engine_.begin(model, params, deadline) || root.size() == 0) {
@@ -108,7 +122,7 @@ class FocusedSparsePlanner {
   }
   template <std::size_t M>
   Result plan(const Model& model, const ParticleBelief<State, M>& root, const SparseParams& params,
-              const Deadline&& deadline) = delete;
+              const Deadline&& deadline, Workers* workers = nullptr) = delete;
 
   const FocusedStats& stats() const { return stats_; }
   std::uint64_t weight_failures() const { return engine_.weight_failures(); }
@@ -127,6 +141,20 @@ class FocusedSparsePlanner {
     ActionMask open = 0;  // bit a: (u, a) has something left to expand under a non-empty interval
   };
   static_assert(kA <= 16, "Node::open holds one bit per action");
+
+  // The workers of the current plan() call, forgotten when it returns.
+  class [[nodiscard]] WorkersScope {
+   public:
+    WorkersScope(FocusedSparsePlanner& planner, Workers* workers) : planner_(&planner) {
+      planner.workers_ = workers != nullptr && workers->attached() ? workers : nullptr;
+    }
+    ~WorkersScope() { planner_->workers_ = nullptr; }
+    WorkersScope(const WorkersScope&) = delete;
+    WorkersScope& operator=(const WorkersScope&) = delete;
+
+   private:
+    FocusedSparsePlanner* planner_;
+  };
 
   void setup(const Model& model, const SparseParams& params) {
     pool_.clear();
@@ -279,21 +307,28 @@ class FocusedSparsePlanner {
 
   // --- opening a posterior and expanding a propagated node ----------------
 
-  // Level k holds node h's posterior, prepared: its rewards and the cheap
-  // bound of every action.
+  // Level k holds node h's posterior, prepared (and no action propagated at
+  // level k yet): its rewards and the cheap bound of every action.
   void open(int k, Handle h) {
     ++stats_.opened_posteriors;
-    Node& n = pool_[h];
-    engine_.rewards(k, n.r);
+    open_on(engine_, k, pool_[h]);
+    prop_action_[k] = num_actions_ - 1;
+  }
+
+  // open() on engine e (the planner's, or a worker's); level k is left
+  // propagated by the last action.
+  void open_on(Engine& e, int k, Node& n) const {
+    e.rewards(k, n.r);
     for (int a = 0; a < num_actions_; ++a) {
-      ensure_prop(k, a);
+      e.propagate_all(k, a);
+      if (k == depth_ - 1 && e.state_only()) e.cache_prop_rewards(k);
       n.state[a] = Prop::cheap;
-      if (k == depth_ - 1 && engine_.use_leaf_expectation()) {
+      if (k == depth_ - 1 && e.use_leaf_expectation()) {
         // The full planner's value itself costs no more than a bound here.
-        n.lb[a] = n.ub[a] = n.r[a] + engine_.discount() * engine_.propagated_expected_reward(k);
+        n.lb[a] = n.ub[a] = n.r[a] + e.discount() * e.propagated_expected_reward(k);
         n.state[a] = Prop::expanded;
       } else {
-        cheap_bound(k, n.r[a], n.lb[a], n.ub[a]);
+        cheap_bound(e, k, n.r[a], n.lb[a], n.ub[a]);
       }
     }
     recompute_posterior(n);
@@ -304,7 +339,12 @@ class FocusedSparsePlanner {
     if (k == depth_ - 1) {
       ensure_prop(k, a);
       double sum = 0.0;
-      for (int j = 0; j < engine_.params().obs_samples; ++j) sum += engine_.original_leaf(k, a, j, n.key).max;
+      if (workers_ != nullptr) {
+        exact_leaves_in_parallel(k, a, n.key);
+        for (int j = 0; j < engine_.params().obs_samples; ++j) sum += workers_->value(static_cast<std::size_t>(j));
+      } else {
+        for (int j = 0; j < engine_.params().obs_samples; ++j) sum += engine_.original_leaf(k, a, j, n.key).max;
+      }
       n.lb[a] = n.ub[a] = n.r[a] + engine_.discount() * (sum * engine_.inv_c());
       n.state[a] = Prop::expanded;
       ++stats_.expanded_nodes;
@@ -314,6 +354,12 @@ class FocusedSparsePlanner {
     const int c = engine_.params().obs_samples;
     if (pool_.capacity() - pool_.size() < static_cast<std::size_t>(c)) {
       n.state[a] = Prop::stuck;
+      return;
+    }
+    if (workers_ != nullptr) {
+      children_in_parallel(k, h, a);
+      n.state[a] = Prop::expanded;
+      ++stats_.expanded_nodes;
       return;
     }
     for (int j = 0; j < c; ++j) {
@@ -329,16 +375,62 @@ class FocusedSparsePlanner {
     ++stats_.expanded_nodes;
   }
 
+  // --- an expansion's children as the tasks of one batch ------------------
+
+  // The C exact leaves of (k, a), level k propagated by a: leaf j's value in
+  // slot j.
+  void exact_leaves_in_parallel(int k, int a, std::uint64_t key_u) {
+    Workers& w = *workers_;
+    auto task = [&](typename Workers::Slot& slot, std::size_t t) {
+      w.value(t) = slot.engine.original_leaf(k, a, static_cast<int>(t), key_u).max;
+    };
+    w.run(engine_, k, static_cast<std::size_t>(engine_.params().obs_samples), task);
+  }
+
+  // The C children of (u, a), u = node h at level k: their pool nodes in the
+  // serial order, then each built and opened by a task on a worker's copy of
+  // level k. The last child's task leaves its level k + 1 in the planner's
+  // engine, which then holds what the serial loop leaves there (the same
+  // posterior, propagated by the same action), so the next trial starts from
+  // the same levels.
+  void children_in_parallel(int k, Handle h, int a) {
+    Node& n = pool_[h];
+    const int c = engine_.params().obs_samples;
+    for (int j = 0; j < c; ++j) {
+      const Handle child = pool_.allocate();
+      if (j == 0) n.first_child[a] = child.index;
+      SEXTANT_CHECK(child.index == n.first_child[a] + static_cast<std::uint32_t>(j));  // never released: contiguous
+      pool_[child].key = child_key(n.key, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
+    }
+    ensure_prop(k, a);  // the level the workers copy
+    const std::uint64_t key_u = n.key;
+    const std::uint32_t first = n.first_child[a];
+    auto task = [&](typename Workers::Slot& slot, std::size_t t) {
+      Engine& e = slot.engine;
+      Node& child = pool_[Handle{first + static_cast<std::uint32_t>(t)}];
+      e.make_original_child(k, a, static_cast<int>(t), key_u);
+      e.prepare(k + 1, child.key);
+      open_on(e, k + 1, child);
+      if (t + 1 == static_cast<std::size_t>(c)) engine_.level(k + 1) = e.level(k + 1);
+    };
+    workers_->run(engine_, k, static_cast<std::size_t>(c), task);
+    stats_.opened_posteriors += static_cast<std::uint64_t>(c);
+    level_valid_[k + 1] = true;
+    level_key_[k + 1] = pool_[Handle{first + static_cast<std::uint32_t>(c - 1)}].key;
+    prop_action_[k + 1] = num_actions_ - 1;
+    for (int m = k + 2; m <= depth_; ++m) level_valid_[m] = false;
+  }
+
   // [lb, ub] on the full planner's Q_hat(u, a) from (u, a)'s propagated
   // particles (level k, propagated by a): focused_bounds.hpp.
-  void cheap_bound(int k, double r, double& lb, double& ub) {
-    const auto& l = engine_.level(k);
-    const Model& m = engine_.model();
+  void cheap_bound(Engine& e, int k, double r, double& lb, double& ub) const {
+    const auto& l = e.level(k);
+    const Model& m = e.model();
     const std::size_t n = l.prop_size;
-    const double g = engine_.discount();
+    const double g = e.discount();
     double hi = -std::numeric_limits<double>::infinity();
     double lo = -std::numeric_limits<double>::infinity();  // max over blind actions of the least value
-    if (k == depth_ - 1 && engine_.state_only()) {
+    if (k == depth_ - 1 && e.state_only()) {
       // prop_reward holds R(x) + gamma h(x): exactly what a leaf averages.
       double least = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < n; ++i) {
@@ -355,10 +447,10 @@ class FocusedSparsePlanner {
           hi = v > hi ? v : hi;
           least = v < least ? v : least;
         }
-        const double fut_lo = future(k, b, steps, false);
+        const double fut_lo = future(e, k, b, steps, false);
         lo = least + fut_lo > lo ? least + fut_lo : lo;
       }
-      hi += future(k, 0, steps, true);
+      hi += future(e, k, 0, steps, true);
       if constexpr (model::HasTerminalValue<Model>) {
         if (steps == 0) {
           double hmax = -std::numeric_limits<double>::infinity(), hmin = std::numeric_limits<double>::infinity();
@@ -383,27 +475,27 @@ class FocusedSparsePlanner {
   // propagated particles of level k: per step, the extreme over the particles
   // of the model's reward_reach, or max_abs_reward without the hook; a
   // terminal value beyond makes it unbounded (no hook bounds h).
-  double future(int k, int blind, int steps, bool upper) {
+  double future(Engine& e, int k, int blind, int steps, bool upper) const {
     if (steps == 0) return 0.0;
     if constexpr (model::HasTerminalValue<Model>) {
       return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
     }
     if constexpr (HasRewardReach<Model>) {
-      const auto& l = engine_.level(k);
-      const Model& m = engine_.model();
+      const auto& l = e.level(k);
+      const Model& m = e.model();
       double sum = 0.0, power = 1.0;
       for (int t = 1; t <= steps; ++t) {
-        power *= engine_.discount();
-        double e = upper ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+        power *= e.discount();
+        double ext = upper ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < l.prop_size; ++i) {
           const RewardReach rr = m.reward_reach(l.prop[i], t, blind);
-          e = upper ? (rr.hi > e ? rr.hi : e) : (rr.lo < e ? rr.lo : e);
+          ext = upper ? (rr.hi > ext ? rr.hi : ext) : (rr.lo < ext ? rr.lo : ext);
         }
-        sum += power * e;
+        sum += power * ext;
       }
       return sum;
     } else {
-      (void)k, (void)blind;
+      (void)e, (void)k, (void)blind;
       return upper ? generic_future_[steps] : -generic_future_[steps];
     }
   }
@@ -478,6 +570,7 @@ class FocusedSparsePlanner {
   int prop_action_[Profile::kMaxDepth + 1] = {};
   Handle path_node_[Profile::kMaxDepth + 1] = {};
   int path_action_[Profile::kMaxDepth + 1] = {};
+  Workers* workers_ = nullptr;  // non-null during a plan() call with attached workers
 };
 
 }  // namespace sextant::sparse

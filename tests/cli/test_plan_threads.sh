@@ -1,6 +1,6 @@
 # `sextant plan --threads N`: every thread count plans the same session (the
 # JSON is the same but for the times and `threads`, which says how many
-# planned), on both planners and on a model other than beacon; planning with
+# planned), on the three planners and on a model other than beacon; planning with
 # threads allocates nothing; counts outside [1, 64] are usage errors (2).
 source "$(dirname "$0")/lib.sh"
 
@@ -68,6 +68,32 @@ for n in 1 3; do
 done
 compare_runs "$SCRATCH/run-1.json" "$SCRATCH/run-3.json" || fail "run: the thread counts disagree"
 compare_runs "$SCRATCH/run-tiger-1.json" "$SCRATCH/run-tiger-3.json" || fail "run --problem tiger: the thread counts disagree"
+
+# The focused planner: its expansions on N workers; the same bounds, trial
+# and node counts, on beacon (with and without leaf expectation) and Tiger,
+# and the same mission.
+for n in 1 3; do
+  expect_exit 0 plan --planner focused --depth 3 --obs-samples 8 --particles 10 --threads "$n" --json
+  expect_contains "$SCRATCH/out" "\"threads\":$n"
+  cp "$SCRATCH/out" "$SCRATCH/focused-$n.json"
+  expect_exit 0 plan --planner focused --depth 3 --obs-samples 8 --particles 10 --leaf-expectation --seed 4 \
+    --threads "$n" --json
+  cp "$SCRATCH/out" "$SCRATCH/focused-le-$n.json"
+  expect_exit 0 plan --problem tiger --planner focused --depth 3 --obs-samples 10 --particles 30 --threads "$n" --json
+  cp "$SCRATCH/out" "$SCRATCH/focused-tiger-$n.json"
+  expect_exit 0 run --planner focused --steps 4 --seed 5 --depth 2 --obs-samples 6 --particles 20 --threads "$n" --json
+  expect_contains "$SCRATCH/out" "\"threads\":$n"
+  cp "$SCRATCH/out" "$SCRATCH/run-focused-$n.json"
+done
+for f in focused focused-le focused-tiger; do
+  compare "$SCRATCH/$f-1.json" "$SCRATCH/$f-3.json" || fail "plan --planner focused ($f): the thread counts disagree"
+done
+python3 - "$SCRATCH/focused-1.json" <<'PY' || fail "plan --planner focused: the session expanded nothing"
+import json, sys
+assert json.load(open(sys.argv[1]))["nodes_expanded"] > 1
+PY
+compare_runs "$SCRATCH/run-focused-1.json" "$SCRATCH/run-focused-3.json" ||
+  fail "run --planner focused: the thread counts disagree"
 
 expect_exit 0 plan --planner adaptive --depth 2 --obs-samples 5 --particles 5 --json
 expect_contains "$SCRATCH/out" "\"threads\":"

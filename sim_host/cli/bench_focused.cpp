@@ -5,16 +5,20 @@
 // session must choose the full planner's action; the rows count it.
 //
 // Times are the planning thread's CPU time, medians over seeds, as in
-// bench_sparse.cpp.
+// bench_sparse.cpp. With worker threads each first session is planned twice,
+// serially and on the workers, both timed on the wall clock (CPU time of the
+// calling thread does not count the workers), and the two results compared.
 #include "bench_focused.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
 
 #include "bench_stats.hpp"
 #include "io/cpu_clock.hpp"
+#include "planning/planner_threads.hpp"
 #include "sextant/beacon/host/scenario_file.hpp"
 #include "sextant/beacon/host/world.hpp"
 #include "sextant/sparse/focused_planner.hpp"
@@ -27,6 +31,42 @@ namespace {
 using io::thread_cpu_seconds;
 using Focused = sparse::FocusedSparsePlanner<beacon::BeaconModel, Profile>;
 using Full = sparse::FullSparsePlanner<beacon::BeaconModel, Profile>;
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool same(double x, double y) { return !(x < y) && !(x > y); }
+
+// Every field the thread-count equality tests compare.
+bool same_session(const SparseResult& a, const sparse::FocusedStats& sa, const SparseResult& b,
+                  const sparse::FocusedStats& sb) {
+  bool ok = a.status == b.status && a.outcome == b.outcome && a.action == b.action && a.certified == b.certified &&
+            a.iterations == b.iterations && a.original_nodes == b.original_nodes && a.stored_nodes == b.stored_nodes &&
+            same(a.regret_bound, b.regret_bound) && sa.trials == sb.trials && sa.expanded_nodes == sb.expanded_nodes &&
+            sa.exact_leaf_nodes == sb.exact_leaf_nodes && sa.opened_posteriors == sb.opened_posteriors;
+  for (int i = 0; i < a.num_actions; ++i) ok = ok && same(a.ub[i], b.ub[i]) && same(a.lb[i], b.lb[i]);
+  return ok;
+}
+
+// The first sessions planned serially and on worker threads, wall clock.
+struct ThreadSeries {
+  std::vector<double> serial, threaded;
+  int identical = 0;
+
+  void add(double serial_s, double threaded_s, bool same_result) {
+    serial.push_back(serial_s);
+    threaded.push_back(threaded_s);
+    identical += same_result ? 1 : 0;
+  }
+  void write(nlohmann::json& row) const {
+    const double ms = median(serial), mt = median(threaded);
+    row["median_focused_serial_wall_s"] = ms;
+    row["median_focused_threads_wall_s"] = mt;
+    row["speedup_threads"] = mt > 0 ? ms / mt : 0.0;
+    row["identical_to_serial"] = identical;
+  }
+};
 
 struct FocusedSeries {
   std::vector<double> focused, full, expanded, regret;
@@ -107,15 +147,27 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
   auto full = std::make_unique<Full>();
   auto root = std::make_unique<sparse::ParticleBelief<beacon::Point2, Profile::kMaxParticles>>();
 
+  planning::PlannerThreads threads(static_cast<std::size_t>(o.threads));
+  planning::PlannerWorkers<Focused> workers(threads);
+  const NoDeadline none;
+
   std::fprintf(stderr, "Focused planner, Experiment 3 first planning session (d=3, C=N=50), %d seeds...\n", o.seeds);
   for (bool le : {false, true}) {
     FocusedSeries series;
+    ThreadSeries parallel;
     for (int s = 1; s <= o.seeds; ++s) {
       (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
       const sparse::SparseParams p = exp3_params(static_cast<std::uint64_t>(s), le);
+      const double w0 = wall_seconds();
       double t0 = thread_cpu_seconds();
       const SparseResult r = focused->plan(model, *root, p);
       series.add(r, focused->stats(), thread_cpu_seconds() - t0);
+      if (workers.get() != nullptr) {
+        const double w1 = wall_seconds();
+        const sparse::FocusedStats serial_stats = focused->stats();
+        const SparseResult t = focused->plan(model, *root, p, none, workers.get());
+        parallel.add(w1 - w0, wall_seconds() - w1, same_session(r, serial_stats, t, focused->stats()));
+      }
       if (s <= (le ? o.seeds : o.full_seeds)) {
         t0 = thread_cpu_seconds();
         const SparseResult f = full->plan(model, *root, p);
@@ -124,7 +176,18 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
     }
     rows.push_back(series.json(le ? "exp3 first session: focused+le vs improved full"
                                   : "exp3 first session: focused vs plain full"));
+    rows.back()["threads"] = threads.threads();
+    if (workers.get() != nullptr) parallel.write(rows.back());
     print_focused_row(rows.back());
+    if (workers.get() != nullptr) {
+      std::fprintf(stderr,
+                   "    %zu threads (wall clock): serial %.4f s, threads %.4f s, speed-up %.2fx; identical to serial "
+                   "%d/%d\n",
+                   threads.threads(), rows.back()["median_focused_serial_wall_s"].get<double>(),
+                   rows.back()["median_focused_threads_wall_s"].get<double>(),
+                   rows.back()["speedup_threads"].get<double>(), rows.back()["identical_to_serial"].get<int>(),
+                   series.sessions);
+    }
   }
 
   if (o.mission_seeds > 0) {

@@ -11,6 +11,7 @@ struct FocusedBenchOptions {
   int full_seeds = 5;          // of those, how many the plain full planner checks (6-9 s each)
   int mission_seeds = 20;      // 10-step missions
   int full_mission_seeds = 2;  // of those, how many the plain full planner replans step by step
+  int threads = 1;             // > 1: each first session also planned on this many worker threads
 };
 
 // One row per series, printed to stderr as it completes.

@@ -30,6 +30,7 @@
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
 #include "sextant/sparse/replanning_loop.hpp"
+#include "sextant/threads/thread_pool.hpp"
 #include "sparse_cli.hpp"
 
 namespace sextant::cli {
@@ -192,6 +193,11 @@ int bench_sparse(int argc, char** argv) {
   app.add_option("--focused-full-mission-seeds", focused.full_mission_seeds,
                  "of the missions, how many the plain full planner replans at every step (slow)")
       ->check(CLI::Range(0, 10000));
+  app.add_option("--threads", focused.threads,
+                 "also plan each of the focused planner's first sessions on this many worker threads, in [1, " +
+                     std::to_string(threads::ThreadPool::kMaxWorkers) +
+                     "], and compare it with the serial session (wall clock; default 1: serial only)")
+      ->check(CLI::Range(1, static_cast<int>(threads::ThreadPool::kMaxWorkers)));
   add_shard_option(app, shard);
   app.add_flag("--json", json, "print one JSON object on stdout");
   if (auto code = parse_arguments(app, argc, argv)) return *code;
@@ -345,13 +351,14 @@ int bench_sparse(int argc, char** argv) {
       }
     }
     if (json) {
-      nlohmann::json out{{"bench", "sparse"}, {"kernels", kernels}, {"rows", rows}};
+      nlohmann::json out{{"bench", "sparse"}, {"kernels", kernels}, {"rows", rows}, {"threads", focused.threads}};
       if (shard.count > 1) {
         out["shard"] = shard.json();
         out["options"] = {{"seeds", seeds},
                           {"plain_full_seeds", plain_seeds},
                           {"mission_seeds", skip_mission ? 0 : mission_seeds},
-                          {"exp2_seeds", skip_exp2 ? 0 : exp2_seeds}};
+                          {"exp2_seeds", skip_exp2 ? 0 : exp2_seeds},
+                          {"threads", focused.threads}};
       }
       print_json(out);
     }

@@ -7,7 +7,9 @@
 // Times are the planning thread's CPU time, medians over seeds, as in
 // bench_sparse.cpp. With worker threads each first session is planned twice,
 // serially and on the workers, both timed on the wall clock (CPU time of the
-// calling thread does not count the workers), and the two results compared.
+// calling thread does not count the workers), and the two results compared;
+// a third time through a one-worker executor on the calling thread that clocks
+// its batches, for the session's serial fraction.
 #include "bench_focused.hpp"
 
 #include <algorithm>
@@ -49,14 +51,32 @@ bool same_session(const SparseResult& a, const sparse::FocusedStats& sa, const S
   return ok;
 }
 
+// One worker, the calling thread: the thread CPU time spent inside batches
+// (the expansions' tasks); the rest of a session is its serial part, which
+// no number of workers shortens.
+class BatchClock final : public Executor {
+ public:
+  [[nodiscard]] std::size_t workers() const override { return 1; }
+  void run(TaskBatch& batch, std::size_t count) override {
+    const double t0 = thread_cpu_seconds();
+    serial_.run(batch, count);
+    inside += thread_cpu_seconds() - t0;
+  }
+  double inside = 0.0;
+
+ private:
+  SerialExecutor serial_;
+};
+
 // The first sessions planned serially and on worker threads, wall clock.
 struct ThreadSeries {
-  std::vector<double> serial, threaded;
+  std::vector<double> serial, threaded, fraction;
   int identical = 0;
 
-  void add(double serial_s, double threaded_s, bool same_result) {
+  void add(double serial_s, double threaded_s, bool same_result, double serial_fraction) {
     serial.push_back(serial_s);
     threaded.push_back(threaded_s);
+    fraction.push_back(serial_fraction);
     identical += same_result ? 1 : 0;
   }
   void write(nlohmann::json& row) const {
@@ -65,6 +85,7 @@ struct ThreadSeries {
     row["median_focused_threads_wall_s"] = mt;
     row["speedup_threads"] = mt > 0 ? ms / mt : 0.0;
     row["identical_to_serial"] = identical;
+    row["median_serial_fraction"] = median(fraction);
   }
 };
 
@@ -149,6 +170,10 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
 
   planning::PlannerThreads threads(static_cast<std::size_t>(o.threads));
   planning::PlannerWorkers<Focused> workers(threads);
+  BatchClock batch_clock;
+  Focused::Workers clocked;
+  auto clocked_slot = std::make_unique<Focused::Workers::Slot>();
+  (void)clocked.attach(batch_clock, {clocked_slot.get(), 1});
   const NoDeadline none;
 
   std::fprintf(stderr, "Focused planner, Experiment 3 first planning session (d=3, C=N=50), %d seeds...\n", o.seeds);
@@ -166,7 +191,14 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
         const double w1 = wall_seconds();
         const sparse::FocusedStats serial_stats = focused->stats();
         const SparseResult t = focused->plan(model, *root, p, none, workers.get());
-        parallel.add(w1 - w0, wall_seconds() - w1, same_session(r, serial_stats, t, focused->stats()));
+        const double threaded_s = wall_seconds() - w1;
+        const bool same_result = same_session(r, serial_stats, t, focused->stats());
+        batch_clock.inside = 0.0;
+        const double c0 = thread_cpu_seconds();
+        (void)focused->plan(model, *root, p, none, &clocked);
+        const double session_s = thread_cpu_seconds() - c0;
+        parallel.add(w1 - w0, threaded_s, same_result,
+                     session_s > 0 ? (session_s - batch_clock.inside) / session_s : 0.0);
       }
       if (s <= (le ? o.seeds : o.full_seeds)) {
         t0 = thread_cpu_seconds();
@@ -182,11 +214,11 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
     if (workers.get() != nullptr) {
       std::fprintf(stderr,
                    "    %zu threads (wall clock): serial %.4f s, threads %.4f s, speed-up %.2fx; identical to serial "
-                   "%d/%d\n",
+                   "%d/%d; serial fraction %.4f\n",
                    threads.threads(), rows.back()["median_focused_serial_wall_s"].get<double>(),
                    rows.back()["median_focused_threads_wall_s"].get<double>(),
                    rows.back()["speedup_threads"].get<double>(), rows.back()["identical_to_serial"].get<int>(),
-                   series.sessions);
+                   series.sessions, rows.back()["median_serial_fraction"].get<double>());
     }
   }
 

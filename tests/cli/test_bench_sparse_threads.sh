@@ -23,6 +23,7 @@ for r in first:
     assert r["threads"] == 2, r
     assert r["identical_to_serial"] == r["sessions"] == 1, r
     assert r["median_focused_serial_wall_s"] > 0 and r["median_focused_threads_wall_s"] > 0, r
+    assert 0 < r["median_serial_fraction"] < 1, r
     assert abs(r["speedup_threads"] - r["median_focused_serial_wall_s"] / r["median_focused_threads_wall_s"]) < 1e-12
 for r in one["rows"]:
     assert r["threads"] == 1 and "speedup_threads" not in r, r

@@ -5,9 +5,10 @@
 // with the serial planner (no workers) for 1, 2, 3 and 8 threads, on beacon
 // and on random tabular POMDPs, with and without leaf expectation, to
 // completion and cut short after a fixed number of deadline reads (a limit on
-// the trials that reads no clock): the result, its bounds, the trial and node
-// counts and the weight failures; and planning with the threads on allocates
-// nothing.
+// the trials that reads no clock), and with one child per expansion, where a
+// trial can enter the child the previous batch built last: the result, its
+// bounds, the trial and node counts and the weight failures; and planning
+// with the threads on allocates nothing.
 //
 // SEXTANT_TEST_THREADS (the environment variable) adds one more thread count:
 // the aarch64 suite runs it with 4 under qemu-aarch64.
@@ -74,18 +75,16 @@ struct Tally {
   std::uint64_t expansions = 0;
 };
 
-// One session serially and one on `parallel`, from the same root and
-// parameters, with the same countdown (0: none); every field equal.
+// One session on `parallel` and one serially, from the same root and
+// parameters, with the same countdown (0: none); every field equal. The
+// parallel session comes first, so that whatever the planner's engine holds
+// from the session before is another session's (a level the parallel path
+// failed to leave as the serial loop does would not hold the right posterior
+// by chance).
 template <class Planner, class Model, class Belief>
 void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& model, const Belief& root,
                    const SparseParams& p, int polls, Tally& tally) {
   const NoDeadline none;
-  const CountdownDeadline serial_deadline(polls);
-  const typename Planner::Result serial =
-      polls > 0 ? planner.plan(model, root, p, serial_deadline) : planner.plan(model, root, p, none);
-  const FocusedStats serial_stats = planner.stats();
-  const std::uint64_t serial_failures = planner.weight_failures();
-
   const CountdownDeadline parallel_deadline(polls);
   typename Planner::Result result;
   {
@@ -94,6 +93,14 @@ void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& m
                           parallel.workers.get());
     CHECK(guard.allocations() == 0);
   }
+  const FocusedStats stats = planner.stats();
+  const std::uint64_t failures = planner.weight_failures();
+
+  const CountdownDeadline serial_deadline(polls);
+  const typename Planner::Result serial =
+      polls > 0 ? planner.plan(model, root, p, serial_deadline) : planner.plan(model, root, p, none);
+  const FocusedStats serial_stats = planner.stats();
+  const std::uint64_t serial_failures = planner.weight_failures();
   CHECK(result.status == serial.status);
   CHECK(result.outcome == serial.outcome);
   CHECK(result.action == serial.action);
@@ -110,11 +117,11 @@ void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& m
     CHECK(same(result.ub[a], serial.ub[a]));
     CHECK(same(result.lb[a], serial.lb[a]));
   }
-  CHECK(planner.stats().trials == serial_stats.trials);
-  CHECK(planner.stats().expanded_nodes == serial_stats.expanded_nodes);
-  CHECK(planner.stats().exact_leaf_nodes == serial_stats.exact_leaf_nodes);
-  CHECK(planner.stats().opened_posteriors == serial_stats.opened_posteriors);
-  CHECK(planner.weight_failures() == serial_failures);
+  CHECK(stats.trials == serial_stats.trials);
+  CHECK(stats.expanded_nodes == serial_stats.expanded_nodes);
+  CHECK(stats.exact_leaf_nodes == serial_stats.exact_leaf_nodes);
+  CHECK(stats.opened_posteriors == serial_stats.opened_posteriors);
+  CHECK(failures == serial_failures);
   ++tally.sessions;
   tally.certified += serial.certified ? 1 : 0;
   tally.cut_short += serial.outcome == Outcome::deadline ? 1 : 0;
@@ -197,5 +204,33 @@ TEST_CASE(
       }
     }
     check_tally(tally);
+  }
+}
+
+TEST_CASE(
+    "focused sparse sampling with one child per expansion: the next trial may enter the last child built, "
+    "on every thread count") {
+  // With C = 1 and two particles a trial sometimes descends straight into
+  // the child the previous trial's batch built last, whose posterior the
+  // planner's engine must then hold as the serial loop leaves it (seed 28 at
+  // d = 2 is one such session).
+  using Focused = FocusedSparsePlanner<BeaconModel, DefaultProfile>;
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model{mission.model};
+  ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
+  auto planner = std::make_unique<Focused>();
+  for (const std::size_t threads : thread_counts()) {
+    CAPTURE(threads);
+    Parallel<Focused> parallel(threads);
+    Tally tally;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      REQUIRE(beacon::sample_initial_belief(mission, 30, seed, root) == Status::ok);
+      for (int depth = 2; depth <= 4; ++depth) {
+        CAPTURE(seed);
+        CAPTURE(depth);
+        check_session(*planner, parallel, model, root, params(depth, 1, 2, seed * 7 + 1, false), 0, tally);
+      }
+    }
+    CHECK(tally.certified > 0);
   }
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "plan_session.hpp"
 #include "planning/planner_threads.hpp"
 #include "planning/sparse_planners.hpp"
 #include "sextant/firmware/mission_loop.hpp"
@@ -36,10 +37,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
                      " mission runs on simulated time (its board's clock stands "
                      "still while planning); the iteration budget bounds each cycle");
   }
-  const auto kind = sparse::find_planner(o.planner);
-  if (!kind) {
-    throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
-  }
+  const sparse::PlannerKind kind = chosen_planner<Model>(o.planner, problem);
   using Adapter = firmware::ModelAdapter<Model, InitialState>;
   firmware::MissionConfig config;
   config.planner = to_params(o);
@@ -52,7 +50,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
   std::uint32_t holds = 0, rejected = 0;
   bool started = true;
   planning::PlannerThreads threads(thread_count(o));
-  sparse::with_planner<Model, P>(*kind, [&]<typename Planner>() {
+  sparse::with_planner<Model, P>(kind, [&]<typename Planner>() {
     using Loop = firmware::MissionLoop<Adapter, Planner, P::kMaxParticles>;
     Adapter adapter(model, initial);
     firmware::ModelWorldBoard<Model> board(model, truth, o.seed);

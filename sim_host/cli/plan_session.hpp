@@ -16,15 +16,27 @@
 
 namespace sextant::cli {
 
+// The planner `name` names, for planning on Model; UsageError for an unknown
+// name, and for the focused planner on a model with frontier policies, which
+// its cheap bounds do not cover (model/knowledge.hpp).
+template <typename Model>
+sparse::PlannerKind chosen_planner(const std::string& name, const std::string& problem) {
+  const auto kind = sparse::find_planner(name);
+  if (!kind) throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + name + "'");
+  if (*kind == sparse::PlannerKind::focused && model::HasFrontierPolicies<Model>) {
+    throw UsageError("--planner focused: " + problem +
+                     " gives the tree frontier policies, which the focused planner's bounds do not cover; use "
+                     "adaptive or full");
+  }
+  return *kind;
+}
+
 // P: the planner's capacities (the default profile unless the problem has its own).
 template <typename Model, typename P = Profile>
 int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, P::kMaxParticles>& root,
                  const SparseCliOptions& o) {
   const sparse::SparseParams params = to_params(o);
-  const auto kind = sparse::find_planner(o.planner);
-  if (!kind) {
-    throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + o.planner + "'");
-  }
+  const sparse::PlannerKind kind = chosen_planner<Model>(o.planner, "this problem");
   sparse::SparseResult<P::kMaxActions> result;
   std::size_t memory = 0, heap = 0;
   std::vector<sparse::IterationRecord<P::kMaxActions>> iterations;
@@ -32,7 +44,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
   double time_s = 0.0;
   nlohmann::json focused;  // the focused planner's counts
   planning::PlannerThreads threads(thread_count(o));
-  sparse::with_planner<Model, P>(*kind, [&]<typename Planner>() {
+  sparse::with_planner<Model, P>(kind, [&]<typename Planner>() {
     auto planner = std::make_unique<Planner>();
     planning::PlannerWorkers<Planner> workers(threads);
     memory = sizeof(*planner);

@@ -60,7 +60,7 @@ inline double lane_sum(const double* v, std::size_t n) {
 // The frontier policies' values L_q(x) of the propagated particles of one
 // level (model/knowledge.hpp): every leaf of a propagated node reweights the
 // same particles, so they are computed once per node, not once per leaf.
-template <std::size_t N, bool kEnabled>
+template <std::size_t N, bool Enabled>
 struct FrontierPolicyCache {};
 template <std::size_t N>
 struct FrontierPolicyCache<N, true> {

@@ -19,6 +19,7 @@
 #include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "test_models.hpp"
+#include "thread_counts.hpp"
 
 using namespace sextant;
 using exact::AdaptiveOptions;
@@ -32,15 +33,7 @@ constexpr int kS = 8, kA = 4, kZ = 6;
 
 bool same(double x, double y) { return !(x < y) && !(x > y); }
 
-std::vector<std::size_t> thread_counts() {
-  std::vector<std::size_t> counts{1, 2, 3, 8};
-  if (const char* extra = std::getenv("SEXTANT_TEST_THREADS")) {
-    const long n = std::strtol(extra, nullptr, 10);
-    if (n >= 1 && n <= static_cast<long>(threads::ThreadPool::kMaxWorkers))
-      counts.push_back(static_cast<std::size_t>(n));
-  }
-  return counts;
-}
+using test::thread_counts;
 
 // Every iteration's report, in storage allocated before planning.
 class Recorder final : public exact::IterationObserver {

@@ -24,6 +24,7 @@
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "test_models.hpp"
+#include "thread_counts.hpp"
 
 using namespace sextant;
 using namespace sextant::sparse;
@@ -38,15 +39,7 @@ using Root = ParticleBelief<Point2, DefaultProfile::kMaxParticles>;
 
 bool same(double x, double y) { return !(x < y) && !(x > y); }
 
-std::vector<std::size_t> thread_counts() {
-  std::vector<std::size_t> counts{1, 2, 3, 8};
-  if (const char* extra = std::getenv("SEXTANT_TEST_THREADS")) {
-    const long n = std::strtol(extra, nullptr, 10);
-    if (n >= 1 && n <= static_cast<long>(threads::ThreadPool::kMaxWorkers))
-      counts.push_back(static_cast<std::size_t>(n));
-  }
-  return counts;
-}
+using test::thread_counts;
 
 // A pool with its workers' workspaces, made before planning.
 template <class Planner>

@@ -218,6 +218,9 @@ class AdaptiveExactPlanner {
     return lb_rule_ == LbRule::paper ? !p.original : (u.informed || !p.original);
   }
   std::size_t children_needed(const PropagatedNode& p, int depth);
+  // Whether the pools hold n new posteriors of depth `depth` + 1 and their
+  // propagated nodes; marks the session capacity-limited when not.
+  bool room_for_children(std::size_t n, int depth);
 
   // --- refinement ---------------------------------------------------------
   bool switch_to_original(Handle p);

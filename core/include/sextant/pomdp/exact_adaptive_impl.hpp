@@ -409,6 +409,16 @@ void AdaptiveExactPlanner<Profile>::release_children(Handle p) {
 }
 
 template <class Profile>
+bool AdaptiveExactPlanner<Profile>::room_for_children(std::size_t n, int depth) {
+  const std::size_t props_per_child = depth + 1 < depth_ ? static_cast<std::size_t>(num_actions_) : 0;
+  if (posteriors_.capacity() - posteriors_.size() >= n &&
+      propagated_.capacity() - propagated_.size() >= n * props_per_child)
+    return true;
+  capacity_limited_ = true;
+  return false;
+}
+
+template <class Profile>
 std::size_t AdaptiveExactPlanner<Profile>::children_needed(const PropagatedNode& p, int depth) {
   // p is about to become original: count the observations it can produce.
   std::size_t n = 0;
@@ -430,12 +440,7 @@ bool AdaptiveExactPlanner<Profile>::switch_to_original(Handle p) {
   const bool store_children = t + 1 <= stored_depth_;
   if (store_children) {
     const std::size_t n = children_needed(propagated_[p], t);
-    const std::size_t props_per_child = t + 1 < depth_ ? static_cast<std::size_t>(num_actions_) : 0;
-    if (posteriors_.capacity() - posteriors_.size() < n ||
-        propagated_.capacity() - propagated_.size() < n * props_per_child) {
-      capacity_limited_ = true;
-      return false;
-    }
+    if (!room_for_children(n, t)) return false;
   }
   PropagatedNode& node = propagated_[p];
   node.original = true;

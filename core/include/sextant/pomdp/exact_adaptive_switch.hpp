@@ -111,12 +111,7 @@ bool AdaptiveExactPlanner<Profile>::apply_switch(Handle p, std::span<const doubl
     for (int z = 0; z < labels; ++z) {
       if (in[static_cast<std::size_t>(z) * per_child] > 0.0) ++n;
     }
-    const std::size_t props_per_child = t + 1 < depth_ ? static_cast<std::size_t>(num_actions_) : 0;
-    if (posteriors_.capacity() - posteriors_.size() < n ||
-        propagated_.capacity() - propagated_.size() < n * props_per_child) {
-      capacity_limited_ = true;
-      return false;
-    }
+    if (!room_for_children(n, t)) return false;
   }
   PropagatedNode& node = propagated_[p];
   node.original = true;

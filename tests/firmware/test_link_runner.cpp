@@ -98,7 +98,7 @@ TEST_CASE("the firmware loop answers hello and ticks, ignores garbage and repeat
     if (f.type == static_cast<std::uint8_t>(link::MessageType::hello_ack)) {
       link::HelloAckMsg ack;
       REQUIRE(link::decode(f, ack) == Status::ok);
-      CHECK(ack.particles == 32);
+      CHECK(ack.particles == static_cast<std::uint32_t>(beacon::McuFirmware::config().filter_particles));
       CHECK(ack.workspace_bytes == LinkRunner<beacon::McuFirmware>::workspace_bytes());
       // The image's names: the application the runner was given, the profile's own.
       CHECK(std::string(ack.application.data()) == "beacon");

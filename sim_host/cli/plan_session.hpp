@@ -23,7 +23,7 @@ template <typename Model>
 sparse::PlannerKind chosen_planner(const std::string& name, const std::string& problem) {
   const auto kind = sparse::find_planner(name);
   if (!kind) throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + name + "'");
-  if (*kind == sparse::PlannerKind::focused && model::HasFrontierPolicies<Model>) {
+  if (*kind == sparse::PlannerKind::focused && model::HasLeafPolicies<Model>) {
     throw UsageError("--planner focused: " + problem +
                      " gives the tree frontier policies, which the focused planner's bounds do not cover; use "
                      "adaptive or full");

@@ -80,6 +80,24 @@
 // plan earns. A model with frontier policies must have rewards that depend
 // on the action (state_only_reward() false), and the focused planner, whose
 // cheap bounds know no bound on the policies' values, refuses it.
+//
+//   double frontier_family_value(const State* x, const double* w, std::size_t n, double total) const;
+//   double frontier_family_floor() const;
+//       The same leaf option for a family of fixed policies too large to
+//       list (e.g. every tour through a subset of places, in a fixed order,
+//       then home), whose best member the model finds itself: the value is
+//           max over the family's policies pi of sum_m w_m V_pi(x_m) / total,
+//       with V_pi(x) a lower bound on pi's expected discounted return from x,
+//       as L_k above, and `total` the sum of the n weights. Each member is
+//       linear in the belief, so the leaf stays a maximum of linear functions
+//       (the engine calls the hook with one state, weight 1, at an informed
+//       leaf: the family's max for ub). The floor is a lower bound on every
+//       member's V_pi(x) for every x; the certified lb's min rule takes it in
+//       place of the family's min, which no search would find as cheaply. The
+//       same requirements as for frontier policies hold (rewards that depend
+//       on the action; the focused planner refuses such a model).
+#include <cstddef>
+
 #include "sextant/model/generative_model.hpp"
 
 namespace sextant::model {
@@ -108,5 +126,17 @@ concept HasFrontierPolicies = requires(const M& m, const typename M::State& x, i
   { m.frontier_policy_count() } -> std::convertible_to<int>;
   { m.frontier_policy_value(x, k) } -> std::convertible_to<double>;
 };
+
+template <typename M>
+concept HasFrontierFamily =
+    requires(const M& m, const typename M::State* x, const double* w, std::size_t n, double total) {
+      { m.frontier_family_value(x, w, n, total) } -> std::convertible_to<double>;
+      { m.frontier_family_floor() } -> std::convertible_to<double>;
+    };
+
+// Either kind of leaf option beyond the actions: what the focused planner's
+// cheap bounds do not cover, and what needs rewards that depend on the action.
+template <typename M>
+concept HasLeafPolicies = HasFrontierPolicies<M> || HasFrontierFamily<M>;
 
 }  // namespace sextant::model

@@ -83,7 +83,7 @@ class FocusedSparsePlanner {
     Result result;
     stats_ = {};
     // Its cheap bounds have no bound on frontier policies' values (model/knowledge.hpp).
-    constexpr bool kFrontierPolicies = model::HasFrontierPolicies<Model>;
+    constexpr bool kFrontierPolicies = model::HasLeafPolicies<Model>;
     if (kFrontierPolicies || !engine_.begin(model, params, deadline) || root.size() == 0) {
       result.status = Status::invalid_argument;
       return result;

@@ -148,6 +148,9 @@ class SparseEngine {
       policies_.count = model.frontier_policy_count();
       if (policies_.count < 0 || policies_.count > model::kMaxFrontierPolicies || state_only_) return false;
     }
+    if constexpr (model::HasFrontierFamily<Model>) {
+      if (state_only_) return false;
+    }
     return params.depth >= 1 && params.depth <= Profile::kMaxDepth && params.obs_samples >= 1 &&
            params.obs_samples <= Profile::kMaxObsSamples && params.particles >= 1 &&
            static_cast<std::size_t>(params.particles) <= kN && num_actions_ >= 1 && num_actions_ <= kA;
@@ -329,6 +332,7 @@ class SparseEngine {
           const double* values = policies_.row(m);
           for (int q = 0; q < policies_.count; ++q) policy[q] += w * values[q];
         }
+        if constexpr (model::HasFrontierFamily<Model>) lw[m] = w;  // the family's weights, read below
       }
     }
     LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -350,6 +354,9 @@ class SparseEngine {
         v.max = vq > v.max ? vq : v.max;
         v.min = vq < v.min ? vq : v.min;
       }
+    }
+    if constexpr (model::HasFrontierFamily<Model>) {
+      add_family(v, model_->frontier_family_value(l.prop.data(), lw.data(), l.prop_size, total));
     }
     return v;
   }
@@ -383,7 +390,21 @@ class SparseEngine {
         v.min = vq < v.min ? vq : v.min;
       }
     }
+    if constexpr (model::HasFrontierFamily<Model>) {
+      constexpr double kOne = 1.0;
+      add_family(v, model_->frontier_family_value(&x, &kOne, 1, 1.0));
+    }
     return v;
+  }
+
+  // A frontier family's option at a leaf (model/knowledge.hpp): its best
+  // member for the max, its floor for the min.
+  void add_family(LeafValue& v, double best) const {
+    if constexpr (model::HasFrontierFamily<Model>) {
+      const double floor = model_->frontier_family_floor();
+      v.max = best > v.max ? best : v.max;
+      v.min = floor < v.min ? floor : v.min;
+    }
   }
 
   // Sum over the C simplified children j of (k, a) at the deepest level of

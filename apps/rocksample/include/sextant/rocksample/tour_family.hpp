@@ -1,0 +1,181 @@
+#pragma once
+// RockSample with a frontier family of tours (model/knowledge.hpp's
+// frontier_family_value): the tree may end, at its deepest level, by handing
+// over to the best of a family of fixed policies that visit rocks and exit.
+//
+// The family. A member is a tour: a first rock i_1, then rocks i_2, ..., i_m
+// later than the one before in the west-to-east order of the map (x, then y),
+// then the exit. It walks the Manhattan way to each rock (inside the grid, so
+// no move meets a wall), checks the rock there, samples it on "good" and
+// checks it once more on "bad" (a step that does nothing, so that the tour's
+// timing does not depend on the rocks), walks east and exits. At the rock
+// the check is exact (eta = 2^0 = 1), so the member never samples a bad rock:
+// from a state with rocks R it earns, with t_j the time it reaches i_j,
+//     V_T(x) = sum_j [i_j good in R] 10 gamma^(t_j + 1) + 10 gamma^(t_exit),
+// and its value from a belief is that sum with [i_j good] replaced by the
+// belief's probability p_j that rock i_j is good: linear in the belief, as a
+// frontier option must be. The empty tour is "always east".
+//
+// The best member. With G(j) the best continuation from rock j's cell just
+// after its two steps,
+//     G(j) = max( 10 gamma^(n-1-x_j),  max_{i after j} gamma^d(j,i) (10 gamma p_i + gamma^2 G(i)) ),
+// computed from the east end of the order back, and the value from the
+// robot's cell c
+//     F(b) = max( 10 gamma^(n-1-x_c),  max_i gamma^d(c,i) (10 gamma p_i + gamma^2 G(i)) ),
+// k^2 / 2 terms for k rocks: the maximum over every member exactly.
+//
+// Every member's rewards are 0 or +10, so 0 is the family's floor. The tours
+// start from the robot's cell, which every particle of a RockSample belief
+// shares (the moves are deterministic from a known start), so the family is
+// valued from the first particle's cell.
+//
+// The leaf value h stays always-east's (Frontier::east): the tree's own last
+// action is still one of the leaf's options.
+#include <array>
+#include <cstddef>
+
+#include "sextant/model/knowledge.hpp"
+#include "sextant/rocksample/rocksample_model.hpp"
+
+namespace sextant::rocksample {
+
+template <int K>
+class RockSampleWithTours : public RockSampleModel<K> {
+  using Base = RockSampleModel<K>;
+
+ public:
+  explicit RockSampleWithTours(const RockMap<K>& map) : Base(map, Frontier::east) {
+    for (int i = 0; i < K; ++i) order_[static_cast<std::size_t>(i)] = i;
+    // Insertion sort by (x, y): K is at most 16.
+    for (int i = 1; i < K; ++i) {
+      for (int j = i; j > 0 && west_of(order_[static_cast<std::size_t>(j)], order_[static_cast<std::size_t>(j - 1)]);
+           --j) {
+        const int t = order_[static_cast<std::size_t>(j)];
+        order_[static_cast<std::size_t>(j)] = order_[static_cast<std::size_t>(j - 1)];
+        order_[static_cast<std::size_t>(j - 1)] = t;
+      }
+    }
+    double g = 1.0;
+    for (double& p : gamma_pow_) {
+      p = g;
+      g *= kDiscount;
+    }
+  }
+
+  // The rocks in the family's order: a tour visits them in increasing
+  // position of this order after its first rock.
+  int rock_in_order(int position) const { return order_[static_cast<std::size_t>(position)]; }
+
+  // F: the best member's value from cell (x, y), with p[i] the probability
+  // that rock i is good; 0 once exited.
+  double best_tour_value(const State& cell, const double* p) const {
+    if (this->terminal(cell)) return 0.0;
+    std::array<double, K> after{};  // G(j), by rock
+    for (int pos = K - 1; pos >= 0; --pos) {
+      const int j = order_[static_cast<std::size_t>(pos)];
+      const Cell cj = rock_cell(j);
+      double best = exit_value(cj.x);
+      for (int next = pos + 1; next < K; ++next) {
+        const int i = order_[static_cast<std::size_t>(next)];
+        const double v = visit_value(manhattan(cj, rock_cell(i)), p[i], after[static_cast<std::size_t>(i)]);
+        best = v > best ? v : best;
+      }
+      after[static_cast<std::size_t>(j)] = best;
+    }
+    const Cell c{cell.x, cell.y};  // the robot's cell
+    double best = exit_value(c.x);
+    for (int i = 0; i < K; ++i) {
+      const double v = visit_value(manhattan(c, rock_cell(i)), p[i], after[static_cast<std::size_t>(i)]);
+      best = v > best ? v : best;
+    }
+    return best;
+  }
+
+  // The best member: a tour now, or one check from the robot's cell and then
+  // the best tour for what it reported.
+  double frontier_family_value(const State* x, const double* w, std::size_t n, double total) const {
+    if (n == 0 || total <= 0.0 || this->terminal(x[0])) return 0.0;
+    std::array<double, K> p{};
+    good_mass(x, w, n, [](const State&) { return 1.0; }, p.data());
+    for (double& pi : p) pi /= total;
+    double best = best_tour_value(x[0], p.data());
+    for (int i = 0; i < K; ++i) {
+      const double v = check_then_tour_value(x, w, n, i);
+      best = v > best ? v : best;
+    }
+    return best;
+  }
+
+  // "Check rock i from here, then the best tour for the reading": the check
+  // takes the first step, and each reading o (with probability P(o) under
+  // the belief) leaves the belief's rocks good with probability
+  // P(rock j good and o) / P(o); every tour pair (one per reading) is a
+  // member, so the best pair is the best tour for each reading. In the
+  // belief's weights, unnormalised.
+  double check_then_tour_value(const State* x, const double* w, std::size_t n, int rock) const {
+    const double right = this->correct(x[0], rock);
+    std::array<double, K> p_good{}, p_bad{};
+    double mass_good = 0.0, mass_bad = 0.0;
+    for (std::size_t m = 0; m < n; ++m) {
+      const double says_good = Base::good(x[m], rock) ? right : 1.0 - right;
+      mass_good += w[m] * says_good;
+      mass_bad += w[m] * (1.0 - says_good);
+    }
+    if (mass_good <= 0.0 || mass_bad <= 0.0) return 0.0;  // a sure reading teaches nothing
+    good_mass(x, w, n, [&](const State& s) { return Base::good(s, rock) ? right : 1.0 - right; }, p_good.data());
+    good_mass(x, w, n, [&](const State& s) { return Base::good(s, rock) ? 1.0 - right : right; }, p_bad.data());
+    for (int j = 0; j < K; ++j) {
+      p_good[static_cast<std::size_t>(j)] /= mass_good;
+      p_bad[static_cast<std::size_t>(j)] /= mass_bad;
+    }
+    const double total = mass_good + mass_bad;
+    return kDiscount *
+           (mass_good * best_tour_value(x[0], p_good.data()) + mass_bad * best_tour_value(x[0], p_bad.data())) / total;
+  }
+  double frontier_family_floor() const { return 0.0; }
+
+ private:
+  Cell rock_cell(int i) const { return this->map().rocks[i]; }
+  // mass[j] = sum over particles of w_m f(x_m) [rock j good in x_m].
+  template <typename Factor>
+  static void good_mass(const State* x, const double* w, std::size_t n, Factor f, double* mass) {
+    for (std::size_t m = 0; m < n; ++m) {
+      const double wm = w[m] * f(x[m]);
+      for (int j = 0; j < K; ++j) {
+        if (Base::good(x[m], j)) mass[j] += wm;
+      }
+    }
+  }
+  bool west_of(int a, int b) const {
+    const Cell ca = rock_cell(a), cb = rock_cell(b);
+    return ca.x < cb.x || (ca.x == cb.x && ca.y < cb.y);
+  }
+  static int manhattan(Cell a, Cell b) {
+    const int dx = a.x > b.x ? a.x - b.x : b.x - a.x;
+    const int dy = a.y > b.y ? a.y - b.y : b.y - a.y;
+    return dx + dy;
+  }
+  double gamma_to(int d) const {
+    const int last = static_cast<int>(gamma_pow_.size()) - 1;
+    return gamma_pow_[static_cast<std::size_t>(d < 0 ? 0 : (d > last ? last : d))];
+  }
+  // Walk east from column x and exit: the exit's +10 at time n - 1 - x.
+  double exit_value(int x) const { return gamma_to(this->size() - 1 - x) * kExitReward; }
+  // Walk d cells to a rock, check it, sample it if good (at time d + 1),
+  // then continue from there at time d + 2 with value `then`.
+  double visit_value(int d, double p_good, double then) const {
+    return gamma_to(d) * (kDiscount * kGoodSample * p_good + kDiscount * kDiscount * then);
+  }
+
+  std::array<int, K> order_{};
+  // Exponents reach 2 (n - 1) <= 30 cells between two cells of the grid.
+  std::array<double, 4 * Base::kMaxSize> gamma_pow_{};
+};
+
+using RockSample78Tours = RockSampleWithTours<8>;
+using RockSample1111Tours = RockSampleWithTours<11>;
+
+static_assert(model::HasFrontierFamily<RockSample78Tours>);
+static_assert(model::HasLeafPolicies<RockSample78Tours>);
+
+}  // namespace sextant::rocksample

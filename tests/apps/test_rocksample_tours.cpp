@@ -1,0 +1,267 @@
+// RockSample's frontier family of tours (tour_family.hpp): the best member the
+// model computes equals the best of every member, each run action by action
+// on the model from every particle; no member earns less than the floor; and
+// the planners take the family as a leaf option without losing what the
+// adaptive planner guarantees.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sextant/base/random.hpp"
+#include "sextant/rocksample/rocksample_profile.hpp"
+#include "sextant/rocksample/tour_family.hpp"
+#ifndef SEXTANT_TEST_ON_MCU
+#include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/focused_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#endif
+
+using namespace sextant;
+using namespace sextant::rocksample;
+
+namespace {
+
+using Model = RockSample78Tours;
+
+// A member: its rocks in visiting order.
+using Tour = std::vector<int>;
+
+// Runs `tour` from x on the model (a check first when `first_check` >= 0):
+// the Manhattan way to each rock, a check there, a sample on "good" and a
+// second check on "bad", then east to the exit. The discounted return.
+double run_member(const Model& m, State x, int first_check, const Tour& tour) {
+  const RandomStream stream(1, 0x70u, Purpose::observation);
+  double ret = 0.0, g = 1.0;
+  std::uint32_t t = 0;
+  const auto act = [&](int a) {
+    ret += g * m.reward(x, a);
+    g *= m.discount();
+    x = m.apply(x, a, 0);
+    ++t;
+  };
+  if (first_check >= 0) act(kFirstCheck + first_check);
+  for (const int rock : tour) {
+    const Cell c = m.map().rocks[rock];
+    while (x.x < c.x) act(kEast);
+    while (x.x > c.x) act(kWest);
+    while (x.y < c.y) act(kNorth);
+    while (x.y > c.y) act(kSouth);
+    const int check = kFirstCheck + rock;
+    const int reading = m.sample_observation(m.apply(x, check, 0), check, stream, t);
+    act(check);
+    act(reading == kObsGood ? kSample : check);
+  }
+  while (!m.terminal(x)) act(kEast);
+  return ret;
+}
+
+// Every member the family holds: the empty tour, and a first rock followed by
+// any of the rocks after it in the family's order.
+std::vector<Tour> every_tour(const Model& m) {
+  std::vector<Tour> tours{Tour{}};
+  for (int first = 0; first < Model::kRocks; ++first) {
+    const int rock = m.rock_in_order(first);
+    const int later = Model::kRocks - 1 - first;
+    for (std::uint32_t s = 0; s < (1u << later); ++s) {
+      Tour t{rock};
+      for (int j = 0; j < later; ++j) {
+        if ((s >> j) & 1u) t.push_back(m.rock_in_order(first + 1 + j));
+      }
+      tours.push_back(t);
+    }
+  }
+  return tours;
+}
+
+struct Belief {
+  std::vector<State> x;
+  std::vector<double> w;
+  double total = 0.0;
+};
+
+Belief random_belief(const Model& m, std::uint8_t cx, std::uint8_t cy, std::uint64_t seed, int n) {
+  const RandomStream stream(seed, 0xBE11u, Purpose::problem);
+  Belief b;
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::uint32_t>(i);
+    b.x.push_back(State{cx, cy, static_cast<std::uint16_t>(stream.below(2 * u, 1u << Model::kRocks))});
+    b.w.push_back(0.05 + stream.uniform(2 * u + 1));
+    b.total += b.w.back();
+  }
+  (void)m;
+  return b;
+}
+
+// The family's value from its definition: the best member, each run on the
+// model from every particle and averaged with the weights; a check first
+// means the best member for each reading, weighted by its probability.
+double brute_force_value(const Model& m, const Belief& b, const std::vector<Tour>& tours, double* worst) {
+  double best = -1e300;
+  for (const Tour& t : tours) {
+    double v = 0.0;
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+      const double r = run_member(m, b.x[i], -1, t);
+      *worst = r < *worst ? r : *worst;
+      v += b.w[i] * r;
+    }
+    best = v / b.total > best ? v / b.total : best;
+  }
+  for (int rock = 0; rock < Model::kRocks; ++rock) {
+    const double right = m.correct(b.x[0], rock);
+    double best_good = -1e300, best_bad = -1e300;
+    for (const Tour& t : tours) {
+      double good = 0.0, bad = 0.0;
+      for (std::size_t i = 0; i < b.x.size(); ++i) {
+        const double says_good = Model::good(b.x[i], rock) ? right : 1.0 - right;
+        const double r = run_member(m, b.x[i], rock, t);
+        *worst = r < *worst ? r : *worst;
+        good += b.w[i] * says_good * r;
+        bad += b.w[i] * (1.0 - says_good) * r;
+      }
+      best_good = good > best_good ? good : best_good;
+      best_bad = bad > best_bad ? bad : best_bad;
+    }
+    const double v = (best_good + best_bad) / b.total;
+    best = v > best ? v : best;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("the tour family's value is the best of its members, each run on the model") {
+  const Model m(kMap78);
+  const std::vector<Tour> tours = every_tour(m);
+  CHECK(tours.size() == (1u << Model::kRocks));  // the empty tour and 2^8 - 1 others
+  struct Case {
+    std::uint8_t x, y;
+  };
+#ifdef SEXTANT_TEST_ON_MCU
+  const Case cells[] = {{0, 3}, {3, 4}};
+  constexpr int kParticles = 4;
+#else
+  const Case cells[] = {{0, 3}, {3, 4}, {6, 0}, {2, 2}, {5, 6}};
+  constexpr int kParticles = 12;
+#endif
+  std::uint64_t seed = 1;
+  for (const Case c : cells) {
+    CAPTURE(int{c.x});
+    CAPTURE(int{c.y});
+    const Belief b = random_belief(m, c.x, c.y, seed++, kParticles);
+    double worst = 1e300;
+    const double expected = brute_force_value(m, b, tours, &worst);
+    CHECK(m.frontier_family_value(b.x.data(), b.w.data(), b.x.size(), b.total) ==
+          doctest::Approx(expected).epsilon(1e-12));
+    CHECK(worst >= m.frontier_family_floor());
+    // One state, weight 1: the informed leaf's value, the best member with the rocks known.
+    double none = 1e300;
+    const Belief one{{b.x[0]}, {1.0}, 1.0};
+    CHECK(m.frontier_family_value(one.x.data(), one.w.data(), 1, 1.0) ==
+          doctest::Approx(brute_force_value(m, one, tours, &none)).epsilon(1e-12));
+  }
+  // Exited: nothing left to earn.
+  const State exited{kExited, 3, 0xFF};
+  constexpr double kOne = 1.0;
+  CHECK(m.frontier_family_value(&exited, &kOne, 1, 1.0) == 0.0);
+}
+
+TEST_CASE("the empty tour is always east; a known-good rock on the way is worth its detour") {
+  const Model m(kMap78);
+  const State none{0, 3, 0};
+  constexpr double kOne = 1.0;
+  CHECK(m.frontier_family_value(&none, &kOne, 1, 1.0) == doctest::Approx(m.east_value(none)).epsilon(1e-12));
+  // Rock 4 at (2, 4) good, from (0, 4): two moves, check, sample at time 3,
+  // then four moves east and the exit at time 8.
+  const State one{0, 4, static_cast<std::uint16_t>(1u << 4)};
+  const double g = kDiscount;
+  CHECK(m.frontier_family_value(&one, &kOne, 1, 1.0) ==
+        doctest::Approx(10.0 * g * g * g + 10.0 * g * g * g * g * g * g * g * g).epsilon(1e-12));
+}
+
+#ifndef SEXTANT_TEST_ON_MCU
+namespace {
+
+using Profile = RockSampleProfile;
+
+sparse::SparseParams params(int depth, std::uint64_t seed) {
+  sparse::SparseParams p;
+  p.depth = depth;
+  p.obs_samples = 3;
+  p.particles = 24;
+  p.seed = seed;
+  return p;
+}
+
+template <typename M>
+sparse::ParticleBelief<State, Profile::kMaxParticles> exact_start(const M& m) {
+  sparse::ParticleBelief<State, Profile::kMaxParticles> b;
+  (void)b.assign_drawn(1u << M::kRocks, [&](std::size_t i) { return m.start(static_cast<std::uint16_t>(i)); });
+  return b;
+}
+
+bool same(double x, double y) { return !(x < y) && !(x > y); }
+
+}  // namespace
+
+TEST_CASE("with the tours, adaptive at tau_Z equals full, and refinement from tau_O ends there") {
+  const Model m(kMap78);
+  const auto root = exact_start(m);
+  for (const int depth : {1, 2}) {
+    for (const std::uint64_t seed : {2u, 9u}) {
+      CAPTURE(depth);
+      CAPTURE(seed);
+      sparse::SparseParams p = params(depth, seed);
+      auto full = std::make_unique<sparse::FullSparsePlanner<Model, Profile>>();
+      const auto q = full->plan(m, root, p);
+      REQUIRE(q.status == Status::ok);
+      auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<Model, Profile>>();
+      p.initial_original_fraction = 1.0;
+      const auto at_z = adaptive->plan(m, root, p);
+      for (int a = 0; a < q.num_actions; ++a) {
+        CHECK(same(at_z.ub[a], q.q[a]));
+        CHECK(same(at_z.lb[a], q.q[a]));
+      }
+      p.initial_original_fraction = 0.0;
+      p.stop_at_separation = false;
+      p.max_iterations = Profile::kMaxIterations;
+      p.switch_per_iteration = 8;
+      const auto refined = adaptive->plan(m, root, p);
+      for (int a = 0; a < q.num_actions; ++a) {
+        CAPTURE(a);
+        CHECK(refined.ub[a] == doctest::Approx(q.q[a]).epsilon(1e-9));
+        CHECK(refined.lb[a] == doctest::Approx(q.q[a]).epsilon(1e-9));
+      }
+    }
+  }
+}
+
+TEST_CASE("the tours raise every action's value above always-east's leaf, and a check's most") {
+  const RockSample78 east(kMap78, Frontier::east);
+  const Model tours(kMap78);
+  const auto root = exact_start(tours);
+  const sparse::SparseParams p = params(1, 4);
+  auto full_east = std::make_unique<sparse::FullSparsePlanner<RockSample78, Profile>>();
+  auto full_tours = std::make_unique<sparse::FullSparsePlanner<Model, Profile>>();
+  const auto q0 = full_east->plan(east, root, p);
+  const auto q1 = full_tours->plan(tours, root, p);
+  REQUIRE(q0.status == Status::ok);
+  REQUIRE(q1.status == Status::ok);
+  int raised = 0;
+  for (int a = 0; a < q0.num_actions; ++a) {
+    CHECK(q1.q[a] >= q0.q[a]);
+    raised += q1.q[a] > q0.q[a] + 1e-9 ? 1 : 0;
+  }
+  CHECK(raised > 0);
+  // Always-east's leaf sees nothing in a check; the tours value what it reads.
+  CHECK(q1.q[kFirstCheck + 1] > q0.q[kFirstCheck + 1] + 1.0);
+}
+
+TEST_CASE("the focused planner refuses a model with a frontier family") {
+  const Model m(kMap78);
+  const auto root = exact_start(m);
+  auto focused = std::make_unique<sparse::FocusedSparsePlanner<Model, Profile>>();
+  CHECK(focused->plan(m, root, params(1, 1)).status == Status::invalid_argument);
+}
+#endif

@@ -12,6 +12,8 @@
 #include "problems.hpp"
 #include "sextant/rocksample/rocksample_model.hpp"
 #include "sextant/rocksample/rocksample_profile.hpp"
+#include "sextant/rocksample/tour_family.hpp"
+#include "suite_runner.hpp"
 
 namespace sextant::cli {
 namespace {
@@ -65,6 +67,16 @@ const rocksample::RockSample1111& model1111(rocksample::Frontier frontier) {
   static const rocksample::RockSample1111 east(rocksample::kMap1111, rocksample::Frontier::east);
   return frontier == rocksample::Frontier::east ? east : hindsight;
 }
+// Always-east's h, and the family of tours the leaf may hand over to
+// (apps/rocksample/include/sextant/rocksample/tour_family.hpp).
+const rocksample::RockSample78Tours& tours78() {
+  static const rocksample::RockSample78Tours model(rocksample::kMap78);
+  return model;
+}
+const rocksample::RockSample1111Tours& tours1111() {
+  static const rocksample::RockSample1111Tours model(rocksample::kMap1111);
+  return model;
+}
 constexpr auto kHindsight = rocksample::Frontier::hindsight;
 constexpr auto kEast = rocksample::Frontier::east;
 
@@ -93,6 +105,63 @@ int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& o, in
 }
 int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& o, int steps) {
   return run_on(model1111(kEast), input, "rocksample11-east", o, steps);
+}
+
+namespace {
+
+// RockSample(7, 8) in the suite: the true rocks drawn per episode, the
+// robot's belief exact (one particle per configuration), as in `run`.
+template <typename Model>
+SuiteProblem<Model> suite_problem(const Model& model) {
+  constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
+  SuiteProblem<Model> p;
+  p.name = "rocksample";
+  p.model = &model;
+  p.sample_initial = [&model](const RandomStream& stream, std::uint32_t i) {
+    return model.start(static_cast<std::uint16_t>(stream.below(i, kConfigs)));
+  };
+  p.belief_particles = static_cast<int>(kConfigs);
+  p.belief_particle = [&model](std::uint32_t i) { return model.start(static_cast<std::uint16_t>(i % kConfigs)); };
+  p.done = [&model](const rocksample::State& x) { return model.terminal(x); };
+  p.particles = 100;
+  p.max_iterations = 200;
+  p.max_steps = 100;  // the good episodes exit after 15 to 35 steps
+  return p;
+}
+
+}  // namespace
+
+// The baselines and the tree planners with always-east's leaf value (d = 2,
+// C = 4, the setting of docs/rocksample.md's first table), then the tree
+// planners with the tours at the leaves (rows "...+t"), at d = 1 and C = 100:
+// with the tours a deeper tree gains nothing, and many observation samples
+// make a check's value exact enough to rank it against a move.
+std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
+  SuiteProblem<rocksample::RockSample78> east = suite_problem(model78(kEast));
+  east.depth = 2;
+  east.obs_samples = 4;
+  std::vector<SuiteRow> rows = run_suite_problem<rocksample::RockSample78, RockSampleProfile>(east, o);
+  SuiteProblem<rocksample::RockSample78Tours> tours = suite_problem(tours78());
+  tours.planner_suffix = "+t";
+  tours.only_planners = {"adaptive", "full"};
+  tours.depth = 1;
+  tours.obs_samples = 100;
+  const std::vector<SuiteRow> more = run_suite_problem<rocksample::RockSample78Tours, RockSampleProfile>(tours, o);
+  rows.insert(rows.end(), more.begin(), more.end());
+  return rows;
+}
+
+int plan_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o) {
+  return plan_on(tours78(), input, "rocksample-tours", o);
+}
+int plan_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o) {
+  return plan_on(tours1111(), input, "rocksample11-tours", o);
+}
+int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  return run_on(tours78(), input, "rocksample-tours", o, steps);
+}
+int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  return run_on(tours1111(), input, "rocksample11-tours", o, steps);
 }
 
 }  // namespace sextant::cli

@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 10> kTable = {{
+  static constexpr std::array<Problem, 12> kTable = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -21,13 +21,18 @@ std::span<const Problem> problems() {
        "LightDark1D with frontier policies at the leaves: walks into the light and home the tree may hand over to",
        "none (the model is fixed)", false, plan_lightdark_policies, run_lightdark_policies},
       {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
-       "none (the standard map)", false, plan_rocksample, run_rocksample},
+       "none (the standard map)", false, plan_rocksample, run_rocksample, suite_rocksample},
       {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",
        false, plan_rocksample11, run_rocksample11},
       {"rocksample-east", "RockSample(7, 8) with always-east's value at the leaves instead of the hindsight value",
        "none (the standard map)", false, plan_rocksample_east, run_rocksample_east},
       {"rocksample11-east", "RockSample(11, 11) with always-east's value at the leaves", "none (the standard map)",
        false, plan_rocksample11_east, run_rocksample11_east},
+      {"rocksample-tours",
+       "RockSample(7, 8) whose leaves may hand over to the best tour that checks rocks at their cells and exits",
+       "none (the standard map)", false, plan_rocksample_tours, run_rocksample_tours},
+      {"rocksample11-tours", "RockSample(11, 11) with the tours at the leaves", "none (the standard map)", false,
+       plan_rocksample11_tours, run_rocksample11_tours},
       {"precise-beacon",
        "precise beacon navigation (apps/precise_beacon): read a short-range beacon, then pass a narrow gap",
        "none (the layout is fixed)", false, plan_precise_beacon, run_precise_beacon, suite_precise_beacon},

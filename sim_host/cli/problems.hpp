@@ -65,6 +65,9 @@ int plan_rocksample(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample11(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample_east(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options);
+int plan_rocksample_tours(const ProblemInput& input, const SparseCliOptions& options);
+std::vector<SuiteRow> suite_rocksample(const SuiteOptions& options);
+int plan_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& options);
 int run_tabular(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_tiger(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_tiger(const SuiteOptions& options);
@@ -81,6 +84,8 @@ int run_rocksample(const ProblemInput& input, const SparseCliOptions& options, i
 int run_rocksample11(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int plan_precise_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int run_precise_beacon(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_precise_beacon(const SuiteOptions& options);

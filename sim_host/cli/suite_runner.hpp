@@ -46,6 +46,11 @@ struct SuiteProblem {
   // The true start and particle i of the robot's initial belief, each from
   // the stream it is given.
   std::function<State(const RandomStream&, std::uint32_t)> sample_initial;
+  // The robot's initial belief, when it is not drawn by sample_initial:
+  // particle i of belief_particles (e.g. one particle per configuration of a
+  // discrete start, an exact belief); the planners still draw their N.
+  int belief_particles = 0;
+  std::function<State(std::uint32_t)> belief_particle;
   // The episode is over (an absorbing end state); nullptr: never.
   std::function<bool(const State&)> done;
   // Scored per step from the state the action was taken in: a success (once
@@ -101,8 +106,13 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
     State truth = p.sample_initial(start, 0);
     Belief belief;
     const RandomStream prior(seed, kWorldKey + 1, Purpose::filter);
-    (void)belief.assign_drawn(static_cast<std::size_t>(row.particles),
-                              [&](std::size_t i) { return p.sample_initial(prior, static_cast<std::uint32_t>(i)); });
+    if (p.belief_particle) {
+      (void)belief.assign_drawn(static_cast<std::size_t>(p.belief_particles),
+                                [&](std::size_t i) { return p.belief_particle(static_cast<std::uint32_t>(i)); });
+    } else {
+      (void)belief.assign_drawn(static_cast<std::size_t>(row.particles),
+                                [&](std::size_t i) { return p.sample_initial(prior, static_cast<std::uint32_t>(i)); });
+    }
     if constexpr (requires { planner->reset(); }) planner->reset();
     sparse::ReplanningLoop<Model, Planner, P::kMaxParticles> loop(model, *planner, params, seed);
     loop.start(belief);

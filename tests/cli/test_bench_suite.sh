@@ -36,7 +36,9 @@ for planner in adaptive full qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| lightdark | $planner |"
   expect_contains "$SCRATCH/out" "| tiger | $planner |"
   expect_contains "$SCRATCH/out" "| precise-beacon | $planner |"
+  expect_contains "$SCRATCH/out" "| rocksample | $planner |"
 done
+for planner in adaptive+t full+t; do expect_contains "$SCRATCH/out" "| rocksample | $planner |"; done
 for planner in adaptive+h qmdp+h open-loop+h adaptive+p full+p; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
 expect_contains "$SCRATCH/err" "suite: lightdark / adaptive: 3/3 episodes"
 
@@ -52,6 +54,7 @@ rows = d["rows"]
 planners = ["adaptive", "full", "qmdp", "open-loop", "random"]
 assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
     ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]] + [
+    ("rocksample", q) for q in planners + ["adaptive+t", "full+t"]] + [
     ("precise-beacon", q) for q in planners], rows
 keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
@@ -70,6 +73,10 @@ for r in rows:
         assert 0 <= r["success_rate"] <= 1 and 0 <= r["collisions"] <= 3 and 1 <= r["mean_steps"] <= 8
         continue
     assert r["collisions"] is None
+    if r["problem"] == "rocksample":
+        # The exit ends an episode; no success is defined.
+        assert r["success_rate"] is None and 1 <= r["mean_steps"] <= 8
+        continue
     if r["problem"] == "lightdark":
         assert 0 <= r["success_rate"] <= 1 and 1 <= r["mean_steps"] <= 8
         # Returns of light-dark lie in [-10, 10]: one declaration at most, discounted.

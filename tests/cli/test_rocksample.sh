@@ -9,7 +9,7 @@ source "$(dirname "$0")/lib.sh"
 small=(--depth 1 --obs-samples 2 --particles 20 --seed 2)
 
 expect_exit 0 problems
-for name in rocksample rocksample11 rocksample-east rocksample11-east; do expect_contains "$SCRATCH/out" "$name"; done
+for name in rocksample rocksample11 rocksample-east rocksample11-east rocksample-tours rocksample11-tours; do expect_contains "$SCRATCH/out" "$name"; done
 
 # From the start (0, 3): west is the wall (-100), sample has no rock (-100);
 # the other actions are worth the leaf value, far above.
@@ -37,6 +37,36 @@ assert a["problem"] == "rocksample-east" and 1 <= a["steps"] <= 20
 # An episode that earned the exit's +10 ended with it.
 if a["steps"] < 20:
     assert a["actions"][-1] == 2, a["actions"]
+PY
+
+# The tours at the leaves (tour_family.hpp): every action is worth at least
+# what it is worth with always-east's leaf, a check more, and adaptive and
+# full agree; the focused planner refuses the family by name.
+expect_exit 0 plan --problem rocksample-east --planner full "${small[@]}" --json
+cp "$SCRATCH/out" "$SCRATCH/east.json"
+expect_exit 0 plan --problem rocksample-tours --planner full "${small[@]}" --json
+[[ "$(json_get 'd["heap_allocations"]')" == 0 ]] || fail "rocksample-tours: planning allocated"
+python3 - "$SCRATCH/east.json" "$SCRATCH/out" <<'PY' || fail "rocksample-tours: the tours should raise the estimates"
+import json, sys
+east = json.load(open(sys.argv[1]))["q"]; tours = json.load(open(sys.argv[2]))["q"]
+assert len(tours) == 13 and all(t >= e - 1e-9 for t, e in zip(tours, east)), (east, tours)
+assert max(t - e for t, e in zip(tours[5:], east[5:])) > 1.0, (east, tours)
+PY
+expect_exit 0 plan --problem rocksample11-tours --planner full "${small[@]}" --json
+json_get 'len(d["q"]) == 16' | grep -q True || fail "rocksample11-tours: 16 actions expected"
+expect_exit 2 plan --problem rocksample-tours --planner focused "${small[@]}"
+expect_contains "$SCRATCH/err" "frontier policies"
+expect_exit 2 run --problem rocksample-tours --planner focused --steps 2
+expect_contains "$SCRATCH/err" "rocksample-tours"
+run_args=(run --problem rocksample-tours --planner full --depth 1 --obs-samples 16 --particles 20 --steps 40 --seed 3 --json)
+expect_exit 0 "${run_args[@]}"
+cp "$SCRATCH/out" "$SCRATCH/first.json"
+expect_exit 0 "${run_args[@]}"
+python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "rocksample-tours run: not repeatable"
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+assert a["problem"] == "rocksample-tours"
 PY
 
 # Usage errors.

@@ -1,6 +1,6 @@
 #pragma once
 // The episodes of `sextant bench suite` for one problem: every planner (the
-// adaptive and full sparse planners, and the baselines of core's
+// adaptive, full and focused sparse planners, and the baselines of core's
 // sextant/baseline/) flies `episodes` closed-loop episodes of the problem's
 // model. Episode e draws its true start, the world's transitions and
 // readings and the robot's initial particles from seed mix64(seed + e) and
@@ -23,7 +23,9 @@
 #include "sextant/baseline/open_loop.hpp"
 #include "sextant/baseline/qmdp_greedy.hpp"
 #include "sextant/baseline/random_policy.hpp"
+#include "sextant/model/knowledge.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
+#include "sextant/sparse/focused_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/replanning_loop.hpp"
 #include "sparse_cli.hpp"
@@ -33,7 +35,7 @@ namespace sextant::cli {
 
 // The planners of the suite, in the order of its tables.
 inline const std::vector<std::string>& suite_planner_names() {
-  static const std::vector<std::string> names = {"adaptive", "full", "qmdp", "open-loop", "random"};
+  static const std::vector<std::string> names = {"adaptive", "full", "focused", "qmdp", "open-loop", "random"};
   return names;
 }
 
@@ -183,6 +185,11 @@ std::vector<SuiteRow> run_suite_problem(const SuiteProblem<Model>& p, const Suit
       rows.push_back(suite_detail::run_planner<Model, sparse::AdaptiveSparsePlanner<Model, P>, P>(p, label, o));
     } else if (name == "full") {
       rows.push_back(suite_detail::run_planner<Model, sparse::FullSparsePlanner<Model, P>, P>(p, label, o));
+    } else if (name == "focused") {
+      // Its cheap bounds do not cover leaf policies (model/knowledge.hpp): no row for such a variant.
+      if constexpr (!model::HasLeafPolicies<Model>) {
+        rows.push_back(suite_detail::run_planner<Model, sparse::FocusedSparsePlanner<Model, P>, P>(p, label, o));
+      }
     } else if (name == "qmdp") {
       rows.push_back(suite_detail::run_planner<Model, baseline::QmdpGreedyPolicy<Model, P>, P>(p, label, o));
     } else if (name == "open-loop") {

@@ -32,7 +32,7 @@ expect_contains "$SCRATCH/out" "suite"
 
 # A tiny run: every planner on every problem of the suite, as a table.
 expect_exit 0 bench suite "${tiny[@]}" --seed 5
-for planner in adaptive full qmdp open-loop random; do
+for planner in adaptive full focused qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| lightdark | $planner |"
   expect_contains "$SCRATCH/out" "| tiger | $planner |"
   expect_contains "$SCRATCH/out" "| precise-beacon | $planner |"
@@ -51,7 +51,7 @@ import json, math, sys
 d = json.load(open(sys.argv[1]))
 assert d["benchmark"] == "suite" and d["episodes"] == 3 and d["seed"] == 5, d
 rows = d["rows"]
-planners = ["adaptive", "full", "qmdp", "open-loop", "random"]
+planners = ["adaptive", "full", "focused", "qmdp", "open-loop", "random"]
 assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
     ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]] + [
     ("rocksample", q) for q in planners + ["adaptive+t", "full+t"]] + [

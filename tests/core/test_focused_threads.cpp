@@ -27,6 +27,7 @@
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "tabular_problem.hpp"
+#include "same_result.hpp"
 #include "thread_counts.hpp"
 
 using namespace sextant;
@@ -36,7 +37,6 @@ using beacon::Point2;
 
 namespace {
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
 
 using test::thread_counts;
 
@@ -94,22 +94,7 @@ void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& m
       polls > 0 ? planner.plan(model, root, p, serial_deadline) : planner.plan(model, root, p, none);
   const FocusedStats serial_stats = planner.stats();
   const std::uint64_t serial_failures = planner.weight_failures();
-  CHECK(result.status == serial.status);
-  CHECK(result.outcome == serial.outcome);
-  CHECK(result.action == serial.action);
-  CHECK(result.certified == serial.certified);
-  CHECK(result.iterations == serial.iterations);
-  CHECK(result.original_nodes == serial.original_nodes);
-  CHECK(result.total_nodes == serial.total_nodes);
-  CHECK(result.stored_nodes == serial.stored_nodes);
-  CHECK(result.pool_exhausted == serial.pool_exhausted);
-  CHECK(same(result.regret_bound, serial.regret_bound));
-  for (int a = 0; a < serial.num_actions; ++a) {
-    CAPTURE(a);
-    CHECK(same(result.q[a], serial.q[a]));
-    CHECK(same(result.ub[a], serial.ub[a]));
-    CHECK(same(result.lb[a], serial.lb[a]));
-  }
+  test::check_same_result(serial, result);
   CHECK(stats.trials == serial_stats.trials);
   CHECK(stats.expanded_nodes == serial_stats.expanded_nodes);
   CHECK(stats.exact_leaf_nodes == serial_stats.exact_leaf_nodes);

@@ -24,6 +24,7 @@
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "test_models.hpp"
+#include "same_result.hpp"
 #include "thread_counts.hpp"
 
 using namespace sextant;
@@ -37,7 +38,8 @@ using Full = FullSparsePlanner<BeaconModel, DefaultProfile>;
 using Adaptive = AdaptiveSparsePlanner<BeaconModel, DefaultProfile>;
 using Root = ParticleBelief<Point2, DefaultProfile::kMaxParticles>;
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::check_same_result;
+using test::same;
 
 using test::thread_counts;
 
@@ -53,25 +55,6 @@ struct Parallel {
     REQUIRE(workers->attach(pool, {slots.get(), n}));
   }
 };
-
-template <int A>
-void check_same(const SparseResult<A>& serial, const SparseResult<A>& parallel) {
-  CHECK(parallel.status == serial.status);
-  CHECK(parallel.outcome == serial.outcome);
-  CHECK(parallel.action == serial.action);
-  CHECK(parallel.certified == serial.certified);
-  CHECK(parallel.iterations == serial.iterations);
-  CHECK(parallel.original_nodes == serial.original_nodes);
-  CHECK(parallel.total_nodes == serial.total_nodes);
-  CHECK(parallel.stored_nodes == serial.stored_nodes);
-  CHECK(same(parallel.regret_bound, serial.regret_bound));
-  for (int a = 0; a < serial.num_actions; ++a) {
-    CAPTURE(a);
-    CHECK(same(parallel.q[a], serial.q[a]));
-    CHECK(same(parallel.ub[a], serial.ub[a]));
-    CHECK(same(parallel.lb[a], serial.lb[a]));
-  }
-}
 
 struct Case {
   int depth;
@@ -133,7 +116,7 @@ TEST_CASE("full sparse sampling: 1, 2, 3 and 8 threads give the serial result bi
       test::AllocationGuard guard;
       const Full::Result result = planner->plan(model, root, p, none, parallel.workers.get());
       CHECK(guard.allocations() == 0);
-      check_same(serial, result);
+      check_same_result(serial, result);
       CHECK(planner->weight_failures() == serial_failures);
     }
   }
@@ -161,7 +144,7 @@ TEST_CASE("adaptive sparse sampling: 1, 2, 3 and 8 threads give the serial resul
       test::AllocationGuard guard;
       const Adaptive::Result result = planner->plan(model, root, p, none, nullptr, parallel.workers.get());
       CHECK(guard.allocations() == 0);
-      check_same(serial, result);
+      check_same_result(serial, result);
       CHECK(planner->weight_failures() == serial_failures);
       REQUIRE(planner->iterations().size() == serial_records.size());
       for (std::size_t i = 0; i < serial_records.size(); ++i) {

@@ -33,12 +33,11 @@ failures=0
 for seed in $(seq 1 "$seeds"); do
   flags=(--problem "$problem" --seed "$seed" --steps "$steps" --json "$@")
   in_process=$(actions_and_reward "$("$sextant" run --profile mcu "${flags[@]}" 2>/dev/null)")
-  pil() { actions_and_reward "$("$sextant" pil --firmware "$@" "${flags[@]}" 2>/dev/null)"; }
-  native=$(pil "$native_image" --target native)
-  native_serial=$(SEXTANT_THREADS=1 pil "$native_image" --target native)
-  aarch64=$(pil "$aarch64_image" --target aarch64)
-  aarch64_4_threads=$(SEXTANT_THREADS=4 pil "$aarch64_image" --target aarch64)
-  m7=$(pil "$m7_image" --target mps2-an500)
+  native=$(pil_actions "$sextant" "$native_image" --target native "${flags[@]}")
+  native_serial=$(SEXTANT_THREADS=1 pil_actions "$sextant" "$native_image" --target native "${flags[@]}")
+  aarch64=$(pil_actions "$sextant" "$aarch64_image" --target aarch64 "${flags[@]}")
+  aarch64_4_threads=$(SEXTANT_THREADS=4 pil_actions "$sextant" "$aarch64_image" --target aarch64 "${flags[@]}")
+  m7=$(pil_actions "$sextant" "$m7_image" --target mps2-an500 "${flags[@]}")
   echo "seed $seed: x86 in process: $in_process" | tr '\n' ' '; echo
   [ -n "$in_process" ] || { echo "FAIL: seed $seed: no actions from run" >&2; failures=$((failures + 1)); }
   for name in native native_serial aarch64 aarch64_4_threads m7; do

@@ -31,3 +31,11 @@ actions_and_reward() {
   grep -o '"actions":\[[^]]*\]' <<<"$1" || true
   grep -o '"total_reward":[^,}]*' <<<"$1" || true
 }
+
+# pil_actions SEXTANT IMAGE ARGS...: actions_and_reward of `sextant pil
+# --firmware IMAGE ARGS...` (the target and the mission's flags in ARGS).
+pil_actions() {
+  local sextant=$1 image=$2
+  shift 2
+  actions_and_reward "$("$sextant" pil --firmware "$image" "$@" 2>/dev/null)"
+}

@@ -221,6 +221,9 @@ class AdaptiveExactPlanner {
   // Whether the pools hold n new posteriors of depth `depth` + 1 and their
   // propagated nodes; marks the session capacity-limited when not.
   bool room_for_children(std::size_t n, int depth);
+  // Allocates posterior `label` of propagated node p (key: p's), with
+  // probability prob given p, and links it first among p's children.
+  Handle attach_child(Handle p, std::uint64_t key, bool delta, int label, double prob, bool informed, bool lb_min);
 
   // --- refinement ---------------------------------------------------------
   bool switch_to_original(Handle p);

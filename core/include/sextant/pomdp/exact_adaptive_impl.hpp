@@ -304,20 +304,7 @@ bool AdaptiveExactPlanner<Profile>::materialize_children(Handle p, const Topolog
         propagated_.capacity() - propagated_.size() < props_per_child) {
       return false;
     }
-    const Handle c = posteriors_.allocate();
-    PosteriorNode& child = posteriors_[c];
-    child.key = detail::posterior_key(key, delta, label);
-    child.prob = prob;
-    child.reach = u.reach * prob;
-    child.parent = p;
-    child.label = label;
-    child.depth = static_cast<std::uint8_t>(t + 1);
-    child.delta = delta;
-    child.informed = informed;
-    child.lb_min = lb_min;
-    PropagatedNode& parent = propagated_[p];
-    child.next_sibling = parent.first_child;
-    parent.first_child = c;
+    const Handle c = attach_child(p, key, delta, label, prob, informed, lb_min);
     // expand_posterior only touches the levels below t, so p's prediction survives.
     if (!expand_posterior(c, init, any_original)) return false;
   }
@@ -406,6 +393,29 @@ void AdaptiveExactPlanner<Profile>::release_children(Handle p) {
     c = next;
   }
   propagated_[p].first_child = Handle{};
+}
+
+template <class Profile>
+Handle AdaptiveExactPlanner<Profile>::attach_child(Handle p, std::uint64_t key, bool delta, int label, double prob,
+                                                   bool informed, bool lb_min) {
+  const PosteriorNode& u = posteriors_[propagated_[p].parent];
+  const double reach = u.reach * prob;
+  const auto depth = static_cast<std::uint8_t>(u.depth + 1);
+  const Handle c = posteriors_.allocate();
+  PosteriorNode& child = posteriors_[c];
+  child.key = detail::posterior_key(key, delta, label);
+  child.prob = prob;
+  child.reach = reach;
+  child.parent = p;
+  child.label = label;
+  child.depth = depth;
+  child.delta = delta;
+  child.informed = informed;
+  child.lb_min = lb_min;
+  PropagatedNode& parent = propagated_[p];
+  child.next_sibling = parent.first_child;
+  parent.first_child = c;
+  return c;
 }
 
 template <class Profile>

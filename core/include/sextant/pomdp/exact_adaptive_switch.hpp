@@ -130,23 +130,10 @@ bool AdaptiveExactPlanner<Profile>::apply_switch(Handle p, std::span<const doubl
     const double* record = in.data() + static_cast<std::size_t>(z) * per_child;
     const double prob = record[0];
     if (!(prob > 0.0)) continue;
-    const Handle c = posteriors_.allocate();
-    PosteriorNode& child = posteriors_[c];
-    child.key = detail::posterior_key(key, false, z);
-    child.prob = prob;
-    child.reach = parent_u.reach * prob;
-    child.parent = p;
-    child.label = z;
-    child.depth = static_cast<std::uint8_t>(t + 1);
-    child.delta = false;
-    child.informed = parent_u.informed;
-    child.lb_min = lb_min;
-    PropagatedNode& parent = propagated_[p];
-    child.next_sibling = parent.first_child;
-    parent.first_child = c;
+    const Handle c = attach_child(p, key, false, z, prob, parent_u.informed, lb_min);
     if (t + 1 == depth_) {
-      child.v_ub = record[1];
-      child.v_lb = record[2];
+      posteriors_[c].v_ub = record[1];
+      posteriors_[c].v_lb = record[2];
       continue;
     }
     Handle previous;

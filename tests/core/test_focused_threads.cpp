@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "alloc_guard.hpp"
+#include "same_result.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
@@ -27,7 +28,6 @@
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "tabular_problem.hpp"
-#include "same_result.hpp"
 #include "thread_counts.hpp"
 
 using namespace sextant;
@@ -36,7 +36,6 @@ using beacon::BeaconModel;
 using beacon::Point2;
 
 namespace {
-
 
 using test::thread_counts;
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "alloc_guard.hpp"
+#include "same_result.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/pomdp/exact_full.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
@@ -24,7 +25,6 @@
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "test_models.hpp"
-#include "same_result.hpp"
 #include "thread_counts.hpp"
 
 using namespace sextant;

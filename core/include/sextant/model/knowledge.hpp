@@ -128,11 +128,11 @@ concept HasFrontierPolicies = requires(const M& m, const typename M::State& x, i
 };
 
 template <typename M>
-concept HasFrontierFamily =
-    requires(const M& m, const typename M::State* x, const double* w, std::size_t n, double total) {
-      { m.frontier_family_value(x, w, n, total) } -> std::convertible_to<double>;
-      { m.frontier_family_floor() } -> std::convertible_to<double>;
-    };
+concept HasFrontierFamily = requires(const M& m, const typename M::State* x, const double* w, std::size_t n,
+                                     double total) {
+  { m.frontier_family_value(x, w, n, total) } -> std::convertible_to<double>;
+  { m.frontier_family_floor() } -> std::convertible_to<double>;
+};
 
 // Either kind of leaf option beyond the actions: what the focused planner's
 // cheap bounds do not cover, and what needs rewards that depend on the action.

@@ -96,7 +96,8 @@ class RockSampleWithTours : public RockSampleModel<K> {
   double frontier_family_value(const State* x, const double* w, std::size_t n, double total) const {
     if (n == 0 || total <= 0.0 || this->terminal(x[0])) return 0.0;
     std::array<double, K> p{};
-    good_mass(x, w, n, [](const State&) { return 1.0; }, p.data());
+    good_mass(
+        x, w, n, [](const State&) { return 1.0; }, p.data());
     for (double& pi : p) pi /= total;
     double best = best_tour_value(x[0], p.data());
     for (int i = 0; i < K; ++i) {
@@ -122,8 +123,10 @@ class RockSampleWithTours : public RockSampleModel<K> {
       mass_bad += w[m] * (1.0 - says_good);
     }
     if (mass_good <= 0.0 || mass_bad <= 0.0) return 0.0;  // a sure reading teaches nothing
-    good_mass(x, w, n, [&](const State& s) { return Base::good(s, rock) ? right : 1.0 - right; }, p_good.data());
-    good_mass(x, w, n, [&](const State& s) { return Base::good(s, rock) ? 1.0 - right : right; }, p_bad.data());
+    good_mass(
+        x, w, n, [&](const State& s) { return Base::good(s, rock) ? right : 1.0 - right; }, p_good.data());
+    good_mass(
+        x, w, n, [&](const State& s) { return Base::good(s, rock) ? 1.0 - right : right; }, p_bad.data());
     for (int j = 0; j < K; ++j) {
       p_good[static_cast<std::size_t>(j)] /= mass_good;
       p_bad[static_cast<std::size_t>(j)] /= mass_bad;

@@ -99,24 +99,25 @@ class PolicyRun {
 TEST_CASE("LightDark2D: a fixed move sequence earns exactly its step costs and the goal's or the wall's reward") {
   const LightDark2D m;
   const double g = kDiscount;
-  // From (2, 1.5) five moves north end at (2, 6.5), inside the goal; the
-  // sixth action ends the episode.
-  const int north5[] = {kNorth, kNorth, kNorth, kNorth, kNorth, kNorth};
-  const Flight home = fly(m, at(2.0, 1.5), north5);
+  // From (2, 1.5) six moves north end at (2, 7.5), inside the goal; the
+  // seventh action ends the episode.
+  const int north6[] = {kNorth, kNorth, kNorth, kNorth, kNorth, kNorth, kNorth};
+  const Flight home = fly(m, at(2.0, 1.5), north6);
   double expected = 0.0;
-  for (int t = 0; t < 5; ++t) expected -= std::pow(g, t);
-  expected += 100.0 * std::pow(g, 5);
+  for (int t = 0; t < 6; ++t) expected -= std::pow(g, t);
+  expected += 100.0 * std::pow(g, 6);
   CHECK(home.ret == doctest::Approx(expected).epsilon(1e-12));
   CHECK(home.last.status == kEnded);
-  // From (4.2, 1.5), east of the gap: the third move north meets the wall.
-  const Flight wall = fly(m, at(4.2, 1.5), north5);
-  CHECK(wall.ret == doctest::Approx(-1.0 - g - g * g - 100.0 * g * g * g).epsilon(1e-12));
-  // A detour: east into the light, back west, north: 4 + 4 + 5 moves.
-  const int detour[] = {kEast, kEast, kEast, kEast, kWest, kWest, kWest, kWest, kNorth, kNorth, kNorth, kNorth, kNorth};
+  // From (4.2, 1.5), east of the gap: the fourth move north meets the wall.
+  const Flight wall = fly(m, at(4.2, 1.5), north6);
+  CHECK(wall.ret == doctest::Approx(-1.0 - g - g * g - g * g * g - 100.0 * g * g * g * g).epsilon(1e-12));
+  // A detour: east, back west, north: 4 + 4 + 6 moves.
+  const int detour[] = {kEast, kEast,  kEast,  kEast,  kWest,  kWest,  kWest,
+                        kWest, kNorth, kNorth, kNorth, kNorth, kNorth, kNorth};
   const Flight round_trip = fly(m, at(2.0, 1.5), detour);
   expected = 0.0;
-  for (int t = 0; t < 13; ++t) expected -= std::pow(g, t);
-  expected += 100.0 * std::pow(g, 13);
+  for (int t = 0; t < 14; ++t) expected -= std::pow(g, t);
+  expected += 100.0 * std::pow(g, 14);
   CHECK(round_trip.ret == doctest::Approx(expected).epsilon(1e-12));
   // Event and end states: +100, -100 and 0 under every action, and every action ends them.
   for (int a = 0; a < kNumActions; ++a) {
@@ -129,20 +130,23 @@ TEST_CASE("LightDark2D: a fixed move sequence earns exactly its step costs and t
 }
 
 TEST_CASE("LightDark2D: the reading is sharp in the light band and poor in the dark") {
+  CHECK(same(light_sigma(10.5), kLitStd));
   CHECK(same(light_sigma(8.0), kLitStd));
-  CHECK(same(light_sigma(6.0), kLitStd));
-  CHECK(same(light_sigma(10.0), kLitStd));
-  CHECK(light_sigma(5.0) == doctest::Approx(1.05));
-  CHECK(light_sigma(11.0) == doctest::Approx(1.05));
-  CHECK(light_sigma(2.0) == doctest::Approx(16.05));
-  CHECK(light_sigma(3.5) == doctest::Approx(6.3));
+  CHECK(same(light_sigma(13.0), kLitStd));
+  CHECK(light_sigma(7.0) == doctest::Approx(1.15));
+  CHECK(light_sigma(14.0) == doctest::Approx(1.15));
+  CHECK(light_sigma(6.0) == doctest::Approx(4.15));
+  // The flat dark: the start, the gap and both its sides.
+  CHECK(same(light_sigma(4.8), kDarkStd));
+  CHECK(same(light_sigma(2.0), kDarkStd));
+  CHECK(same(light_sigma(-4.0), kDarkStd));
 #ifdef SEXTANT_TEST_ON_MCU
   constexpr std::uint32_t kDraws = 2000;
 #else
   constexpr std::uint32_t kDraws = 20000;
 #endif
   const LightDark2D m;
-  for (const double x : {2.0, 5.0, 7.0}) {
+  for (const double x : {2.0, 7.0, 9.0}) {
     CAPTURE(x);
     const State s = at(x, 2.0);
     const RandomStream stream(4, 0x5E5u, Purpose::observation);
@@ -160,40 +164,40 @@ TEST_CASE("LightDark2D: the reading is sharp in the light band and poor in the d
     CHECK(std::sqrt(squares / n) == doctest::Approx(sd).epsilon(0.05));
   }
   // The likelihood is the 2-D Gaussian's, with the status's penalty.
-  const State s = at(5.0, 2.0);
-  const Observation z{5.5, 1.0, kActive, 0};
-  const double sd = light_sigma(5.0);
+  const State s = at(7.0, 2.0);
+  const Observation z{7.5, 1.0, kActive, 0};
+  const double sd = light_sigma(7.0);
   const double expected = -0.5 * (0.25 + 1.0) / (sd * sd) - 2.0 * std::log(sd) - std::log(2.0 * std::numbers::pi);
   CHECK(m.log_observation(z, s, kEast) == doctest::Approx(expected).epsilon(1e-12));
-  const Observation bumped{5.5, 1.0, kCollided, 0};
+  const Observation bumped{7.5, 1.0, kCollided, 0};
   CHECK(m.log_observation(bumped, s, kEast) == doctest::Approx(expected + kLogStatusMismatch).epsilon(1e-12));
 }
 
 TEST_CASE("LightDark2D: collisions are the wall's two boxes and the area's edge; the gap is free") {
   const LightDark2D m;
   // North through the gap, and into both boxes of the wall.
-  CHECK(!move_collides(2.0, 3.5, 2.0, 4.5));
-  CHECK(!move_collides(0.6, 3.5, 0.6, 4.5));
-  CHECK(!move_collides(3.4, 4.5, 3.4, 5.5));
-  CHECK(move_collides(0.4, 3.5, 0.4, 4.5));
-  CHECK(move_collides(3.6, 3.5, 3.6, 4.5));
-  CHECK(move_collides(3.5, 3.5, 3.5, 4.5));  // the edge belongs to the wall
+  CHECK(!move_collides(2.0, 4.5, 2.0, 5.5));
+  CHECK(!move_collides(0.6, 4.5, 0.6, 5.5));
+  CHECK(!move_collides(3.4, 5.5, 3.4, 6.5));
+  CHECK(move_collides(0.4, 4.5, 0.4, 5.5));
+  CHECK(move_collides(3.6, 4.5, 3.6, 5.5));
+  CHECK(move_collides(3.5, 4.5, 3.5, 5.5));  // the edge belongs to the wall
   // A move that clips the wall's corner while drifting, and one that does not reach it.
-  CHECK(move_collides(3.2, 3.5, 3.6, 4.1));
-  CHECK(!move_collides(3.2, 3.5, 3.6, 3.9));
+  CHECK(move_collides(3.2, 4.5, 3.6, 5.1));
+  CHECK(!move_collides(3.2, 4.5, 3.6, 4.9));
   // East and west inside the wall's rows: only within the gap.
-  CHECK(!move_collides(1.0, 4.5, 2.0, 4.5));
-  CHECK(move_collides(3.0, 4.5, 4.0, 4.5));
+  CHECK(!move_collides(1.0, 5.5, 2.0, 5.5));
+  CHECK(move_collides(3.0, 5.5, 4.0, 5.5));
   // Leaving the area.
-  CHECK(move_collides(11.5, 2.0, 12.5, 2.0));
+  CHECK(move_collides(14.5, 2.0, 15.5, 2.0));
   CHECK(move_collides(2.0, -0.5, 2.0, -1.5));
-  CHECK(!move_collides(11.0, 2.0, 12.0, 2.0));
+  CHECK(!move_collides(14.0, 2.0, 15.0, 2.0));
   // Through the model: a noisy move into the wall sets the collided status,
   // into the goal the reached one.
-  CHECK(m.apply(at(4.0, 3.5), kNorth, kNoNoise).status == kCollided);
-  CHECK(m.apply(at(2.0, 5.5), kNorth, kNoNoise).status == kReachedGoal);
-  CHECK(m.apply(at(2.0, 3.5), kNorth, sparse::NormalPair{40.0, 0.0}).status == kCollided);  // drifts 1.6 m east
-  CHECK(m.apply(at(2.0, 3.5), kNorth, kNoNoise).status == kActive);
+  CHECK(m.apply(at(4.0, 4.5), kNorth, kNoNoise).status == kCollided);
+  CHECK(m.apply(at(2.0, 6.5), kNorth, kNoNoise).status == kReachedGoal);
+  CHECK(m.apply(at(2.0, 4.5), kNorth, sparse::NormalPair{60.0, 0.0}).status == kCollided);  // drifts 1.8 m east
+  CHECK(m.apply(at(2.0, 4.5), kNorth, kNoNoise).status == kActive);
 }
 
 TEST_CASE("LightDark2D: the start is in free space south of the wall; the known-position value") {
@@ -203,13 +207,13 @@ TEST_CASE("LightDark2D: the start is in free space south of the wall; the known-
     CHECK(in_box(x.x, x.y, kStartRegion));
     CHECK(x.status == kActive);
   }
-  CHECK(known_position_moves(2.0, 1.5) == 5);
-  CHECK(known_position_moves(5.0, 1.5) == 7);   // two west (x = 3), five north
-  CHECK(known_position_moves(-1.2, 1.5) == 7);  // two east (x = 0.8), five north
-  CHECK(known_position_moves(2.0, 9.5) == 1);
+  CHECK(known_position_moves(2.0, 1.5) == 6);
+  CHECK(known_position_moves(5.0, 1.5) == 8);   // two west (x = 3), six north
+  CHECK(known_position_moves(-1.2, 1.5) == 8);  // two east (x = 0.8), six north
+  CHECK(known_position_moves(2.0, 10.5) == 1);
   const LightDark2DWithTerminalValue h;
   const double g = kDiscount;
-  CHECK(h.terminal_value(at(2.0, 1.5)) == doctest::Approx(100.0 * std::pow(g, 4) - (1.0 - std::pow(g, 4)) / (1.0 - g)));
+  CHECK(h.terminal_value(at(2.0, 1.5)) == doctest::Approx(100.0 * std::pow(g, 5) - (1.0 - std::pow(g, 5)) / (1.0 - g)));
   CHECK(same(h.terminal_value(at(2.0, 7.0, kReachedGoal)), 0.0));
   CHECK(same(h.terminal_value(at(4.0, 4.0, kCollided)), 0.0));
 }
@@ -217,15 +221,15 @@ TEST_CASE("LightDark2D: the start is in free space south of the wall; the known-
 TEST_CASE("LightDark2D and its variants pass the conformance kit") {
   const State states[] = {at(2.0, 1.5),
                           at(-3.0, 0.0),
-                          at(8.0, 2.0),
-                          at(4.9, 3.6),
-                          at(3.3, 3.7),
-                          at(2.0, 4.5),
-                          at(1.0, 5.6),
-                          at(11.6, 1.0),
-                          at(2.0, 7.0, kReachedGoal),
-                          at(4.0, 4.0, kCollided),
-                          at(2.0, 7.0, kEnded)};
+                          at(9.0, 2.0),
+                          at(4.9, 4.6),
+                          at(3.3, 4.7),
+                          at(2.0, 5.5),
+                          at(1.0, 6.6),
+                          at(14.6, 1.0),
+                          at(2.0, 8.0, kReachedGoal),
+                          at(4.0, 5.0, kCollided),
+                          at(2.0, 8.0, kEnded)};
   const std::span<const State> span(states);
   const model::ConformanceReport plain = model::check_conformance(LightDark2D{}, span);
   INFO(plain.message);
@@ -247,8 +251,8 @@ TEST_CASE("each frontier policy's value is a lower bound on the return of runnin
   const Policies m;
   // Starts in the dark, at the light's edge, in it, near the wall, in the gap
   // and beside the goal.
-  const State starts[] = {at(2.0, 1.5), at(-1.3, 0.4), at(4.6, 2.2), at(5.4, 1.1), at(7.7, 3.1),
-                          at(9.2, 0.2), at(3.2, 3.6),  at(1.4, 4.6), at(0.9, 5.5), at(6.1, 2.6)};
+  const State starts[] = {at(2.0, 1.5), at(-1.3, 0.4), at(4.6, 2.2), at(7.4, 1.1), at(8.7, 3.1), at(10.2, 0.2),
+                          at(3.2, 4.6), at(1.4, 5.6),  at(0.9, 6.5), at(9.6, 2.6), at(5.3, 3.0)};
   int useful = 0;
   for (const State& x : starts) {
     for (int q = 0; q < Policies::frontier_policy_count(); ++q) {
@@ -276,11 +280,11 @@ TEST_CASE("each frontier policy's value is a lower bound on the return of runnin
   CHECK(useful >= 15);
   // Tight where nothing is uncertain but the small motion noise: the blind
   // walk north from the gap's axis earns the five moves' return.
-  CHECK(m.frontier_policy_value(at(2.0, 1.5), kReadPolicies + 6) ==
-        doctest::Approx(Policies::arrival_value(5)).epsilon(0.01));
-  // Reading in the light (one step east of x = 7.6, sigma 0.05): every state
-  // of the bound's event reaches the goal; the walk is 1 + 7 sideways + 6 north at most.
-  CHECK(m.frontier_policy_value(at(7.6, 1.5), 0) > 0.97 * Policies::arrival_value(14) - 0.03 * 96.0);
+  CHECK(m.frontier_policy_value(at(2.0, 1.5), kReadPolicies + 7) ==
+        doctest::Approx(Policies::arrival_value(6)).epsilon(0.01));
+  // Reading in the light (one step east of x = 9.1, sigma 0.15): every state
+  // of the bound's event reaches the goal; the walk is 1 + 9 sideways + 7 north at most.
+  CHECK(m.frontier_policy_value(at(9.1, 1.5), 0) > 0.97 * Policies::arrival_value(17) - 0.03 * 96.0);
   // Reading in the dark is worth little.
   CHECK(m.frontier_policy_value(at(-2.0, 1.5), 0) < 0.0);
 }

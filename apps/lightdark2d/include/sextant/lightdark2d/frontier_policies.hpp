@@ -5,15 +5,15 @@
 // both ending with "walk north until the goal is reached", which uses the
 // goal status the robot observes itself:
 //
-//   - "read" (7): walk m steps east (m = 1..6) or one step west (m = -1),
-//     read the position with the last of those steps' reading,
+//   - "read" (7): walk m steps east (m = 1..7), read the position with
+//     the last of those steps' reading,
 //     walk sideways n = round(o_x - 2) steps toward the gap's axis x = 2 as
 //     the reading o says (west for n > 0), then north. It acts on a reading
 //     it makes itself, so its value from a belief is the belief's mean of
 //     its value from each state; which m is best is decided under the
 //     belief: for a wide belief in the dark, the m that brings the most
 //     particles into the light.
-//   - "blind" (9): walk j steps sideways (j = -6..2, east for j > 0), then
+//   - "blind" (9): walk j steps sideways (j = -7..1, west for j < 0), then
 //     north. With a sharp belief, the walk home.
 //
 // L(x), the value of a policy from an active state x, is a lower bound on its
@@ -29,7 +29,7 @@
 //
 // The event G bounds the errors. The partial sums of the motion noise on each
 // axis stay within c, for each phase of the policy on its own (before the
-// reading c = 0.3 on both axes; after it 0.45 on x and 0.5 on y): Levy's
+// reading c = 0.3 on both axes; after it 0.35 on x and 0.5 on y): Levy's
 // maximal inequality for sums of independent symmetric steps gives
 // P(max_{t<=n} |S_t| >= c) <= 2 P(|S_n| >= c) = 2 erfc(c / (s sqrt(2 n))),
 // s the motion noise of one move. Axes, phases and the reading draw
@@ -38,27 +38,28 @@
 // box stays in it), which must be free of obstacles and inside the area: the
 // east walk's, the sideways leg's, and the northward leg's, whose x-span is
 // within 1.5 m of the gap's axis, so it passes the gap and enters the goal's
-// span. Going north from south of the goal's rows, each move ends at most
-// 1 + 2 c past the one before, less than the goal's 3 m of height, so the
-// first move that ends north of its south edge ends in the goal: at most
-// ceil(6 - (y - c)) moves.
+// span. Where the sideways leg ends within the goal's rows, the robot is in
+// the goal then (or was earlier); where it ends south of them, each move
+// north ends at most 1 + 2 c past the one before, less than the goal's 3 m
+// of height, so the first move that ends north of its south edge ends in the
+// goal: at most ceil(7 - (y - c)) moves. A start north of the goal's rows
+// (by the drift) gets W.
 //
 // The reading. Taken at q, w = q - 2 from the gap's axis, it gives
 // o = q + e, e ~ N(0, sigma(q)^2), and the robot ends its sideways leg at
-// 2 + w - round(w + e) (before drift). That is within M = 1.5 - 0.45 of the
+// 2 + w - round(w + e) (before drift). That is within M = 1.5 - 0.35 of the
 // axis, which with the drift keeps it inside the gap, for every e with
 // |e| < a(w) = min(w - n_lo + 0.5, n_hi + 0.5 - w), n_lo and n_hi the least
 // and the greatest integer within M of w (the readings that round to them
 // and to every integer between). So P(success | q) >= P(|e| < a(w)) >=
 // 1 - erfc(a / (sigma_max sqrt 2)), with a the least a(w) and sigma_max the
-// largest sigma(q) over the places q within c of the nominal one (sigma is
-// convex, so its largest value there is at an end). a(w) is a saw-tooth of w
+// largest sigma(q) over the places q within c of the nominal one (at one of
+// the interval's ends, lightdark2d.hpp). a(w) is a saw-tooth of w
 // that never falls below M - 0.5: where w moves by 0.6 the least value is
 // found at the interval's ends or is M - 0.5, after a tooth.
 //
-// States whose boxes are not free, or that are not south of the goal's rows
-// (the tree's own moves reach the goal from there), get W. An event state is
-// worth its own reward (+100, -100, or 0 once ended).
+// States whose boxes are not free get W. An event state is worth its own
+// reward (+100, -100, or 0 once ended).
 //
 // The normal tail comes from std::erfc: these policies run in host planners
 // (the suite, docs/lightdark2d.md), not in a firmware image.
@@ -69,16 +70,16 @@
 
 namespace sextant::lightdark2d {
 
-// The read policies' first legs: east m steps, or west one, then the reading.
-inline constexpr int kReadSteps[] = {1, 2, 3, 4, 5, 6, -1};
+// The read policies' first legs: east m steps, then the reading.
+inline constexpr int kReadSteps[] = {1, 2, 3, 4, 5, 6, 7};
 inline constexpr int kReadPolicies = static_cast<int>(sizeof(kReadSteps) / sizeof(kReadSteps[0]));
-inline constexpr int kBlindSteps[] = {-6, -5, -4, -3, -2, -1, 0, 1, 2};
+inline constexpr int kBlindSteps[] = {-7, -6, -5, -4, -3, -2, -1, 0, 1};
 inline constexpr int kBlindPolicies = static_cast<int>(sizeof(kBlindSteps) / sizeof(kBlindSteps[0]));
 
 // The error bounds of the event G (metres): the motion noise's partial sums
 // before the reading (both axes) and after it on x and on y.
 inline constexpr double kApproachDrift = 0.3;
-inline constexpr double kRouteDriftX = 0.45;
+inline constexpr double kRouteDriftX = 0.35;
 inline constexpr double kRouteDriftY = 0.5;
 // Moves counted by the tables of the maximal-inequality bound; a policy that
 // could need more is worth W.
@@ -122,7 +123,10 @@ class LightDark2DWithFrontierPolicies : public LightDark2D {
     const double off = end_x < kGapAxis ? kGapAxis - end_x : end_x - kGapAxis;
     // The drift the northward leg can take on x and stay inside the gap.
     const double drift_x = kGapHalfWidth - off - 1e-9;
-    if (!(drift_x > 0.0) || !(x.y + kRouteDriftY < kGoal.y_min)) return worst_return();
+    // Never north of the goal; without a sideways leg, south of it.
+    if (!(drift_x > 0.0) || !(x.y + kRouteDriftY <= kGoal.y_max) || (j == 0 && !(x.y < kGoal.y_min))) {
+      return worst_return();
+    }
     const int sideways = j < 0 ? -j : j;
     const int moves = sideways + north_moves(x.y - kRouteDriftY);
     if (moves > kMaxPolicyMoves) return worst_return();
@@ -160,7 +164,7 @@ class LightDark2DWithFrontierPolicies : public LightDark2D {
     const double lo = n_lo(w1), hi = n_hi(w2);
     const int sideways = static_cast<int>(-lo > hi ? -lo : hi);
     const double y_lo = x.y - c - kRouteDriftY, y_hi = x.y + c + kRouteDriftY;
-    if (!(y_hi < kGoal.y_min)) return worst_return();
+    if (!(y_hi <= kGoal.y_max)) return worst_return();
     const int route = sideways + north_moves(y_lo);
     if (first + route > kMaxPolicyMoves) return worst_return();
     // The sideways leg runs between the reading's place and the end within

@@ -1,27 +1,31 @@
 #pragma once
 // Light-dark in two dimensions (docs/lightdark2d.md): a point robot in a
 // bounded area must pass the gap of a wall to reach a goal beyond it, both in
-// the dark, starting from a wide belief. Its position readings are sharp only
-// in a vertical band of light east of the start. A robot that walks straight
-// north from its belief's mean meets the wall with its start uncertainty
-// (2 m, one standard deviation, across a gap 3 m wide) and hits it nearly
-// half the time; one that walks east into the light first, reads there and
-// walks back by the reading passes the gap nearly always.
+// the dark. It knows how far south of the wall it starts, but hardly where
+// along it. Its position readings are sharp only in a vertical band of light
+// east of the start. A robot that walks straight north from its belief's
+// mean meets the wall with its start uncertainty (2 m, one standard
+// deviation, across a gap 3 m wide) and hits it nearly half the time; one
+// that walks about 6 m east into the light first, reads there and walks back
+// by the reading passes the gap nearly always.
 //
 // Layout (metres, x east, y north):
-//   - the area: -5 <= x <= 12, -1 <= y <= 10; leaving it is a collision;
-//   - the wall: 4 <= y <= 5 across the whole area except the gap
+//   - the area: -5 <= x <= 15, -1 <= y <= 11; leaving it is a collision;
+//   - the wall: 5 <= y <= 6 across the whole area except the gap
 //     0.5 < x < 3.5, as two rectangles;
-//   - the goal: the box 0.5 <= x <= 3.5, 6 <= y <= 9, north of the gap;
-//   - the start: (2, 1.5) + N(0, diag(2^2, 1^2)), clamped into
-//     -4.5 <= x <= 9.5, -0.5 <= y <= 3.5 (free space south of the wall);
-//   - the light: the band 6 <= x <= 10, where a reading's noise is 0.05 m;
-//     outside it the noise grows with the square of the distance d from
-//     the band, 0.05 + d^2 m: 1.05 m at x = 5, 6.3 m at the gap's east
-//     edge, 16 m at the start's mean (x = 2).
+//   - the goal: the box 0.5 <= x <= 3.5, 7 <= y <= 10, north of the gap;
+//   - the start: (2, 1.5) + N(0, diag(2^2, 0.1^2)), clamped into
+//     -4.5 <= x <= 9.5, -0.5 <= y <= 4 (free space south of the wall);
+//   - the light: the band 8 <= x <= 13, where a reading's noise is 0.15 m;
+//     outside it the noise grows with the square of the distance d from the
+//     band, 0.15 + d^2 m (1.15 m at x = 7, 4.15 m at x = 6), up to 10 m, the
+//     noise everywhere west of x = 4.86: at the start, at the gap and on
+//     both sides of it. The flat dark matters: a noise whose scale changes
+//     with x tells where the robot is by how far its readings scatter, and
+//     the straight route would then localise itself.
 //
 // Moves: unit steps east, north, west and south, each with additive motion
-// noise N(0, 0.04^2) per axis. Every step reads the position reached, both
+// noise N(0, 0.03^2) per axis. Every step reads the position reached, both
 // coordinates plus N(0, sigma(x)^2) each, and the status of the state reached
 // (the robot knows whether it has reached the goal or hit something: its
 // bump switch and the goal's marker), as precise beacon does.
@@ -52,22 +56,22 @@ inline constexpr int kEast = 0, kNorth = 1, kWest = 2, kSouth = 3;
 inline constexpr int kNumActions = 4;
 
 // Motion noise per axis of one unit move.
-inline constexpr double kMotionStd = 0.04;
+inline constexpr double kMotionStd = 0.03;
 
 // An axis-aligned rectangle, closed.
 struct Box {
   double x_min, x_max, y_min, y_max;
 };
 
-inline constexpr Box kArea = {-5.0, 12.0, -1.0, 10.0};
-inline constexpr double kWallSouth = 4.0;
-inline constexpr double kWallNorth = 5.0;
+inline constexpr Box kArea = {-5.0, 15.0, -1.0, 11.0};
+inline constexpr double kWallSouth = 5.0;
+inline constexpr double kWallNorth = 6.0;
 inline constexpr double kGapWest = 0.5;
 inline constexpr double kGapEast = 3.5;
 inline constexpr std::size_t kNumObstacles = 2;
 inline constexpr Box kObstacles[kNumObstacles] = {{kArea.x_min, kGapWest, kWallSouth, kWallNorth},
                                                   {kGapEast, kArea.x_max, kWallSouth, kWallNorth}};
-inline constexpr Box kGoal = {kGapWest, kGapEast, 6.0, 9.0};
+inline constexpr Box kGoal = {kGapWest, kGapEast, 7.0, 10.0};
 // The gap's (and the goal's) axis and half-width.
 inline constexpr double kGapAxis = 0.5 * (kGapWest + kGapEast);
 inline constexpr double kGapHalfWidth = 0.5 * (kGapEast - kGapWest);
@@ -75,15 +79,18 @@ inline constexpr double kGapHalfWidth = 0.5 * (kGapEast - kGapWest);
 inline constexpr double kStartX = 2.0;
 inline constexpr double kStartY = 1.5;
 inline constexpr double kStartStdX = 2.0;
-inline constexpr double kStartStdY = 1.0;
-inline constexpr Box kStartRegion = {-4.5, 9.5, -0.5, 3.5};
+inline constexpr double kStartStdY = 0.1;
+inline constexpr Box kStartRegion = {-4.5, 9.5, -0.5, 4.0};
 
-// The light: sigma(x) = kLitStd + kDarkGain * d^2, d = max(0, |x - kLightAxis| - kLightHalfWidth).
-// A convex function of x (the policies' bounds use that).
-inline constexpr double kLightAxis = 8.0;
-inline constexpr double kLightHalfWidth = 2.0;
-inline constexpr double kLitStd = 0.05;
+// The light: sigma(x) = min(kDarkStd, kLitStd + kDarkGain * d^2), with
+// d = max(0, |x - kLightAxis| - kLightHalfWidth): the smaller of a convex
+// function of x and a constant, so its largest value over an interval is
+// at one of the interval's ends (the policies' bounds use that).
+inline constexpr double kLightAxis = 10.5;
+inline constexpr double kLightHalfWidth = 2.5;
+inline constexpr double kLitStd = 0.15;
 inline constexpr double kDarkGain = 1.0;
+inline constexpr double kDarkStd = 10.0;
 
 inline constexpr double kGoalReward = 100.0;
 inline constexpr double kCollisionReward = -100.0;
@@ -123,7 +130,9 @@ struct Observation {
 // The reading's noise scale at abscissa x.
 constexpr double light_sigma(double x) {
   const double off = (x < kLightAxis ? kLightAxis - x : x - kLightAxis) - kLightHalfWidth;
-  return off > 0.0 ? kLitStd + kDarkGain * off * off : kLitStd;
+  if (!(off > 0.0)) return kLitStd;
+  const double s = kLitStd + kDarkGain * off * off;
+  return s < kDarkStd ? s : kDarkStd;
 }
 
 constexpr bool in_box(double x, double y, const Box& b) {

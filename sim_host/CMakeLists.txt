@@ -30,6 +30,7 @@ add_library(sextant_host STATIC
   cli/plan_instructions.cpp
   cli/problem_beacon.cpp
   cli/problem_lightdark.cpp
+  cli/problem_lightdark2d.cpp
   cli/problem_precise_beacon.cpp
   cli/problem_tabular.cpp
   cli/problem_rocksample.cpp
@@ -50,6 +51,8 @@ target_link_libraries(sextant_host PUBLIC sextant_core sextant_infospace sextant
 target_link_libraries(sextant_host PUBLIC sextant_app_lightdark)
 # Precise beacon navigation (problem_precise_beacon.cpp).
 target_link_libraries(sextant_host PUBLIC sextant_app_precise_beacon)
+# Light-dark in two dimensions (problem_lightdark2d.cpp).
+target_link_libraries(sextant_host PUBLIC sextant_app_lightdark2d)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

@@ -7,7 +7,7 @@
 namespace sextant::cli {
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 10> kTable = {{
+  static constexpr std::array<Problem, 12> kTable = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -31,6 +31,12 @@ std::span<const Problem> problems() {
       {"precise-beacon",
        "precise beacon navigation (apps/precise_beacon): read a short-range beacon, then pass a narrow gap",
        "none (the layout is fixed)", false, plan_precise_beacon, run_precise_beacon, suite_precise_beacon},
+      {"lightdark2d",
+       "light-dark in 2-D (apps/lightdark2d): read in a light band, then pass a wall's gap to a goal in the dark",
+       "none (the layout is fixed)", false, plan_lightdark2d, run_lightdark2d, suite_lightdark2d},
+      {"lightdark2d-policies",
+       "light-dark in 2-D with frontier policies at the leaves: walks into the light and through the gap",
+       "none (the layout is fixed)", false, plan_lightdark2d_policies, run_lightdark2d_policies},
   }};
   return kTable;
 }

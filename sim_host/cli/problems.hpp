@@ -84,5 +84,10 @@ int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& opt
 int plan_precise_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int run_precise_beacon(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_precise_beacon(const SuiteOptions& options);
+int plan_lightdark2d(const ProblemInput& input, const SparseCliOptions& options);
+int run_lightdark2d(const ProblemInput& input, const SparseCliOptions& options, int steps);
+std::vector<SuiteRow> suite_lightdark2d(const SuiteOptions& options);
+int plan_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& options);
+int run_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& options, int steps);
 
 }  // namespace sextant::cli

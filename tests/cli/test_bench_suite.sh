@@ -36,6 +36,7 @@ for planner in adaptive full qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| lightdark | $planner |"
   expect_contains "$SCRATCH/out" "| tiger | $planner |"
   expect_contains "$SCRATCH/out" "| precise-beacon | $planner |"
+  expect_contains "$SCRATCH/out" "| lightdark2d | $planner |"
 done
 for planner in adaptive+h qmdp+h open-loop+h adaptive+p full+p; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
 expect_contains "$SCRATCH/err" "suite: lightdark / adaptive: 3/3 episodes"
@@ -52,7 +53,8 @@ rows = d["rows"]
 planners = ["adaptive", "full", "qmdp", "open-loop", "random"]
 assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
     ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]] + [
-    ("precise-beacon", q) for q in planners], rows
+    ("precise-beacon", q) for q in planners] + [
+    ("lightdark2d", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]], rows
 keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
         "max_steps"}
@@ -65,7 +67,7 @@ for r in rows:
     else:
         p = r["success_rate"]
         assert abs(r["success_ci95"] - 1.96 * math.sqrt(p * (1 - p) / 3)) < 1e-12, r
-    if r["problem"] == "precise-beacon":
+    if r["problem"] in ("precise-beacon", "lightdark2d"):
         # The goal or the wall ends an episode: at most one of them each.
         assert 0 <= r["success_rate"] <= 1 and 0 <= r["collisions"] <= 3 and 1 <= r["mean_steps"] <= 8
         continue

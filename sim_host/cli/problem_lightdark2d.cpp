@@ -56,8 +56,14 @@ int run_on(const Model& model, const char* name, const ProblemInput& input, cons
   return run_model_mission(name, model, &draw_start, truth, o, steps);
 }
 
-const LightDark2D kPlain;
-const LightDark2DWithFrontierPolicies kWithPolicies;
+const LightDark2D& plain_model() {
+  static const LightDark2D model;
+  return model;
+}
+const LightDark2DWithFrontierPolicies& policies_model() {
+  static const LightDark2DWithFrontierPolicies model;
+  return model;
+}
 
 template <typename Model>
 SuiteProblem<Model> suite_problem(const Model& model) {
@@ -82,22 +88,22 @@ SuiteProblem<Model> suite_problem(const Model& model) {
 
 }  // namespace
 
-int plan_lightdark2d(const ProblemInput& input, const SparseCliOptions& o) { return plan_on(kPlain, input, o); }
+int plan_lightdark2d(const ProblemInput& input, const SparseCliOptions& o) { return plan_on(plain_model(), input, o); }
 int run_lightdark2d(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on(kPlain, "lightdark2d", input, o, steps);
+  return run_on(plain_model(), "lightdark2d", input, o, steps);
 }
 
 // The same problem with the frontier policies at the tree's leaves.
 int plan_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on(kWithPolicies, input, o);
+  return plan_on(policies_model(), input, o);
 }
 int run_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on(kWithPolicies, "lightdark2d-policies", input, o, steps);
+  return run_on(policies_model(), "lightdark2d-policies", input, o, steps);
 }
 
 std::vector<SuiteRow> suite_lightdark2d(const SuiteOptions& o) {
   static const LightDark2DWithTerminalValue with_h;
-  std::vector<SuiteRow> rows = run_suite_problem(suite_problem(kPlain), o);
+  std::vector<SuiteRow> rows = run_suite_problem(suite_problem(plain_model()), o);
   // The adaptive planner and the baselines that use a frontier value (QMDP,
   // open-loop) again, with the known-position value h there: QMDP proper.
   SuiteProblem<LightDark2DWithTerminalValue> h = suite_problem(with_h);
@@ -106,7 +112,7 @@ std::vector<SuiteRow> suite_lightdark2d(const SuiteOptions& o) {
   const std::vector<SuiteRow> more = run_suite_problem(h, o);
   rows.insert(rows.end(), more.begin(), more.end());
   // The tree planners with the frontier policies at the leaves (rows "+p").
-  SuiteProblem<LightDark2DWithFrontierPolicies> policies = suite_problem(kWithPolicies);
+  SuiteProblem<LightDark2DWithFrontierPolicies> policies = suite_problem(policies_model());
   policies.planner_suffix = "+p";
   policies.only_planners = {"adaptive", "full"};
   const std::vector<SuiteRow> with_p = run_suite_problem(policies, o);

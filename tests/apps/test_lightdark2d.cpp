@@ -7,6 +7,7 @@
 // guarantees.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -18,7 +19,7 @@
 #include "sextant/model/conformance.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
-#include "sextant/sparse/profile_default.hpp"
+#include "sextant/sparse/profile_mcu.hpp"
 
 using namespace sextant;
 using namespace sextant::lightdark2d;
@@ -250,9 +251,11 @@ TEST_CASE("each frontier policy's value is a lower bound on the return of runnin
 #endif
   const Policies m;
   // Starts in the dark, at the light's edge, in it, near the wall, in the gap
-  // and beside the goal.
-  const State starts[] = {at(2.0, 1.5), at(-1.3, 0.4), at(4.6, 2.2), at(7.4, 1.1), at(8.7, 3.1), at(10.2, 0.2),
-                          at(3.2, 4.6), at(1.4, 5.6),  at(0.9, 6.5), at(9.6, 2.6), at(5.3, 3.0)};
+  // and beside the goal, and four drawn from the start belief.
+  std::array<State, 15> starts = {at(2.0, 1.5), at(-1.3, 0.4), at(4.6, 2.2), at(7.4, 1.1), at(8.7, 3.1), at(10.2, 0.2),
+                                  at(3.2, 4.6), at(1.4, 5.6),  at(0.9, 6.5), at(9.6, 2.6), at(5.3, 3.0)};
+  const RandomStream start_stream(12, 0x57A7u, Purpose::problem);
+  for (std::uint32_t i = 0; i < 4; ++i) starts[11 + i] = StartDraw{}(start_stream, i);
   int useful = 0;
   for (const State& x : starts) {
     for (int q = 0; q < Policies::frontier_policy_count(); ++q) {
@@ -291,14 +294,14 @@ TEST_CASE("each frontier policy's value is a lower bound on the return of runnin
 
 TEST_CASE("with frontier policies, adaptive at tau_Z equals full, and the detour east is valued above north") {
   const Policies m;
-  using Profile = sparse::DefaultProfile;
+  using Profile = sparse::McuProfile;  // small enough for the M7 test board
   sparse::ParticleBelief<State, Profile::kMaxParticles> root;
   const RandomStream stream(5, 0x51A7u, Purpose::problem);
-  (void)root.assign_drawn(60, [&](std::size_t i) { return StartDraw{}(stream, static_cast<std::uint32_t>(i)); });
+  (void)root.assign_drawn(32, [&](std::size_t i) { return StartDraw{}(stream, static_cast<std::uint32_t>(i)); });
   sparse::SparseParams p;
   p.depth = 2;
   p.obs_samples = 4;
-  p.particles = 60;
+  p.particles = 32;
   p.seed = 5;
   auto full = std::make_unique<sparse::FullSparsePlanner<Policies, Profile>>();
   const auto q = full->plan(m, root, p);

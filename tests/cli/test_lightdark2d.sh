@@ -54,7 +54,7 @@ expect_exit 0 bench suite --problems lightdark2d --episodes 3 --depth 1 --obs-sa
 python3 - "$SCRATCH/out" <<'PY' || fail "lightdark2d suite rows"
 import json, sys
 rows = json.load(open(sys.argv[1]))["rows"]
-assert [r["planner"] for r in rows] == ["adaptive", "full", "qmdp", "open-loop", "random", "adaptive+h", "qmdp+h",
+assert [r["planner"] for r in rows] == ["adaptive", "full", "focused", "qmdp", "open-loop", "random", "adaptive+h", "qmdp+h",
                                         "open-loop+h", "adaptive+p", "full+p"], rows
 for r in rows:
     assert r["problem"] == "lightdark2d" and r["episodes"] == 3, r

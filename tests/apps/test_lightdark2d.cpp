@@ -13,12 +13,11 @@
 #include <memory>
 #include <numbers>
 
+#include "adaptive_matches_full.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/lightdark2d/frontier_policies.hpp"
 #include "sextant/lightdark2d/lightdark2d.hpp"
 #include "sextant/model/conformance.hpp"
-#include "sextant/sparse/adaptive_planner.hpp"
-#include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
 
 using namespace sextant;
@@ -303,16 +302,7 @@ TEST_CASE("with frontier policies, adaptive at tau_Z equals full, and the detour
   p.obs_samples = 4;
   p.particles = 32;
   p.seed = 5;
-  auto full = std::make_unique<sparse::FullSparsePlanner<Policies, Profile>>();
-  const auto q = full->plan(m, root, p);
-  REQUIRE(q.status == Status::ok);
-  auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<Policies, Profile>>();
-  p.initial_original_fraction = 1.0;
-  const auto at_z = adaptive->plan(m, root, p);
-  for (int a = 0; a < q.num_actions; ++a) {
-    CHECK(same(at_z.ub[a], q.q[a]));
-    CHECK(same(at_z.lb[a], q.q[a]));
-  }
+  const auto q = test::check_adaptive_matches_full<Policies, Profile>(m, root, p, test::Refine::no);
   // The plain leaf (no policies) sees no goal within the tree from b0; the
   // policies make walking east (toward the light) the best root action.
   CHECK(q.q[kEast] > q.q[kNorth]);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "adaptive_matches_full.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/lightdark/firmware_profiles.hpp"
 #include "sextant/lightdark/frontier_policies.hpp"
@@ -153,32 +154,10 @@ TEST_CASE("with frontier policies, adaptive at tau_Z equals full, and refinement
     for (const std::uint64_t seed : {3u, 11u}) {
       CAPTURE(depth);
       CAPTURE(seed);
-      const auto root = start_belief(seed);
-      sparse::SparseParams p = params(depth, seed);
-      auto full = std::make_unique<sparse::FullSparsePlanner<Model, Profile>>();
-      const auto q = full->plan(m, root, p);
-      REQUIRE(q.status == Status::ok);
-      auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<Model, Profile>>();
-      p.initial_original_fraction = 1.0;
-      const auto at_z = adaptive->plan(m, root, p);
-      for (int a = 0; a < q.num_actions; ++a) {
-        CHECK(same(at_z.ub[a], q.q[a]));
-        CHECK(same(at_z.lb[a], q.q[a]));
-      }
-      // From tau_O, refined until nothing is left to switch: the full numbers
-      // (the MCU profile stores the tree to depth 2, so deeper trees keep
-      // some simplified nodes).
-      if (depth > Profile::kMaxStoredDepth) continue;
-      p.initial_original_fraction = 0.0;
-      p.stop_at_separation = false;
-      p.max_iterations = Profile::kMaxIterations;
-      p.switch_per_iteration = 4;
-      const auto refined = adaptive->plan(m, root, p);
-      for (int a = 0; a < q.num_actions; ++a) {
-        CAPTURE(a);
-        CHECK(refined.ub[a] == doctest::Approx(q.q[a]).epsilon(1e-9));
-        CHECK(refined.lb[a] == doctest::Approx(q.q[a]).epsilon(1e-9));
-      }
+      // The MCU profile stores the tree to depth 2: deeper trees keep some
+      // simplified nodes, so only those are refined to the end.
+      const auto refine = depth > Profile::kMaxStoredDepth ? test::Refine::no : test::Refine::yes;
+      (void)test::check_adaptive_matches_full<Model, Profile>(m, start_belief(seed), params(depth, seed), refine);
     }
   }
 }

@@ -13,9 +13,8 @@
 #include "sextant/rocksample/rocksample_profile.hpp"
 #include "sextant/rocksample/tour_family.hpp"
 #ifndef SEXTANT_TEST_ON_MCU
-#include "sextant/sparse/adaptive_planner.hpp"
+#include "adaptive_matches_full.hpp"
 #include "sextant/sparse/focused_planner.hpp"
-#include "sextant/sparse/full_planner.hpp"
 #endif
 
 using namespace sextant;
@@ -201,8 +200,6 @@ sparse::ParticleBelief<State, Profile::kMaxParticles> exact_start(const M& m) {
   return b;
 }
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
-
 }  // namespace
 
 TEST_CASE("with the tours, adaptive at tau_Z equals full, and refinement from tau_O ends there") {
@@ -212,27 +209,7 @@ TEST_CASE("with the tours, adaptive at tau_Z equals full, and refinement from ta
     for (const std::uint64_t seed : {2u, 9u}) {
       CAPTURE(depth);
       CAPTURE(seed);
-      sparse::SparseParams p = params(depth, seed);
-      auto full = std::make_unique<sparse::FullSparsePlanner<Model, Profile>>();
-      const auto q = full->plan(m, root, p);
-      REQUIRE(q.status == Status::ok);
-      auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<Model, Profile>>();
-      p.initial_original_fraction = 1.0;
-      const auto at_z = adaptive->plan(m, root, p);
-      for (int a = 0; a < q.num_actions; ++a) {
-        CHECK(same(at_z.ub[a], q.q[a]));
-        CHECK(same(at_z.lb[a], q.q[a]));
-      }
-      p.initial_original_fraction = 0.0;
-      p.stop_at_separation = false;
-      p.max_iterations = Profile::kMaxIterations;
-      p.switch_per_iteration = 8;
-      const auto refined = adaptive->plan(m, root, p);
-      for (int a = 0; a < q.num_actions; ++a) {
-        CAPTURE(a);
-        CHECK(refined.ub[a] == doctest::Approx(q.q[a]).epsilon(1e-9));
-        CHECK(refined.lb[a] == doctest::Approx(q.q[a]).epsilon(1e-9));
-      }
+      (void)test::check_adaptive_matches_full<Model, Profile>(m, root, params(depth, seed), test::Refine::yes, 8);
     }
   }
 }

@@ -40,13 +40,13 @@ if a["steps"] < 30:
     assert abs(abs(a["total_reward"] + a["steps"] - 1) - 100) < 1e-9, a
 PY
 
-# The suite: five rows, success and collisions counted.
+# The suite: six rows, success and collisions counted.
 expect_exit 0 bench suite --problems precise-beacon --episodes 3 --depth 2 --obs-samples 2 --particles 10 \
   --max-iterations 20 --max-steps 10 --seed 4 --json
 python3 - "$SCRATCH/out" <<'PY' || fail "precise-beacon suite rows"
 import json, sys
 rows = json.load(open(sys.argv[1]))["rows"]
-assert [r["planner"] for r in rows] == ["adaptive", "full", "qmdp", "open-loop", "random"], rows
+assert [r["planner"] for r in rows] == ["adaptive", "full", "focused", "qmdp", "open-loop", "random"], rows
 for r in rows:
     assert r["problem"] == "precise-beacon" and r["episodes"] == 3, r
     assert 0 <= r["success_rate"] <= 1 and isinstance(r["collisions"], int) and 0 <= r["collisions"] <= 3, r

@@ -57,6 +57,17 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()
 
+# Under the sanitizers, the command line's own files go without UBSan's null
+# and alignment checks. Those two checks on every member access double the
+# compile time of these files (measured: 27 s -> 14 s for bench_merge.cpp at
+# -O1), which is mostly the inlined code of nlohmann-json and CLI11. ASan
+# still reports any null dereference here, and the core/ and apps/ templates
+# these files instantiate are built with every UBSan check in the suites of
+# tests/core, tests/apps and tests/firmware.
+if(SEXTANT_SANITIZE)
+  target_compile_options(sextant_host PRIVATE -fno-sanitize=null,alignment)
+endif()
+
 add_executable(sextant cli/main.cpp)
 target_link_libraries(sextant PRIVATE sextant_host sextant_warnings)
 # The binary sits at the top of the build tree, where the README says it is.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "model_run.hpp"
 #include "pil_options.hpp"
 #include "plan_instructions.hpp"
 #include "remote_firmware.hpp"
@@ -95,10 +96,7 @@ int pil_model_mission(const std::string& problem, const std::string& application
   for (const std::uint64_t t : plan_us) planning_s += static_cast<double>(t) * 1e-6;
   const std::uint32_t rejected = telemetry.empty() ? 0 : telemetry.back().readings_rejected;
   const nlohmann::json fw = remote.describe();
-  const char* planner =
-      std::is_same_v<typename Firmware::Planner, sparse::AdaptiveSparsePlanner<Model, typename Firmware::Profile>>
-          ? "adaptive"
-          : "full";
+  const char* planner = firmware_planner_name<Firmware>();
   const bool icount = o.target == "mps2-an500";  // qemu -icount: the board timer counts instructions
   if (o.json) {
     nlohmann::json j;

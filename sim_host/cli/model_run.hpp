@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cli_common.hpp"
@@ -18,17 +19,21 @@
 #include "sextant/firmware/mission_loop.hpp"
 #include "sextant/firmware/model_adapter.hpp"
 #include "sextant/firmware/model_world.hpp"
+#include "sextant/firmware/profile.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
 #include "sparse_cli.hpp"
 
 namespace sextant::cli {
 
-// P: the planner's and the filter's capacities (the default profile unless
-// the problem has its own); filter_particles: the filter's size, 0 for
+// P: the planner's capacities (the default profile unless the problem has
+// its own), FilterCapacity the filter's (P's particles unless a firmware
+// profile gives its filter more); filter_particles: the filter's size, 0 for
 // --particles. `fixed`: the whole mission's settings instead of the planner
 // flags and filter_particles (`--profile mcu`: a firmware profile's config(),
 // with o.planner naming its planner). A model with terminal(x) ends the
 // mission when the true state is terminal (nothing is left to earn there).
-template <model::GenerativeModel Model, typename InitialState, typename P = Profile>
+template <model::GenerativeModel Model, typename InitialState, typename P = Profile,
+          std::size_t FilterCapacity = P::kMaxParticles>
 int run_model_mission(const std::string& problem, const Model& model, InitialState initial,
                       const typename Model::State& truth, const SparseCliOptions& o, int steps,
                       int filter_particles = 0, const firmware::MissionConfig* fixed = nullptr) {
@@ -51,7 +56,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
   bool started = true;
   planning::PlannerThreads threads(thread_count(o));
   sparse::with_planner<Model, P>(kind, [&]<typename Planner>() {
-    using Loop = firmware::MissionLoop<Adapter, Planner, P::kMaxParticles>;
+    using Loop = firmware::MissionLoop<Adapter, Planner, FilterCapacity>;
     Adapter adapter(model, initial);
     firmware::ModelWorldBoard<Model> board(model, truth, o.seed);
     board.set_log_sink([](hal::LogLevel, const char* line) { std::fprintf(stderr, "  firmware: %s\n", line); });
@@ -84,7 +89,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
     holds = board.holds();
     rejected = loop->gate_counts().rejected();
   });
-  if (!started) throw UsageError("--particles: the filter holds 1 to " + std::to_string(P::kMaxParticles));
+  if (!started) throw UsageError("--particles: the filter holds 1 to " + std::to_string(FilterCapacity));
   if (o.json) {
     nlohmann::json j;
     j["problem"] = problem;
@@ -104,6 +109,31 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
                 problem.c_str(), actions.size(), total, discounted, planning_s, o.planner.c_str(), memory);
   }
   return kExitOk;
+}
+
+// The planner a firmware profile runs, by its --planner name.
+template <firmware::FirmwareProfile Firmware>
+constexpr const char* firmware_planner_name() {
+  using Model = typename Firmware::Adapter::Model;
+  return std::is_same_v<typename Firmware::Planner, sparse::AdaptiveSparsePlanner<Model, typename Firmware::Profile>>
+             ? "adaptive"
+             : "full";
+}
+
+// `run --problem P --profile mcu` for a problem whose images run the generic
+// model adapter: what the image runs (Firmware's planner, capacities and
+// settings), in process, from the true start `truth`; the planner flags do
+// not apply. The same seed gives the actions of `sextant pil --problem P`.
+template <firmware::FirmwareProfile Firmware, typename InitialState>
+int run_firmware_profile(const std::string& problem, const typename Firmware::Adapter::Model& model,
+                         InitialState initial, const typename Firmware::Adapter::Model::State& truth,
+                         const SparseCliOptions& o, int steps) {
+  using Model = typename Firmware::Adapter::Model;
+  SparseCliOptions image = o;
+  image.planner = firmware_planner_name<Firmware>();
+  static constexpr firmware::MissionConfig kConfig = Firmware::config();
+  return run_model_mission<Model, InitialState, typename Firmware::Profile, Firmware::kMaxFilterParticles>(
+      problem, model, initial, truth, image, steps, 0, &kConfig);
 }
 
 }  // namespace sextant::cli

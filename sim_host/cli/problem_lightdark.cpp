@@ -81,14 +81,9 @@ int run_lightdark_policies(const ProblemInput& input, const SparseCliOptions& o,
 // in process, from the same true start; the planner flags do not apply.
 int run_lightdark_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
   refuse_inputs(input);
-  using Firmware = lightdark::McuFirmware;
   static const LightDark1D model;
   const LightDarkState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
-  SparseCliOptions image = o;
-  image.planner = "adaptive";  // Firmware::Planner
-  static constexpr firmware::MissionConfig kConfig = Firmware::config();
-  return run_model_mission<LightDark1D, lightdark::StartDraw, Firmware::Profile>(
-      "lightdark", model, lightdark::StartDraw{}, truth, image, steps, 0, &kConfig);
+  return run_firmware_profile<lightdark::McuFirmware>("lightdark", model, lightdark::StartDraw{}, truth, o, steps);
 }
 
 // `pil --problem lightdark`: the lightdark image behind the link, the model's world on the host.

@@ -9,9 +9,11 @@
 #include <cstdint>
 
 #include "cli_common.hpp"
+#include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
+#include "sextant/lightdark2d/firmware_profiles.hpp"
 #include "sextant/lightdark2d/frontier_policies.hpp"
 #include "sextant/lightdark2d/lightdark2d.hpp"
 #include "suite_runner.hpp"
@@ -99,6 +101,23 @@ int plan_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions&
 }
 int run_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& o, int steps) {
   return run_on(policies_model(), "lightdark2d-policies", input, o, steps);
+}
+
+// `run --problem lightdark2d-policies --profile mcu`: what the lightdark2d
+// image runs (lightdark2d::McuFirmware), in process, from the same true start.
+int run_lightdark2d_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  refuse_inputs(input);
+  const Ld2State truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return run_firmware_profile<lightdark2d::McuFirmware>("lightdark2d-policies", policies_model(),
+                                                        lightdark2d::StartDraw{}, truth, o, steps);
+}
+
+// `pil --problem lightdark2d-policies`: the lightdark2d image behind the
+// link, the model's world on the host.
+int pil_lightdark2d(const ProblemInput& input, const PilOptions& o) {
+  refuse_inputs(input);
+  const Ld2State truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return pil_model_mission<lightdark2d::McuFirmware>("lightdark2d-policies", "lightdark2d", policies_model(), truth, o);
 }
 
 std::vector<SuiteRow> suite_lightdark2d(const SuiteOptions& o) {

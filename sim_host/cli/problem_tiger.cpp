@@ -40,13 +40,8 @@ int run_tiger_mcu(const ProblemInput& input, const SparseCliOptions& o, int step
   if (!input.pomdp.empty() || !input.scenario.empty()) {
     throw UsageError("--problem tiger: takes no --scenario or --pomdp (the model is fixed; see apps/tiger)");
   }
-  using Firmware = tiger::McuFirmware;
   static const tiger::TigerModel model;
-  SparseCliOptions image = o;
-  image.planner = "adaptive";  // Firmware::Planner
-  static constexpr firmware::MissionConfig kConfig = Firmware::config();
-  return run_model_mission<tiger::TigerModel, tiger::UniformTiger, Firmware::Profile>(
-      "tiger", model, tiger::UniformTiger{}, tiger::kTigerLeft, image, steps, 0, &kConfig);
+  return run_firmware_profile<tiger::McuFirmware>("tiger", model, tiger::UniformTiger{}, tiger::kTigerLeft, o, steps);
 }
 
 // `pil --problem tiger`: the tiger image behind the link, the model's world on the host.

@@ -41,7 +41,8 @@ std::span<const Problem> problems() {
        "none (the layout is fixed)", false, plan_lightdark2d, run_lightdark2d, suite_lightdark2d},
       {"lightdark2d-policies",
        "light-dark in 2-D with frontier policies at the leaves: walks into the light and through the gap",
-       "none (the layout is fixed)", false, plan_lightdark2d_policies, run_lightdark2d_policies},
+       "none (the layout is fixed)", false, plan_lightdark2d_policies, run_lightdark2d_policies, nullptr,
+       pil_lightdark2d, run_lightdark2d_mcu},
   }};
   return kTable;
 }

@@ -94,5 +94,7 @@ int run_lightdark2d(const ProblemInput& input, const SparseCliOptions& options, 
 std::vector<SuiteRow> suite_lightdark2d(const SuiteOptions& options);
 int plan_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& options);
 int run_lightdark2d_policies(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_lightdark2d_mcu(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int pil_lightdark2d(const ProblemInput& input, const PilOptions& options);
 
 }  // namespace sextant::cli

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sextant pil --problem tiger (and lightdark): the tiger image (next to this sextant) flies on
+# sextant pil --problem tiger (and lightdark, lightdark2d-policies): the tiger image (next to this sextant) flies on
 # a world that is the model, on the host, and gives the actions of the same
 # mission in process with the image's settings (run --profile mcu); an image
 # of another application is refused before any tick, both named (docs/cli.md).
@@ -39,6 +39,20 @@ for seed in 1 2; do
 done
 expect_exit 1 pil --problem lightdark --target native --firmware "$tiger_image" --steps 3
 expect_contains "$SCRATCH/err" "the firmware runs the tiger application (profile mcu), not lightdark"
+# LightDark2D with its frontier policies, on the lightdark2d application's
+# image: the reading is 24 bytes, and the mission ends at the goal.
+lightdark2d_image="$dir/sextant_firmware_linux_lightdark2d"
+[[ -x "$lightdark2d_image" ]] || fail "the native lightdark2d firmware $lightdark2d_image is not built"
+expect_exit 0 pil --problem lightdark2d-policies --target native --seed 2 --steps 40 --json
+expect_contains "$SCRATCH/out" '"application":"lightdark2d"'
+pil=$(extract "$SCRATCH/out")
+expect_exit 0 run --problem lightdark2d-policies --profile mcu --seed 2 --steps 40 --json
+run=$(extract "$SCRATCH/out")
+[[ -n "$pil" && "$pil" == "$run" ]] || fail "lightdark2d seed 2: pil and run --profile mcu differ: $pil vs $run"
+# It reached the goal (+100) before the 40 steps ran out.
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j['total_reward'] > 0 and j['steps'] < 40 else 1)" \
+  "$SCRATCH/out" || fail "lightdark2d seed 2 did not reach the goal: $run"
+expect_exit 2 run --problem lightdark2d --profile mcu --steps 3
 
 # Every action is one of Tiger's three, and a planned cycle was timed by the image.
 expect_exit 0 pil --problem tiger --target native --seed 2 --steps 6 --json

@@ -65,11 +65,15 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
   add_test(NAME targets_same_actions_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant} beacon
            ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux ${image}
            4 14 --dropout 0.2 --outliers 0.05)
-  # A problem whose world is its model, on its own images (firmware/images.cmake).
-  foreach(app tiger lightdark)
+  # A problem whose world is its model, on its application's own images
+  # (firmware/images.cmake): application=problem (the problem `pil` flies).
+  foreach(pair tiger=tiger lightdark=lightdark lightdark2d=lightdark2d-policies)
+    string(REPLACE "=" ";" pair ${pair})
+    list(GET pair 0 app)
+    list(GET pair 1 problem)
     if(TARGET sextant_firmware_mps2_an500_${app})
       add_test(NAME targets_same_actions_${app}_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant}
-               ${app} ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux_${app}
+               ${problem} ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux_${app}
                ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux_${app}
                $<TARGET_FILE:sextant_firmware_mps2_an500_${app}> 3 12)
       add_test(NAME targets_nm_firmware_${app}_links_no_heap

@@ -4,6 +4,7 @@
 
 #include <type_traits>
 
+#include "sextant/lightdark2d/firmware_profiles.hpp"
 #include "sextant/lightdark2d/frontier_policies.hpp"
 #include "sextant/model/knowledge.hpp"
 

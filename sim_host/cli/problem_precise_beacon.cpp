@@ -6,9 +6,11 @@
 #include <cstdint>
 
 #include "cli_common.hpp"
+#include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
+#include "sextant/precise_beacon/firmware_profiles.hpp"
 #include "sextant/precise_beacon/precise_beacon_model.hpp"
 #include "sextant/precise_beacon/precise_beacon_profile.hpp"
 #include "suite_runner.hpp"
@@ -28,13 +30,7 @@ void refuse_inputs(const ProblemInput& input) {
 }
 
 // Draw i of the start belief.
-PbState draw_start(const RandomStream& stream, std::uint32_t i) {
-  const auto n = stream.normal_pair(i);
-  PbState x;
-  x.x = precise_beacon::kStartX + precise_beacon::kStartStd * n[0];
-  x.y = precise_beacon::kStartY + precise_beacon::kStartStd * n[1];
-  return x;
-}
+PbState draw_start(const RandomStream& stream, std::uint32_t i) { return precise_beacon::StartDraw{}(stream, i); }
 
 constexpr std::uint64_t kStartKey = 0x9EC15EB0ull;
 
@@ -59,6 +55,25 @@ int run_precise_beacon(const ProblemInput& input, const SparseCliOptions& o, int
   const PbState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
   return run_model_mission<PreciseBeaconModel, decltype(&draw_start), PreciseBeaconProfile>(
       "precise-beacon", model, &draw_start, truth, o, steps);
+}
+
+// `run --profile mcu`: what the precise-beacon image runs
+// (precise_beacon::McuFirmware), in process, from the same true start.
+int run_precise_beacon_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  refuse_inputs(input);
+  static const PreciseBeaconModel model;
+  const PbState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return run_firmware_profile<precise_beacon::McuFirmware>("precise-beacon", model, precise_beacon::StartDraw{}, truth,
+                                                           o, steps);
+}
+
+// `pil --problem precise-beacon`: the precise_beacon image behind the link,
+// the model's world on the host.
+int pil_precise_beacon(const ProblemInput& input, const PilOptions& o) {
+  refuse_inputs(input);
+  static const PreciseBeaconModel model;
+  const PbState truth = draw_start(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return pil_model_mission<precise_beacon::McuFirmware>("precise-beacon", "precise_beacon", model, truth, o);
 }
 
 std::vector<SuiteRow> suite_precise_beacon(const SuiteOptions& o) {

@@ -88,6 +88,8 @@ int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& opti
 int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int plan_precise_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int run_precise_beacon(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_precise_beacon_mcu(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int pil_precise_beacon(const ProblemInput& input, const PilOptions& options);
 std::vector<SuiteRow> suite_precise_beacon(const SuiteOptions& options);
 int plan_lightdark2d(const ProblemInput& input, const SparseCliOptions& options);
 int run_lightdark2d(const ProblemInput& input, const SparseCliOptions& options, int steps);

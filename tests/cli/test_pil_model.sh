@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sextant pil --problem tiger (and lightdark, lightdark2d-policies): the tiger image (next to this sextant) flies on
+# sextant pil --problem tiger (and lightdark, lightdark2d-policies, precise-beacon): the tiger image (next to this sextant) flies on
 # a world that is the model, on the host, and gives the actions of the same
 # mission in process with the image's settings (run --profile mcu); an image
 # of another application is refused before any tick, both named (docs/cli.md).
@@ -53,6 +53,15 @@ run=$(extract "$SCRATCH/out")
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j['total_reward'] > 0 and j['steps'] < 40 else 1)" \
   "$SCRATCH/out" || fail "lightdark2d seed 2 did not reach the goal: $run"
 expect_exit 2 run --problem lightdark2d --profile mcu --steps 3
+# Precise beacon, 9 actions on capacities of its own: the same actions as in process.
+precise_image="$dir/sextant_firmware_linux_precise_beacon"
+[[ -x "$precise_image" ]] || fail "the native precise_beacon firmware $precise_image is not built"
+expect_exit 0 pil --problem precise-beacon --target native --seed 2 --steps 6 --json
+expect_contains "$SCRATCH/out" '"application":"precise_beacon"'
+pil=$(extract "$SCRATCH/out")
+expect_exit 0 run --problem precise-beacon --profile mcu --seed 2 --steps 6 --json
+run=$(extract "$SCRATCH/out")
+[[ -n "$pil" && "$pil" == "$run" ]] || fail "precise-beacon seed 2: pil and run --profile mcu differ: $pil vs $run"
 
 # Every action is one of Tiger's three, and a planned cycle was timed by the image.
 expect_exit 0 pil --problem tiger --target native --seed 2 --steps 6 --json

@@ -66,16 +66,21 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
            ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux ${image}
            4 14 --dropout 0.2 --outliers 0.05)
   # A problem whose world is its model, on its application's own images
-  # (firmware/images.cmake): application=problem (the problem `pil` flies).
-  foreach(pair tiger=tiger lightdark=lightdark lightdark2d=lightdark2d-policies)
-    string(REPLACE "=" ";" pair ${pair})
-    list(GET pair 0 app)
-    list(GET pair 1 problem)
+  # (firmware/images.cmake): application:problem:seeds:steps (the problem
+  # `pil` flies, and how many missions of how many steps are compared;
+  # precise beacon's sessions take the longest under qemu).
+  foreach(entry tiger:tiger:3:12 lightdark:lightdark:3:12 lightdark2d:lightdark2d-policies:3:12
+          precise_beacon:precise-beacon:2:8)
+    string(REPLACE ":" ";" entry ${entry})
+    list(GET entry 0 app)
+    list(GET entry 1 problem)
+    list(GET entry 2 seeds)
+    list(GET entry 3 steps)
     if(TARGET sextant_firmware_mps2_an500_${app})
       add_test(NAME targets_same_actions_${app}_x86_aarch64_m7 COMMAND ${here}/compare_actions.sh ${host_sextant}
                ${problem} ${SEXTANT_HOST_BUILD_DIR}/sextant_firmware_linux_${app}
                ${SEXTANT_AARCH64_BUILD_DIR}/sextant_firmware_linux_${app}
-               $<TARGET_FILE:sextant_firmware_mps2_an500_${app}> 3 12)
+               $<TARGET_FILE:sextant_firmware_mps2_an500_${app}> ${seeds} ${steps})
       add_test(NAME targets_nm_firmware_${app}_links_no_heap
                COMMAND ${here}/check_no_heap.sh arm-none-eabi-nm $<TARGET_FILE:sextant_firmware_mps2_an500_${app}>)
       set_tests_properties(targets_same_actions_${app}_x86_aarch64_m7 targets_nm_firmware_${app}_links_no_heap

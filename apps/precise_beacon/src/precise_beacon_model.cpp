@@ -3,6 +3,7 @@
 #include "sextant/precise_beacon/precise_beacon_model.hpp"
 
 #include "sextant/model/knowledge.hpp"
+#include "sextant/precise_beacon/firmware_profiles.hpp"
 
 namespace sextant::precise_beacon {
 

@@ -57,6 +57,16 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()
 
+# The command line's files are compiled in batches of six (a unity build):
+# each includes CLI11 and nlohmann-json, whose parsing and inline code took
+# most of every file's compile time, once per batch instead of once per file.
+# The problem files stay on their own: each defines the same helper names
+# for its own problem, and the planners they instantiate dominate them.
+# (lint.sh --scope all tidies the batches, build/*/sim_host/.../Unity/.)
+set_target_properties(sextant_host PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+file(GLOB _problem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/problem_*.cpp)
+set_source_files_properties(${_problem_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # Under the sanitizers, the command line's own files go without UBSan's null
 # and alignment checks. Those two checks on every member access double the
 # compile time of these files (measured: 27 s -> 14 s for bench_merge.cpp at

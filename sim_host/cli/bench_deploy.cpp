@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench_stats.hpp"
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
 #include "io/deploy_prior.hpp"
@@ -27,10 +28,6 @@ struct BenchRow {
   std::vector<infospace::Index> chosen[3];
   bool identical = false;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::vector<int> parse_grids(const std::string& text) {
   std::vector<int> grids;

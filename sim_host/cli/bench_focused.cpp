@@ -38,16 +38,15 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
-
 // Every field the thread-count equality tests compare.
 bool same_session(const SparseResult& a, const sparse::FocusedStats& sa, const SparseResult& b,
                   const sparse::FocusedStats& sb) {
   bool ok = a.status == b.status && a.outcome == b.outcome && a.action == b.action && a.certified == b.certified &&
             a.iterations == b.iterations && a.original_nodes == b.original_nodes && a.stored_nodes == b.stored_nodes &&
-            same(a.regret_bound, b.regret_bound) && sa.trials == sb.trials && sa.expanded_nodes == sb.expanded_nodes &&
-            sa.exact_leaf_nodes == sb.exact_leaf_nodes && sa.opened_posteriors == sb.opened_posteriors;
-  for (int i = 0; i < a.num_actions; ++i) ok = ok && same(a.ub[i], b.ub[i]) && same(a.lb[i], b.lb[i]);
+            same_value(a.regret_bound, b.regret_bound) && sa.trials == sb.trials &&
+            sa.expanded_nodes == sb.expanded_nodes && sa.exact_leaf_nodes == sb.exact_leaf_nodes &&
+            sa.opened_posteriors == sb.opened_posteriors;
+  for (int i = 0; i < a.num_actions; ++i) ok = ok && same_value(a.ub[i], b.ub[i]) && same_value(a.lb[i], b.lb[i]);
   return ok;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Summaries the benchmark commands share.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -8,6 +9,15 @@
 #include <vector>
 
 namespace sextant::cli {
+
+// Seconds of wall clock since `start`.
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// x and y are the same value: neither is below the other (the equality of
+// two runs that must agree to the last bit, without -Wfloat-equal's ==).
+inline bool same_value(double x, double y) { return !(x < y) && !(x > y); }
 
 // The median of v (the mean of the middle two for an even count; 0 when empty).
 inline double median(std::vector<double> v) {

@@ -25,8 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 // Forwards to an executor and adds up the wall time spent inside its batches.
 class TimedExecutor final : public Executor {
  public:
@@ -45,12 +43,10 @@ class TimedExecutor final : public Executor {
   Executor* inner_;
 };
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
-
 bool same_result(const SparseResult& a, const SparseResult& b) {
   bool ok = a.action == b.action && a.iterations == b.iterations && a.original_nodes == b.original_nodes &&
             a.stored_nodes == b.stored_nodes && a.outcome == b.outcome;
-  for (int i = 0; i < a.num_actions; ++i) ok = ok && same(a.ub[i], b.ub[i]) && same(a.lb[i], b.lb[i]);
+  for (int i = 0; i < a.num_actions; ++i) ok = ok && same_value(a.ub[i], b.ub[i]) && same_value(a.lb[i], b.lb[i]);
   return ok;
 }
 

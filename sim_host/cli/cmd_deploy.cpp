@@ -21,7 +21,7 @@ namespace {
 // already minutes there.
 constexpr int kMaxGrid = 50;
 
-int usage_error(const std::string& message) {
+int deploy_usage_error(const std::string& message) {
   std::cerr << "deploy: " << message << "\n(run 'deploy --help' for the options)\n";
   return kExitUsage;
 }
@@ -108,20 +108,20 @@ int cmd_deploy(int argc, char** argv) {
 
   const infospace::Index n = static_cast<infospace::Index>(grid) * grid;
   if (sensors > n) {
-    return usage_error("--sensors: expected a number in [1, n = " + std::to_string(n) + "], got " +
-                       std::to_string(sensors));
+    return deploy_usage_error("--sensors: expected a number in [1, n = " + std::to_string(n) + "], got " +
+                              std::to_string(sensors));
   }
   if (!(noise_var > 0.0) || !std::isfinite(noise_var)) {
-    return usage_error("--noise-var: expected a finite number > 0, got " + format(noise_var));
+    return deploy_usage_error("--noise-var: expected a finite number > 0, got " + format(noise_var));
   }
   if (!(length_scale > 0.0) || !std::isfinite(length_scale)) {
-    return usage_error("--length-scale: expected a finite number > 0, got " + format(length_scale));
+    return deploy_usage_error("--length-scale: expected a finite number > 0, got " + format(length_scale));
   }
   if (!(nugget > 0.0) || !std::isfinite(nugget)) {
-    return usage_error("--nugget: expected a finite number > 0, got " + format(nugget));
+    return deploy_usage_error("--nugget: expected a finite number > 0, got " + format(nugget));
   }
   if (!(cell_size > 0.0) || !std::isfinite(cell_size)) {
-    return usage_error("--cell-size: expected a finite number > 0, got " + format(cell_size));
+    return deploy_usage_error("--cell-size: expected a finite number > 0, got " + format(cell_size));
   }
   io::GridPlacement placement;
   placement.grid = grid;
@@ -138,10 +138,10 @@ int cmd_deploy(int argc, char** argv) {
       ok = !xs.empty() && !ys.empty() && *end_x == '\0' && *end_y == '\0' && std::isfinite(placement.origin_x) &&
            std::isfinite(placement.origin_y);
     }
-    if (!ok) return usage_error("--origin: expected two finite numbers X,Y, got '" + origin + "'");
+    if (!ok) return deploy_usage_error("--origin: expected two finite numbers X,Y, got '" + origin + "'");
   }
   if (!scenario_base.empty() && beacons_out.empty()) {
-    return usage_error("--scenario: only meaningful with --beacons-out FILE");
+    return deploy_usage_error("--scenario: only meaningful with --beacons-out FILE");
   }
   const infospace::Method method = parse_method(method_name);
 

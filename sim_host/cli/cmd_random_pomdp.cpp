@@ -19,7 +19,7 @@ constexpr int kMaxCliStates = 4096;
 constexpr int kMaxCliActions = 1024;
 constexpr int kMaxCliObservations = 4096;
 
-int usage_error(const std::string& message) {
+int random_pomdp_usage_error(const std::string& message) {
   std::cerr << "sextant random-pomdp: " << message << "\n(run 'sextant random-pomdp --help' for the options)\n";
   return kExitUsage;
 }
@@ -52,23 +52,25 @@ int cmd_random_pomdp(int argc, char** argv) {
   if (const auto code = parse_arguments(app, argc, argv)) return *code;
 
   if (!(spec.discount > 0.0 && spec.discount <= 1.0)) {
-    return usage_error("--discount: expected a number in (0, 1], got " + shortest_text(spec.discount));
+    return random_pomdp_usage_error("--discount: expected a number in (0, 1], got " + shortest_text(spec.discount));
   }
   if (!(std::fabs(spec.reward_min) <= io::kMaxRandomReward)) {
-    return usage_error("--reward-min: expected a number in [-1e12, 1e12], got " + shortest_text(spec.reward_min));
+    return random_pomdp_usage_error("--reward-min: expected a number in [-1e12, 1e12], got " +
+                                    shortest_text(spec.reward_min));
   }
   if (!(std::fabs(spec.reward_max) <= io::kMaxRandomReward)) {
-    return usage_error("--reward-max: expected a number in [-1e12, 1e12], got " + shortest_text(spec.reward_max));
+    return random_pomdp_usage_error("--reward-max: expected a number in [-1e12, 1e12], got " +
+                                    shortest_text(spec.reward_max));
   }
   if (!(spec.reward_min <= spec.reward_max)) {
-    return usage_error("--reward-max: expected a number >= --reward-min (" + shortest_text(spec.reward_min) +
-                       "), got " + shortest_text(spec.reward_max));
+    return random_pomdp_usage_error("--reward-max: expected a number >= --reward-min (" +
+                                    shortest_text(spec.reward_min) + "), got " + shortest_text(spec.reward_max));
   }
   const auto S = static_cast<std::uint64_t>(spec.states), A = static_cast<std::uint64_t>(spec.actions),
              Z = static_cast<std::uint64_t>(spec.observations);
   const std::uint64_t entries = A * S * S + A * S * Z + S * A;
   if (entries > kMaxWrittenEntries) {
-    return usage_error(
+    return random_pomdp_usage_error(
         "--states/--actions/--observations: expected at most 2^24 = " + std::to_string(kMaxWrittenEntries) +
         " table entries (A*S*S + A*S*Z + S*A), got " + std::to_string(entries));
   }

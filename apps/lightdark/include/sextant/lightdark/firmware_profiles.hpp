@@ -9,10 +9,9 @@
 
 #include "sextant/base/random.hpp"
 #include "sextant/firmware/mission_config.hpp"
-#include "sextant/firmware/model_adapter.hpp"
+#include "sextant/firmware/model_firmware.hpp"
 #include "sextant/firmware/profile.hpp"
 #include "sextant/lightdark/lightdark1d.hpp"
-#include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
 
 namespace sextant::lightdark {
@@ -25,24 +24,9 @@ struct StartDraw {
   }
 };
 
-using LightDarkAdapter = firmware::ModelAdapter<LightDark1D, StartDraw>;
-
-// What an image holds of LightDark1D: the model and the adapter over it.
-struct LightDarkImage {
-  LightDark1D model{};
-  LightDarkAdapter adapter{model, StartDraw{}};
-};
-
 // MCU: 32 filter particles, the adaptive planner with depth 3 (McuProfile's
 // deepest: walking home takes steps), C = 8, N = 16, 50 iterations.
-struct McuFirmware {
-  using Adapter = LightDarkAdapter;
-  using Image = LightDarkImage;
-  using Profile = sparse::McuProfile;
-  using Planner = sparse::AdaptiveSparsePlanner<LightDark1D, Profile>;
-  static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
-  static constexpr const char* kName = "mcu";
-
+struct McuFirmware : firmware::AdaptiveModelFirmware<LightDark1D, StartDraw, sparse::McuProfile> {
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
     c.filter_particles = 32;

@@ -9,36 +9,21 @@
 #include <cstddef>
 
 #include "sextant/firmware/mission_config.hpp"
-#include "sextant/firmware/model_adapter.hpp"
+#include "sextant/firmware/model_firmware.hpp"
 #include "sextant/firmware/profile.hpp"
 #include "sextant/lightdark2d/frontier_policies.hpp"
 #include "sextant/lightdark2d/lightdark2d.hpp"
-#include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
 
 namespace sextant::lightdark2d {
-
-using LightDark2DAdapter = firmware::ModelAdapter<LightDark2DWithFrontierPolicies, StartDraw>;
-
-// What an image holds of LightDark2D: the model (with the tables of its
-// policies' bounds) and the adapter over it.
-struct LightDark2DImage {
-  LightDark2DWithFrontierPolicies model{};
-  LightDark2DAdapter adapter{model, StartDraw{}};
-};
 
 // MCU: the adaptive planner with depth 2 (the policies look beyond it),
 // C = 8, N = 32 (McuProfile's most), 100 iterations. The filter holds more
 // particles than the planner draws (firmware/profile.hpp): the motion noise
 // is small, so a filter of 32 would run out of distinct positions after a
 // sharp reading in the light.
-struct McuFirmware {
-  using Adapter = LightDark2DAdapter;
-  using Image = LightDark2DImage;
-  using Profile = sparse::McuProfile;
-  using Planner = sparse::AdaptiveSparsePlanner<LightDark2DWithFrontierPolicies, Profile>;
+struct McuFirmware : firmware::AdaptiveModelFirmware<LightDark2DWithFrontierPolicies, StartDraw, sparse::McuProfile> {
   static constexpr std::size_t kMaxFilterParticles = 256;
-  static constexpr const char* kName = "mcu";
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;

@@ -10,10 +10,9 @@
 
 #include "sextant/base/random.hpp"
 #include "sextant/firmware/mission_config.hpp"
-#include "sextant/firmware/model_adapter.hpp"
+#include "sextant/firmware/model_firmware.hpp"
 #include "sextant/firmware/profile.hpp"
 #include "sextant/precise_beacon/precise_beacon_model.hpp"
-#include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/profile_limits.hpp"
 
 namespace sextant::precise_beacon {
@@ -48,25 +47,12 @@ struct PreciseBeaconMcuProfile {
 };
 static_assert(sparse::fits_sparse_engine<PreciseBeaconMcuProfile>());
 
-using PreciseBeaconAdapter = firmware::ModelAdapter<PreciseBeaconModel, StartDraw>;
-
-// What an image holds of precise beacon: the model and the adapter over it.
-struct PreciseBeaconImage {
-  PreciseBeaconModel model{};
-  PreciseBeaconAdapter adapter{model, StartDraw{}};
-};
-
 // MCU: the adaptive planner with depth 3 (a depth-2 tree does not see the
 // gap from the start: docs/precise-beacon.md), C = 8, N = 32, 100
 // iterations; the filter holds more particles than the planner draws
 // (firmware/profile.hpp), 256 at 24 bytes each.
-struct McuFirmware {
-  using Adapter = PreciseBeaconAdapter;
-  using Image = PreciseBeaconImage;
-  using Profile = PreciseBeaconMcuProfile;
-  using Planner = sparse::AdaptiveSparsePlanner<PreciseBeaconModel, Profile>;
+struct McuFirmware : firmware::AdaptiveModelFirmware<PreciseBeaconModel, StartDraw, PreciseBeaconMcuProfile> {
   static constexpr std::size_t kMaxFilterParticles = 256;
-  static constexpr const char* kName = "mcu";
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;

@@ -9,9 +9,8 @@
 
 #include "sextant/base/random.hpp"
 #include "sextant/firmware/mission_config.hpp"
-#include "sextant/firmware/model_adapter.hpp"
+#include "sextant/firmware/model_firmware.hpp"
 #include "sextant/firmware/profile.hpp"
-#include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
 #include "sextant/tiger/tiger_model.hpp"
 
@@ -22,24 +21,9 @@ struct UniformTiger {
   int operator()(const RandomStream& stream, std::uint32_t i) const { return static_cast<int>(stream.below(i, 2)); }
 };
 
-using TigerAdapter = firmware::ModelAdapter<TigerModel, UniformTiger>;
-
-// What an image holds of Tiger: the model and the adapter over it.
-struct TigerImage {
-  TigerModel model{};
-  TigerAdapter adapter{model, UniformTiger{}};
-};
-
 // MCU: the beacon mcu profile's settings (32 filter particles, the adaptive
 // planner with depth 2, C = 8, N = 16, 50 iterations) within McuProfile.
-struct McuFirmware {
-  using Adapter = TigerAdapter;
-  using Image = TigerImage;
-  using Profile = sparse::McuProfile;
-  using Planner = sparse::AdaptiveSparsePlanner<TigerModel, Profile>;
-  static constexpr std::size_t kMaxFilterParticles = firmware::kMaxFilterParticles<Profile>;
-  static constexpr const char* kName = "mcu";
-
+struct McuFirmware : firmware::AdaptiveModelFirmware<TigerModel, UniformTiger, sparse::McuProfile> {
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
     c.filter_particles = 32;

@@ -14,6 +14,7 @@
 #include <numbers>
 
 #include "adaptive_matches_full.hpp"
+#include "same_result.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/lightdark2d/frontier_policies.hpp"
 #include "sextant/lightdark2d/lightdark2d.hpp"
@@ -29,7 +30,7 @@ using Policies = LightDark2DWithFrontierPolicies;
 
 State at(double x, double y, std::int32_t status = kActive) { return State{x, y, status, 0}; }
 constexpr sparse::NormalPair kNoNoise{0.0, 0.0};
-bool same(double a, double b) { return !(a < b) && !(a > b); }
+using test::same;
 
 // The discounted return of flying `actions` without motion noise from x, and
 // the state it ends in (an event pays on the state after the move, then the

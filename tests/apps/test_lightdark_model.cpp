@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 
+#include "same_value.hpp"
 #include "sextant/lightdark/lightdark1d.hpp"
 #include "sextant/model/conformance.hpp"
 
@@ -17,7 +18,7 @@ using namespace sextant;
 using namespace sextant::lightdark;
 
 namespace {
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 LightDarkState at(double y, int done = 0) { return LightDarkState{y, done, 0}; }
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "adaptive_matches_full.hpp"
+#include "same_value.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/lightdark/firmware_profiles.hpp"
 #include "sextant/lightdark/frontier_policies.hpp"
@@ -30,7 +31,7 @@ static_assert(model::HasFrontierPolicies<Model>);
 static_assert(Model::frontier_policy_count() <= model::kMaxFrontierPolicies);
 
 LightDarkState at(double y, int done = 0) { return LightDarkState{y, done, 0}; }
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 struct ReadRun {
   bool correct = false;

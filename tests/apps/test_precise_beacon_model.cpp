@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <numbers>
 
+#include "same_value.hpp"
 #include "sextant/model/conformance.hpp"
 #include "sextant/precise_beacon/precise_beacon_model.hpp"
 
@@ -15,7 +16,7 @@ using namespace sextant;
 using namespace sextant::precise_beacon;
 
 namespace {
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 State at(double x, double y, std::int32_t status = kActive) {
   State s;
   s.x = x;

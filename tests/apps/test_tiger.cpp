@@ -19,6 +19,7 @@
 #include <memory>
 
 #include "alloc_guard.hpp"
+#include "same_value.hpp"
 #include "sextant/pomdp/exact_full.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -82,7 +83,7 @@ void uniform_root(int n, ParticleBelief<int, M>& root) {
 }
 
 // Bitwise-equal doubles (without tripping -Wfloat-equal).
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 struct Level {
   int c;      // C = N

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "same_value.hpp"
 #include "sextant/model/conformance.hpp"
 #include "sextant/tiger/tiger_model.hpp"
 #include "test_models.hpp"
@@ -24,7 +25,7 @@ bool within_one_ulp(double x, double y) {
 }
 
 // Bitwise-equal doubles (without tripping -Wfloat-equal).
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 }  // namespace
 
 TEST_CASE("TigerModel has the table's rewards, discount and sizes") {

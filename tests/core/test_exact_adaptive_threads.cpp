@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "alloc_guard.hpp"
+#include "same_value.hpp"
 #include "sextant/pomdp/exact_adaptive.hpp"
 #include "sextant/pomdp/exact_profiles.hpp"
 #include "sextant/threads/thread_pool.hpp"
@@ -31,7 +32,7 @@ namespace {
 using Planner = exact::AdaptiveExactPlanner<exact::TestProfile>;
 constexpr int kS = 8, kA = 4, kZ = 6;
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 using test::thread_counts;
 

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "same_value.hpp"
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
@@ -117,7 +118,7 @@ struct WorkLog final : IterationObserver {
   }
 };
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 // The planners read the deadline while plan() runs, through a pointer their
 // engine holds for the session: a temporary deadline must not bind (a caller

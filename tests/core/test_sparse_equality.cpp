@@ -9,6 +9,7 @@
 
 #include "alloc_guard.hpp"
 #include "on_mcu.hpp"
+#include "same_value.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
@@ -35,7 +36,7 @@ struct Fixture {
 };
 
 // Bitwise-equal doubles (without tripping -Wfloat-equal).
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 SparseParams small_params(int depth, int c, int n, std::uint64_t seed) {
   SparseParams p;

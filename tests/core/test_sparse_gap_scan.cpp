@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "same_value.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "tabular_problem.hpp"
@@ -40,7 +41,7 @@ using Sorting = AdaptiveSparsePlanner<TabularGenerative, SortProfile>;
 Scanning g_scanning;  // static: off the stack of the small targets
 Sorting g_sorting;
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 }  // namespace
 

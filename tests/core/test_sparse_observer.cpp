@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "same_value.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "tabular_problem.hpp"
@@ -34,7 +35,7 @@ using Planner = AdaptiveSparsePlanner<TabularGenerative, SmallProfile>;
 
 Planner g_planner;  // static: off the stack of the small targets
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 // Keeps what each report said (the spans are valid only during the call).
 struct Reports final : IterationObserver {

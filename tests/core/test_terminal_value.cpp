@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "same_value.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/model/knowledge.hpp"
 #include "sextant/sparse/adaptive_planner.hpp"
@@ -73,7 +74,7 @@ struct Fixture {
   Fixture() { REQUIRE(beacon::sample_initial_belief(mission, 12, 5, root) == Status::ok); }
 };
 
-bool same(double x, double y) { return !(x < y) && !(x > y); }
+using test::same;
 
 SparseParams params(int depth, std::uint64_t seed) {
   SparseParams p;

@@ -4,12 +4,10 @@
 // exactly what the serial planner returns).
 #include <doctest/doctest.h>
 
+#include "same_value.hpp"
 #include "sextant/sparse/sparse_types.hpp"
 
 namespace sextant::test {
-
-// Equal as doubles, with -0 == 0 and without doctest's tolerance.
-inline bool same(double x, double y) { return !(x < y) && !(x > y); }
 
 template <int A>
 void check_same_result(const sparse::SparseResult<A>& expected, const sparse::SparseResult<A>& got) {

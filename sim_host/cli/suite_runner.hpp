@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,11 +49,14 @@ struct SuiteProblem {
   // The true start and particle i of the robot's initial belief, each from
   // the stream it is given.
   std::function<State(const RandomStream&, std::uint32_t)> sample_initial;
-  // The robot's initial belief, when it is not drawn by sample_initial:
-  // particle i of belief_particles (e.g. one particle per configuration of a
-  // discrete start, an exact belief); the planners still draw their N.
-  int belief_particles = 0;
-  std::function<State(std::uint32_t)> belief_particle;
+  // The robot's initial belief, when it is not drawn by sample_initial: the
+  // given particles (e.g. one per configuration of a discrete start, an
+  // exact belief); the planners still draw their N from them.
+  struct GivenBelief {
+    int particles = 0;
+    std::function<State(std::uint32_t)> particle;  // particle i of them
+  };
+  std::optional<GivenBelief> given_belief;
   // The episode is over (an absorbing end state); nullptr: never.
   std::function<bool(const State&)> done;
   // Scored per step from the state the action was taken in: a success (once
@@ -108,9 +112,9 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
     State truth = p.sample_initial(start, 0);
     Belief belief;
     const RandomStream prior(seed, kWorldKey + 1, Purpose::filter);
-    if (p.belief_particle) {
-      (void)belief.assign_drawn(static_cast<std::size_t>(p.belief_particles),
-                                [&](std::size_t i) { return p.belief_particle(static_cast<std::uint32_t>(i)); });
+    if (p.given_belief) {
+      (void)belief.assign_drawn(static_cast<std::size_t>(p.given_belief->particles),
+                                [&](std::size_t i) { return p.given_belief->particle(static_cast<std::uint32_t>(i)); });
     } else {
       (void)belief.assign_drawn(static_cast<std::size_t>(row.particles),
                                 [&](std::size_t i) { return p.sample_initial(prior, static_cast<std::uint32_t>(i)); });

@@ -142,14 +142,14 @@ class SparseEngine {
     state_only_ = model.state_only_reward();
     discount_ = model.discount();
     inv_c_ = 1.0 / static_cast<double>(params.obs_samples);
+    if constexpr (model::HasLeafPolicies<Model>) {
+      // The leaf's extra options need the per-action leaf loop.
+      if (state_only_) return false;
+    }
     if constexpr (model::HasFrontierPolicies<Model>) {
       policies_.level = -1;
-      // The leaf's extra options need the per-action leaf loop.
       policies_.count = model.frontier_policy_count();
-      if (policies_.count < 0 || policies_.count > model::kMaxFrontierPolicies || state_only_) return false;
-    }
-    if constexpr (model::HasFrontierFamily<Model>) {
-      if (state_only_) return false;
+      if (policies_.count < 0 || policies_.count > model::kMaxFrontierPolicies) return false;
     }
     return params.depth >= 1 && params.depth <= Profile::kMaxDepth && params.obs_samples >= 1 &&
            params.obs_samples <= Profile::kMaxObsSamples && params.particles >= 1 &&
@@ -315,7 +315,8 @@ class SparseEngine {
     const bool failed = !std::isfinite(top);
     if (failed) ++weight_failures_;
     if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
-    [[maybe_unused]] double policy[model::kMaxFrontierPolicies] = {};  // sum of w L_q(x)
+    // sum of w L_q(x), for each frontier policy q (none without them)
+    std::array<double, model::HasFrontierPolicies<Model> ? model::kMaxFrontierPolicies : 0> policy{};
     double r[kA] = {};
     double total = 0.0;
     double terminal = 0.0;  // sum of w h(x) (non-state-only rewards; else inside prop_reward)
@@ -330,7 +331,7 @@ class SparseEngine {
         if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
         if constexpr (model::HasFrontierPolicies<Model>) {
           const double* values = policies_.row(m);
-          for (int q = 0; q < policies_.count; ++q) policy[q] += w * values[q];
+          for (int q = 0; q < policies_.count; ++q) policy[static_cast<std::size_t>(q)] += w * values[q];
         }
         if constexpr (model::HasFrontierFamily<Model>) lw[m] = w;  // the family's weights, read below
       }
@@ -350,7 +351,7 @@ class SparseEngine {
     }
     if constexpr (model::HasFrontierPolicies<Model>) {
       for (int q = 0; q < policies_.count; ++q) {
-        const double vq = policy[q] / total;
+        const double vq = policy[static_cast<std::size_t>(q)] / total;
         v.max = vq > v.max ? vq : v.max;
         v.min = vq < v.min ? vq : v.min;
       }

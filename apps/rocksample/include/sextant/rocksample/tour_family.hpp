@@ -95,9 +95,13 @@ class RockSampleWithTours : public RockSampleModel<K> {
   // the best tour for what it reported.
   double frontier_family_value(const State* x, const double* w, std::size_t n, double total) const {
     if (n == 0 || total <= 0.0 || this->terminal(x[0])) return 0.0;
+    // Each rock's good mass.
     std::array<double, K> p{};
-    good_mass(
-        x, w, n, [](const State&) { return 1.0; }, p.data());
+    for (std::size_t m = 0; m < n; ++m) {
+      for (int j = 0; j < K; ++j) {
+        if (Base::good(x[m], j)) p[static_cast<std::size_t>(j)] += w[m];
+      }
+    }
     for (double& pi : p) pi /= total;
     double best = best_tour_value(x[0], p.data());
     for (int i = 0; i < K; ++i) {
@@ -117,16 +121,25 @@ class RockSampleWithTours : public RockSampleModel<K> {
     const double right = this->correct(x[0], rock);
     std::array<double, K> p_good{}, p_bad{};
     double mass_good = 0.0, mass_bad = 0.0;
+    // One pass over the particles: each reading's mass, and each rock's good
+    // mass jointly with each reading (the weight of particle m times the
+    // reading's likelihood there, written out for each reading so that it is
+    // the same double as the likelihood of that reading).
     for (std::size_t m = 0; m < n; ++m) {
-      const double says_good = Base::good(x[m], rock) ? right : 1.0 - right;
+      const bool good_here = Base::good(x[m], rock);
+      const double says_good = good_here ? right : 1.0 - right;
       mass_good += w[m] * says_good;
       mass_bad += w[m] * (1.0 - says_good);
+      const double w_good = w[m] * says_good;
+      const double w_bad = w[m] * (good_here ? 1.0 - right : right);
+      for (int j = 0; j < K; ++j) {
+        if (Base::good(x[m], j)) {
+          p_good[static_cast<std::size_t>(j)] += w_good;
+          p_bad[static_cast<std::size_t>(j)] += w_bad;
+        }
+      }
     }
     if (mass_good <= 0.0 || mass_bad <= 0.0) return 0.0;  // a sure reading teaches nothing
-    good_mass(
-        x, w, n, [&](const State& s) { return Base::good(s, rock) ? right : 1.0 - right; }, p_good.data());
-    good_mass(
-        x, w, n, [&](const State& s) { return Base::good(s, rock) ? 1.0 - right : right; }, p_bad.data());
     for (int j = 0; j < K; ++j) {
       p_good[static_cast<std::size_t>(j)] /= mass_good;
       p_bad[static_cast<std::size_t>(j)] /= mass_bad;
@@ -139,16 +152,6 @@ class RockSampleWithTours : public RockSampleModel<K> {
 
  private:
   Cell rock_cell(int i) const { return this->map().rocks[i]; }
-  // mass[j] = sum over particles of w_m f(x_m) [rock j good in x_m].
-  template <typename Factor>
-  static void good_mass(const State* x, const double* w, std::size_t n, Factor f, double* mass) {
-    for (std::size_t m = 0; m < n; ++m) {
-      const double wm = w[m] * f(x[m]);
-      for (int j = 0; j < K; ++j) {
-        if (Base::good(x[m], j)) mass[j] += wm;
-      }
-    }
-  }
   bool west_of(int a, int b) const {
     const Cell ca = rock_cell(a), cb = rock_cell(b);
     return ca.x < cb.x || (ca.x == cb.x && ca.y < cb.y);

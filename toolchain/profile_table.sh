@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The size and time table per firmware profile of docs/targets.md: for each
 # Cortex-M7 image of a cortex-m7 build tree (beacon, tiger, lightdark,
-# lightdark2d, precise_beacon, each with the profile the tree was configured with), its flash (text + data) and
+# lightdark2d, precise_beacon, rocksample, each with the profile the tree was
+# configured with), its flash (text + data) and
 # RAM (data + bss + the stack reserve, arm-none-eabi-size), the stack it used
 # (the image's own report), the instructions of its planning sessions under
 # qemu -icount and the rewards, on seeds 1-30 with no sensor faults. Beacon
@@ -10,7 +11,8 @@
 # JSON gives the median and maximum of each mission's sessions, and
 # lightdark2d flies `--problem lightdark2d-policies` up to 50 steps and
 # precise_beacon `--problem precise-beacon` up to 40, which end at the goal
-# or a collision.
+# or a collision, and rocksample `--problem rocksample-tours` up to 100,
+# which end at the exit.
 #   toolchain/profile_table.sh SEXTANT M7_BUILD_DIR
 # e.g. toolchain/profile_table.sh build/host-release/sextant build/cortex-m7
 set -euo pipefail
@@ -28,7 +30,8 @@ trap 'rm -rf "$scratch"' EXIT
 seeds=30
 images=(beacon:sextant_firmware_mps2_an500.elf tiger:sextant_firmware_mps2_an500_tiger.elf
   lightdark:sextant_firmware_mps2_an500_lightdark.elf lightdark2d-policies:sextant_firmware_mps2_an500_lightdark2d.elf
-  precise-beacon:sextant_firmware_mps2_an500_precise_beacon.elf)
+  precise-beacon:sextant_firmware_mps2_an500_precise_beacon.elf
+  rocksample-tours:sextant_firmware_mps2_an500_rocksample.elf)
 for entry in "${images[@]}"; do
   problem=${entry%%:*}
   image=$build/${entry#*:}
@@ -41,6 +44,7 @@ for entry in "${images[@]}"; do
     steps=10
     [ "$problem" = lightdark2d-policies ] && steps=50
     [ "$problem" = precise-beacon ] && steps=40
+    [ "$problem" = rocksample-tours ] && steps=100
     for s in $(seq 1 $seeds); do
       "$sextant" pil --problem "$problem" --target mps2-an500 --firmware "$image" --seed "$s" --steps $steps --json \
         2>"$scratch/$problem.$s.err"
@@ -54,7 +58,7 @@ scratch, reserve, seeds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 print("| image, profile | flash (text + data) | RAM (data + bss + stack reserve) | stack used | "
       "instructions per session: median | max | goal without collision | mean reward |")
 print("|---|---|---|---|---|---|---|---|")
-for problem in ("beacon", "tiger", "lightdark", "lightdark2d-policies", "precise-beacon"):
+for problem in ("beacon", "tiger", "lightdark", "lightdark2d-policies", "precise-beacon", "rocksample-tours"):
     text, data, bss = (int(x) for x in open(f"{scratch}/{problem}.size").read().split()[:3])
     ram = data + bss + reserve
     if problem == "beacon":
@@ -82,5 +86,5 @@ for problem in ("beacon", "tiger", "lightdark", "lightdark2d-policies", "precise
     print(f"| {problem}, {profile} | {text + data:,} B | {ram:,} B = {100 * ram / 524288:.0f}% of 512 KiB "
           f"| {stack:,} of {reserve:,} B | {median} | {top} | {goal} | {reward:.2f} |")
 print(f"(seeds 1-{seeds}, no sensor faults; beacon: the default mission of 10 steps; tiger and lightdark: "
-      "10 steps each; lightdark2d-policies: up to 50 steps, precise-beacon: up to 40, to the goal or a collision)")
+      "10 steps each; lightdark2d-policies: up to 50 steps, precise-beacon: up to 40, to the goal or a collision; rocksample-tours: up to 100, to the exit)")
 PY

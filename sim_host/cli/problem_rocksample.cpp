@@ -7,9 +7,11 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
+#include "sextant/rocksample/firmware_profiles.hpp"
 #include "sextant/rocksample/rocksample_model.hpp"
 #include "sextant/rocksample/rocksample_profile.hpp"
 #include "sextant/rocksample/tour_family.hpp"
@@ -42,11 +44,17 @@ int plan_on(const Model& model, const ProblemInput& input, const char* name, con
 inline constexpr std::uint64_t kTrueRocksKey = 0x50C45A3B1Eull;
 
 template <typename Model>
+rocksample::State true_start(const Model& model, std::uint64_t seed) {
+  constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
+  const RandomStream truth_stream(seed, kTrueRocksKey, Purpose::world);
+  return model.start(static_cast<std::uint16_t>(truth_stream.below(0, kConfigs)));
+}
+
+template <typename Model>
 int run_on(const Model& model, const ProblemInput& input, const char* name, const SparseCliOptions& o, int steps) {
   refuse_inputs(input, name);
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
-  const RandomStream truth_stream(o.seed, kTrueRocksKey, Purpose::world);
-  const rocksample::State truth = model.start(static_cast<std::uint16_t>(truth_stream.below(0, kConfigs)));
+  const rocksample::State truth = true_start(model, o.seed);
   // Particle i of b0 is configuration i: the filter starts exact.
   const auto configuration = [&model](const RandomStream&, std::uint32_t i) {
     return model.start(static_cast<std::uint16_t>(i % kConfigs));
@@ -120,8 +128,8 @@ SuiteProblem<Model> suite_problem(const Model& model) {
   p.sample_initial = [&model](const RandomStream& stream, std::uint32_t i) {
     return model.start(static_cast<std::uint16_t>(stream.below(i, kConfigs)));
   };
-  p.belief_particles = static_cast<int>(kConfigs);
-  p.belief_particle = [&model](std::uint32_t i) { return model.start(static_cast<std::uint16_t>(i % kConfigs)); };
+  p.given_belief = {static_cast<int>(kConfigs),
+                    [&model](std::uint32_t i) { return model.start(static_cast<std::uint16_t>(i % kConfigs)); }};
   p.done = [&model](const rocksample::State& x) { return model.terminal(x); };
   p.particles = 100;
   p.max_iterations = 200;
@@ -159,6 +167,23 @@ int plan_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o
 }
 int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
   return run_on(tours78(), input, "rocksample-tours", o, steps);
+}
+// `run --problem rocksample-tours --profile mcu`: what the rocksample image
+// runs (rocksample::McuFirmware), in process, on the same true rocks.
+int run_rocksample_tours_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  refuse_inputs(input, "rocksample-tours");
+  static const rocksample::RockSample78ToursOnMap model;
+  return run_firmware_profile<rocksample::McuFirmware>("rocksample-tours", model, rocksample::ConfigurationDraw78{},
+                                                       true_start(model, o.seed), o, steps);
+}
+
+// `pil --problem rocksample-tours`: the rocksample image behind the link,
+// the model's world on the host.
+int pil_rocksample_tours(const ProblemInput& input, const PilOptions& o) {
+  refuse_inputs(input, "rocksample-tours");
+  static const rocksample::RockSample78ToursOnMap model;
+  return pil_model_mission<rocksample::McuFirmware>("rocksample-tours", "rocksample", model, true_start(model, o.seed),
+                                                    o);
 }
 int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
   return run_on(tours1111(), input, "rocksample11-tours", o, steps);

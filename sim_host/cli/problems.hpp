@@ -85,6 +85,8 @@ int run_rocksample11(const ProblemInput& input, const SparseCliOptions& options,
 int run_rocksample_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample11_east(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int run_rocksample_tours_mcu(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int pil_rocksample_tours(const ProblemInput& input, const PilOptions& options);
 int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& options, int steps);
 int plan_precise_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int run_precise_beacon(const ProblemInput& input, const SparseCliOptions& options, int steps);

@@ -1,6 +1,7 @@
 // Compiles the header-only RockSample model and its tours under the embedded
 // flags (no exceptions, no RTTI) on every target, for both standard maps.
 #include "sextant/rocksample/rocksample_model.hpp"
+#include "sextant/rocksample/firmware_profiles.hpp"
 #include "sextant/rocksample/tour_family.hpp"
 
 namespace sextant::rocksample {

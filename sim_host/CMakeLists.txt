@@ -68,9 +68,12 @@ file(GLOB _problem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/pro
 set_source_files_properties(${_problem_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Under the sanitizers, the command line's own files go without UBSan's null
-# and alignment checks. Those two checks on every member access double the
-# compile time of these files (measured: 27 s -> 14 s for bench_merge.cpp at
-# -O1), which is mostly the inlined code of nlohmann-json and CLI11. ASan
+# and alignment checks. Those two checks on every member access add about 60%
+# to the compile time of these files, most of it in the inlined code of
+# nlohmann-json and CLI11 (bench_merge.cpp's command from
+# build/host-asan/compile_commands.json, timed with and without
+# -fno-sanitize=null,alignment on the project's 2-core machine: 27 s and
+# 17 s; either check alone saves about 4 s). ASan
 # still reports any null dereference here, and the core/ and apps/ templates
 # these files instantiate are built with every UBSan check in the suites of
 # tests/core, tests/apps and tests/firmware.

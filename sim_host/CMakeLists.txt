@@ -9,6 +9,7 @@ add_library(sextant_host STATIC
   cli/bench_deploy.cpp
   cli/bench_exact.cpp
   cli/bench_focused.cpp
+  cli/bench_kernels.cpp
   cli/bench_merge.cpp
   cli/bench_soak.cpp
   cli/bench_sparse.cpp
@@ -24,8 +25,10 @@ add_library(sextant_host STATIC
   cli/cmd_random_pomdp.cpp
   cli/cmd_run.cpp
   cli/commands.cpp
+  cli/core_ceilings.cpp
   cli/fault_flags.cpp
   cli/heap_counter.cpp
+  cli/kernel_costs.cpp
   cli/painted_stack.cpp
   cli/plan_instructions.cpp
   cli/problem_beacon.cpp
@@ -66,6 +69,9 @@ endif()
 set_target_properties(sextant_host PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 file(GLOB _problem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/problem_*.cpp)
 set_source_files_properties(${_problem_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The core's rate loops: per-function targets, intrinsics and loop macros of
+# their own, kept out of the other files' batches.
+set_source_files_properties(cli/core_ceilings.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Under the sanitizers, the command line's own files go without UBSan's null
 # and alignment checks. Those two checks on every member access add about 60%

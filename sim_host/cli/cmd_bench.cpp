@@ -14,6 +14,7 @@ int bench_soak(int argc, char** argv);
 int bench_suite(int argc, char** argv);
 int bench_threads(int argc, char** argv);
 int bench_merge(int argc, char** argv);
+int bench_kernels(int argc, char** argv);
 
 int cmd_bench(int argc, char** argv) {
   struct Bench {
@@ -28,6 +29,7 @@ int cmd_bench(int argc, char** argv) {
       {"soak", "many faulted missions in a row under a real deadline: does anything grow?", bench_soak},
       {"suite", "closed-loop episodes of every problem under every planner and baseline, paired seeds", bench_suite},
       {"threads", "worker threads on the sparse planners: speed-up, serial fraction, synchronisation", bench_threads},
+      {"kernels", "the deepest level's batch kernels against this core's measured limits (a roofline)", bench_kernels},
       {"merge", "combine the --json outputs of the shards of one `bench sparse --shard i/n` run", bench_merge},
   };
   const std::string_view what = argc >= 2 ? argv[1] : "";

@@ -52,7 +52,7 @@ Timing time_per_run(F&& run, double min_s) {
   do {
     run();
     ++reps;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    elapsed = seconds_since(start);
   } while (elapsed < min_s && reps < 100000);
   return {elapsed / reps, (thread_cpu_seconds() - cpu_start) / reps};
 }
@@ -66,7 +66,7 @@ class TimedSerialExecutor final : public Executor {
   void run(TaskBatch& batch, std::size_t count) override {
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t t = 0; t < count; ++t) batch.run(t, 0);
-    batch_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    batch_s += seconds_since(start);
   }
   double batch_s = 0.0;
 };

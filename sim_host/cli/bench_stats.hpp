@@ -8,16 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "io/cpu_clock.hpp"
+#include "sextant/base/same_value.hpp"
+
 namespace sextant::cli {
 
-// Seconds of wall clock since `start`.
-inline double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// x and y are the same value: neither is below the other (the equality of
-// two runs that must agree to the last bit, without -Wfloat-equal's ==).
-inline bool same_value(double x, double y) { return !(x < y) && !(x > y); }
+using io::seconds_since;
 
 // The median of v (the mean of the middle two for an even count; 0 when empty).
 inline double median(std::vector<double> v) {

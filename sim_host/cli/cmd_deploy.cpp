@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "io/cpu_clock.hpp"
 #include "io/deploy_beacons.hpp"
 #include "io/deploy_prior.hpp"
 #include "io/deploy_session.hpp"
@@ -152,7 +153,7 @@ int cmd_deploy(int argc, char** argv) {
     const io::DeployPrior prior = !prior_cov.empty()       ? io::read_prior_csv(prior_cov, grid)
                                   : prior_kind == "smooth" ? io::make_smooth_prior(grid, length_scale, nugget, seed)
                                                            : io::make_random_prior(grid, seed);
-    const double prior_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - prior_start).count();
+    const double prior_s = io::seconds_since(prior_start);
 
     io::DeploySession session(n);
     const double factorise_s = session.factorise(prior);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "io/cpu_clock.hpp"
 #include "plan_session.hpp"
 #include "planning/planner_threads.hpp"
 #include "planning/sparse_planners.hpp"
@@ -72,7 +73,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
     for (int k = 0; k < steps; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       const firmware::CycleReport r = loop->cycle();
-      const double cycle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cycle_s = io::seconds_since(t0);
       planning_s += cycle_s;
       const auto w = board.advance();
       actions.push_back(w.acted ? w.action : -1);

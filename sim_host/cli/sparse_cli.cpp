@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "io/cpu_clock.hpp"
 #include "planning/planner_threads.hpp"
 #include "planning/sparse_planners.hpp"
 
@@ -94,9 +95,7 @@ bool SteadyDeadline::expired() const { return !never_ && std::chrono::steady_clo
 
 void IterationClock::on_iteration(const IterationReport&) { times.push_back(elapsed()); }
 
-double IterationClock::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+double IterationClock::elapsed() const { return io::seconds_since(start); }
 
 namespace {
 nlohmann::json numbers(const double* v, int n) {

@@ -15,10 +15,6 @@ namespace sextant::io {
 using infospace::Index;
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // Below this fraction of nonzeros in R's strict upper triangle the sparse
 // recursion is used; the fill it adds is at most the whole triangle, so it is
 // never wrong, only slower than the dense one on dense R.

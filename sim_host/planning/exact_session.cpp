@@ -3,14 +3,14 @@
 #include <chrono>
 #include <span>
 
+#include "io/cpu_clock.hpp"
 #include "sextant/pomdp/exact_full.hpp"
 
 namespace sextant::planning {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using io::seconds_since;
 
 class Recorder final : public exact::IterationObserver {
  public:

@@ -2,13 +2,11 @@
 // Implementation of AdaptiveExactPlanner (included by exact_adaptive.hpp).
 #include <limits>
 
+#include "sextant/base/same_value.hpp"
+
 namespace sextant::exact {
 
 namespace detail {
-// Bitwise-exact comparison for the early stop: a value that did not change at
-// all lets the walk up stop. (Written this way to satisfy -Wfloat-equal.)
-inline bool unchanged(double before, double after) { return !(before < after) && !(before > after); }
-
 inline std::uint64_t propagated_key(std::uint64_t posterior_key, int action) {
   return child_key(posterior_key, static_cast<std::uint32_t>(action), 0xFFFFFFFFu);
 }
@@ -370,7 +368,7 @@ bool AdaptiveExactPlanner<Profile>::combine_propagated(PropagatedNode& p) {
   }
   const double ub = p.reward + gamma_ * future_ub;
   const double lb = p.reward + gamma_ * future_lb;
-  const bool changed = !detail::unchanged(p.ub, ub) || !detail::unchanged(p.lb, lb);
+  const bool changed = !same_value(p.ub, ub) || !same_value(p.lb, lb);
   p.ub = ub;
   p.lb = lb;
   return changed;
@@ -478,7 +476,8 @@ void AdaptiveExactPlanner<Profile>::propagate_up(Handle p) {
     const double old_ub = u.v_ub, old_lb = u.v_lb;
     combine_posterior(u);
     if (!u.parent.valid()) break;  // the root: its actions' bounds are read below
-    if (detail::unchanged(old_ub, u.v_ub) && detail::unchanged(old_lb, u.v_lb)) break;  // the paper's early stop
+    // A value that did not change at all lets the walk up stop: the paper's early stop.
+    if (same_value(old_ub, u.v_ub) && same_value(old_lb, u.v_lb)) break;
     q = u.parent;
     if (!combine_propagated(propagated_[q])) break;
   }

@@ -39,6 +39,7 @@
 
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/pool.hpp"
+#include "sextant/base/same_value.hpp"
 #include "sextant/sparse/focused_bounds.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
@@ -176,9 +177,6 @@ class FocusedSparsePlanner {
     }
   }
 
-  // Bitwise-equal doubles (the bounds meet exactly once a subtree is exact).
-  static bool equal(double x, double y) { return !(x < y) && !(x > y); }
-
   bool selectable(const Node& n) const { return n.open != 0 && n.vub > n.vlb; }
 
   // --- the root decision ---------------------------------------------------
@@ -191,7 +189,7 @@ class FocusedSparsePlanner {
   }
   bool beats(int l, int a) const {
     const Node& n = pool_[root_];
-    return n.lb[l] > n.ub[a] || (equal(n.lb[l], n.ub[a]) && l < a);
+    return n.lb[l] > n.ub[a] || (same_value(n.lb[l], n.ub[a]) && l < a);
   }
   bool certified() const {
     const int l = leader();
@@ -204,7 +202,7 @@ class FocusedSparsePlanner {
     const Node& n = pool_[root_];
     const int l = leader();
     for (int a = 0; a < num_actions_; ++a) {
-      if (a != l && equal(n.ub[a], n.lb[l])) return true;
+      if (a != l && same_value(n.ub[a], n.lb[l])) return true;
     }
     return false;
   }
@@ -233,7 +231,7 @@ class FocusedSparsePlanner {
     for (int a = 0; a < num_actions_; ++a) {
       if (((n.open >> a) & 1u) == 0 || !(n.ub[a] > n.lb[a])) continue;
       if (best < 0 || n.ub[a] > n.ub[best] ||
-          (equal(n.ub[a], n.ub[best]) && n.ub[a] - n.lb[a] > n.ub[best] - n.lb[best]))
+          (same_value(n.ub[a], n.ub[best]) && n.ub[a] - n.lb[a] > n.ub[best] - n.lb[best]))
         best = a;
     }
     return best;
@@ -533,7 +531,7 @@ class FocusedSparsePlanner {
       n.vub = n.ub[a] > n.vub ? n.ub[a] : n.vub;
       n.vlb = n.lb[a] > n.vlb ? n.lb[a] : n.vlb;
       if (n.state[a] == Prop::cheap) n.open = static_cast<ActionMask>(n.open | (1u << a));
-      if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && equal(n.ub[a], n.lb[a])))
+      if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && same_value(n.ub[a], n.lb[a])))
         n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }
   }

@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
 
 #include "bench_stats.hpp"
@@ -88,49 +87,17 @@ struct ThreadSeries {
   }
 };
 
-struct FocusedSeries {
-  std::vector<double> focused, full, expanded, regret;
-  int sessions = 0, certified = 0, checked = 0, certified_checked = 0, agree = 0, certified_agree = 0;
-  std::map<std::string, int> outcomes;
+sparse::SparseParams exp3_params(std::uint64_t seed, bool leaf_expectation) {
+  sparse::SparseParams p;
+  p.depth = 3;
+  p.obs_samples = 50;
+  p.particles = 50;
+  p.seed = seed;
+  p.leaf_expectation = leaf_expectation;
+  return p;
+}
 
-  void add(const SparseResult& r, const sparse::FocusedStats& st, double seconds) {
-    focused.push_back(seconds);
-    expanded.push_back(static_cast<double>(st.expanded_nodes));
-    regret.push_back(r.regret_bound);
-    ++sessions;
-    certified += r.certified ? 1 : 0;
-    ++outcomes[sparse::to_string(r.outcome)];
-  }
-  void check(const SparseResult& r, const SparseResult& f, double full_seconds) {
-    full.push_back(full_seconds);
-    ++checked;
-    agree += r.action == f.action ? 1 : 0;
-    if (r.certified) {
-      ++certified_checked;
-      certified_agree += r.action == f.action ? 1 : 0;
-    }
-  }
-  nlohmann::json json(const std::string& name) const {
-    std::vector<double> sorted = focused;
-    std::sort(sorted.begin(), sorted.end());
-    const double mf = median(full), mo = median(focused);
-    return {{"name", name},
-            {"sessions", sessions},
-            {"median_focused_s", mo},
-            {"p90_focused_s", sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)]},
-            {"median_full_s", mf},
-            {"ratio_full_over_focused", mo > 0 && !full.empty() ? mf / mo : 0.0},
-            {"certified", certified},
-            {"certified_fraction", sessions > 0 ? static_cast<double>(certified) / sessions : 0.0},
-            {"checked_against_full", checked},
-            {"same_action", agree},
-            {"certified_checked", certified_checked},
-            {"certified_same_action", certified_agree},
-            {"median_nodes_expanded", median(expanded)},
-            {"median_regret_bound", median(regret)},
-            {"outcomes", outcomes}};
-  }
-};
+}  // namespace
 
 void print_focused_row(const nlohmann::json& r) {
   std::fprintf(stderr,
@@ -143,21 +110,15 @@ void print_focused_row(const nlohmann::json& r) {
   std::string ends;
   for (const auto& [outcome, count] : r["outcomes"].items())
     ends += " " + outcome + ": " + std::to_string(count.get<int>());
-  std::fprintf(stderr, "    focused outcomes:%s; median nodes expanded %.0f; median regret bound %.4g\n", ends.c_str(),
-               r["median_nodes_expanded"].get<double>(), r["median_regret_bound"].get<double>());
+  std::fprintf(
+      stderr, "    focused outcomes:%s; median nodes expanded %.0f, posteriors opened %.0f; median regret bound %.4g\n",
+      ends.c_str(), r["median_nodes_expanded"].get<double>(), r["median_opened_posteriors"].get<double>(),
+      r["median_regret_bound"].get<double>());
+  if (r["certified_broken"].get<int>() > 0) {
+    std::fprintf(stderr, "    *** WARNING: %d certified sessions chose another action than the full planner ***\n",
+                 r["certified_broken"].get<int>());
+  }
 }
-
-sparse::SparseParams exp3_params(std::uint64_t seed, bool leaf_expectation) {
-  sparse::SparseParams p;
-  p.depth = 3;
-  p.obs_samples = 50;
-  p.particles = 50;
-  p.seed = seed;
-  p.leaf_expectation = leaf_expectation;
-  return p;
-}
-
-}  // namespace
 
 nlohmann::json bench_focused(const FocusedBenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
@@ -202,7 +163,7 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
       if (s <= (le ? o.seeds : o.full_seeds)) {
         t0 = thread_cpu_seconds();
         const SparseResult f = full->plan(model, *root, p);
-        series.check(r, f, thread_cpu_seconds() - t0);
+        series.check(r, f, thread_cpu_seconds() - t0, s, 0);
       }
     }
     rows.push_back(series.json(le ? "exp3 first session: focused+le vs improved full"
@@ -248,7 +209,7 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
             p.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
             const double t2 = thread_cpu_seconds();
             const SparseResult f = full->plan(model, mission.belief(), p);
-            steps.check(st.plan, f, thread_cpu_seconds() - t2);
+            steps.check(st.plan, f, thread_cpu_seconds() - t2, s, k + 1);
             if (f.action != st.action)
               std::fprintf(stderr, "    mission %d step %d: focused %d (%s), full %d\n", s, k + 1, st.action,
                            st.plan.certified ? "certified" : "not certified", f.action);

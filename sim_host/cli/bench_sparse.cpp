@@ -1,9 +1,11 @@
 // `sextant bench sparse`: full vs adaptive sparse sampling in one process
 // (docs/benchmarks.md). Experiment 2: random tabular POMDPs (|X| = 1000,
-// |Z| = 2000, |A| = 2; d = 3, K = N = 50 and 90). Experiment 3: the beacon
-// mission's first planning session (d = 3, C = N = 50) over many seeds, and
-// the 10-step mission, where at every step the full planner plans from the
-// same belief as the adaptive one (action agreement per session).
+// |Z| = 2000, |A| = 2; d = 3, K = N = 50 and 90 by default). Experiment 3:
+// the beacon mission's first planning session (d = 3, C = N = 50) over many
+// seeds, and the 10-step mission, where at every step the full planner plans
+// from the same belief as the adaptive one (action agreement per session).
+// The focused planner's rows (bench_focused.cpp for Experiment 3, here for
+// Experiment 2) plan with the full planner's parameters and check its action.
 //
 // Times are the planning thread's CPU time (the machine is shared; wall
 // time under load says little), medians over seeds. "plain full" samples the
@@ -15,6 +17,8 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "bench_focused.hpp"
 #include "bench_stats.hpp"
@@ -29,6 +33,7 @@
 #include "sextant/beacon/host/world.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
 #include "sextant/pomdp/tabular_generative.hpp"
+#include "sextant/sparse/focused_planner.hpp"
 #include "sextant/sparse/replanning_loop.hpp"
 #include "sextant/threads/thread_pool.hpp"
 #include "sparse_cli.hpp"
@@ -95,6 +100,19 @@ SparseResult timed_plan(Planner& planner, const Model& model, const Belief& root
   return r;
 }
 
+// The adaptive planner under each (params, series) pair, against the full
+// planner's session f (tf seconds) on the same belief.
+template <typename Model, typename Belief>
+void compare_adaptive(int seed, const SparseResult& f, double tf, const Model& model, const Belief& root,
+                      std::initializer_list<std::pair<sparse::SparseParams, Series*>> adaptive_runs,
+                      sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive) {
+  for (const auto& [params, series] : adaptive_runs) {
+    double ta = 0.0;
+    const SparseResult a = timed_plan(adaptive, model, root, params, ta);
+    series->add({seed, 0, tf, ta, f.action == a.action, a.certified, sparse::to_string(a.outcome), a.regret_bound});
+  }
+}
+
 // One session of the full planner, then the adaptive one under each (params, series) pair.
 template <typename Model, typename Belief>
 void compare(int seed, const Model& model, const Belief& root, const sparse::SparseParams& full_params,
@@ -102,11 +120,7 @@ void compare(int seed, const Model& model, const Belief& root, const sparse::Spa
              sparse::FullSparsePlanner<Model, Profile>& full, sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive) {
   double tf = 0.0;
   const SparseResult f = timed_plan(full, model, root, full_params, tf);
-  for (const auto& [params, series] : adaptive_runs) {
-    double ta = 0.0;
-    const SparseResult a = timed_plan(adaptive, model, root, params, ta);
-    series->add({seed, 0, tf, ta, f.action == a.action, a.certified, sparse::to_string(a.outcome), a.regret_bound});
-  }
+  compare_adaptive(seed, f, tf, model, root, adaptive_runs, adaptive);
 }
 
 // The cost of the deepest level's kernels in isolation (ns per call, best of
@@ -175,6 +189,7 @@ nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
 int bench_sparse(int argc, char** argv) {
   CLI::App app{"Full vs adaptive sparse sampling: the paper's Experiments 2 and 3", "sextant bench sparse"};
   int seeds = 50, plain_seeds = 5, mission_seeds = 20, exp2_seeds = 5;
+  std::vector<int> exp2_sizes{50, 90};  // K = N (the paper's)
   bool json = false, skip_exp2 = false, skip_mission = false, skip_focused = false, only_focused = false;
   FocusedBenchOptions focused;
   Shard shard;
@@ -183,10 +198,17 @@ int bench_sparse(int argc, char** argv) {
       ->check(CLI::Range(0, 10000));
   app.add_option("--mission-seeds", mission_seeds, "Experiment 3 10-step missions")->check(CLI::Range(0, 10000));
   app.add_option("--exp2-seeds", exp2_seeds, "Experiment 2 random POMDPs per (K, N)")->check(CLI::Range(0, 1000));
-  app.add_flag("--skip-exp2", skip_exp2, "skip Experiment 2");
+  constexpr int kMaxExp2Size = std::min(Profile::kMaxObsSamples, static_cast<int>(Profile::kMaxParticles));
+  app.add_option("--exp2-sizes", exp2_sizes,
+                 "Experiment 2's K = N values, each in [1, " + std::to_string(kMaxExp2Size) + "] (default 50,90)")
+      ->check(CLI::Range(1, kMaxExp2Size))
+      ->delimiter(',');
+  app.add_flag("--skip-exp2", skip_exp2, "skip Experiment 2 (its adaptive and focused rows)");
   app.add_flag("--skip-mission", skip_mission, "skip the missions");
-  app.add_flag("--skip-focused", skip_focused, "skip the focused planner's rows");
-  app.add_flag("--only-focused", only_focused, "run only the focused planner's rows");
+  app.add_flag("--skip-focused", skip_focused, "skip the focused planner's rows (Experiments 2 and 3)");
+  app.add_flag("--only-focused", only_focused,
+               "run only the focused planner's rows: Experiment 3's, and Experiment 2's (the full planner still "
+               "plans those problems, to check them; --skip-exp2 leaves them out)");
   app.add_option("--focused-full-seeds", focused.full_seeds,
                  "of the first sessions, how many the plain full planner checks the focused one on (slow)")
       ->check(CLI::Range(0, 10000));
@@ -314,9 +336,16 @@ int bench_sparse(int argc, char** argv) {
     }
 
     // --- Experiment 2: random tabular POMDPs ---------------------------------
-    if (!skip_exp2 && !only_focused && exp2_seeds > 0) {
-      for (int size : {50, 90}) {
+    // The full planner plans every problem: the adaptive rows are timed against
+    // it, and the focused rows check their certificates against its action.
+    const bool exp2_adaptive = !only_focused, exp2_focused = !skip_focused;
+    if (!skip_exp2 && exp2_seeds > 0 && (exp2_adaptive || exp2_focused)) {
+      // No leaf policies in the tabular model, so the focused planner accepts it.
+      using TabularFocused = sparse::FocusedSparsePlanner<TabularGenerative, Profile>;
+      auto focused_planner = std::make_unique<TabularFocused>();
+      for (const int size : exp2_sizes) {
         Series paper_series, our_series, blind_series;
+        FocusedSeries focused_series;
         std::fprintf(stderr, "Experiment 2 (|X|=1000, |Z|=2000, |A|=2, d=3, K=N=%d), %d problems...\n", size,
                      exp2_seeds);
         for (int s = 1; s <= exp2_seeds; ++s) {
@@ -329,25 +358,43 @@ int bench_sparse(int argc, char** argv) {
           auto root = std::make_unique<sparse::ParticleBelief<int, Profile::kMaxParticles>>();
           sample_root_from_b0(view, size, static_cast<std::uint64_t>(s), *root);
           auto full = std::make_unique<sparse::FullSparsePlanner<TabularGenerative, Profile>>();
-          auto adaptive = std::make_unique<sparse::AdaptiveSparsePlanner<TabularGenerative, Profile>>();
+          auto adaptive =
+              exp2_adaptive ? std::make_unique<sparse::AdaptiveSparsePlanner<TabularGenerative, Profile>>() : nullptr;
           sparse::SparseParams p;
           p.depth = 3;
           p.obs_samples = size;
           p.particles = size;
           p.seed = static_cast<std::uint64_t>(s);
-          compare(s, model, *root, p,
-                  {{with_config(p, kPaperConfig), &paper_series},
-                   {with_config(p, kOurConfig), &our_series},
-                   {with_config(p, kOurBlindConfig), &blind_series}},
-                  *full, *adaptive);
+          double tf = 0.0;
+          const SparseResult f = timed_plan(*full, model, *root, p, tf);
+          if (exp2_adaptive) {
+            compare_adaptive(s, f, tf, model, *root,
+                             {{with_config(p, kPaperConfig), &paper_series},
+                              {with_config(p, kOurConfig), &our_series},
+                              {with_config(p, kOurBlindConfig), &blind_series}},
+                             *adaptive);
+          }
+          if (exp2_focused) {
+            // The full planner's params: its bounds are on that session's Q.
+            double to = 0.0;
+            const SparseResult r = timed_plan(*focused_planner, model, *root, p, to);
+            focused_series.add(r, focused_planner->stats(), to);
+            focused_series.check(r, f, tf, s, 0);
+          }
         }
         const std::string name = "exp2 K=N=" + std::to_string(size) + ": full vs adaptive";
-        rows.push_back(paper_series.json(label(name.c_str(), kPaperConfig)));
-        print_row(rows.back());
-        rows.push_back(our_series.json(label(name.c_str(), kOurConfig)));
-        print_row(rows.back());
-        rows.push_back(blind_series.json(label(name.c_str(), kOurBlindConfig)));
-        print_row(rows.back());
+        if (exp2_adaptive) {
+          rows.push_back(paper_series.json(label(name.c_str(), kPaperConfig)));
+          print_row(rows.back());
+          rows.push_back(our_series.json(label(name.c_str(), kOurConfig)));
+          print_row(rows.back());
+          rows.push_back(blind_series.json(label(name.c_str(), kOurBlindConfig)));
+          print_row(rows.back());
+        }
+        if (exp2_focused) {
+          rows.push_back(focused_series.json("exp2 K=N=" + std::to_string(size) + ": focused vs full"));
+          print_focused_row(rows.back());
+        }
       }
     }
     if (json) {
@@ -358,6 +405,7 @@ int bench_sparse(int argc, char** argv) {
                           {"plain_full_seeds", plain_seeds},
                           {"mission_seeds", skip_mission ? 0 : mission_seeds},
                           {"exp2_seeds", skip_exp2 ? 0 : exp2_seeds},
+                          {"exp2_sizes", exp2_sizes},
                           {"threads", focused.threads}};
       }
       print_json(out);

@@ -28,6 +28,7 @@
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
 #include "io/random_pomdp.hpp"
+#include "kernel_costs.hpp"
 #include "planning/tabular_setup.hpp"
 #include "sextant/beacon/host/scenario_file.hpp"
 #include "sextant/beacon/host/world.hpp"
@@ -123,65 +124,21 @@ void compare(int seed, const Model& model, const Belief& root, const sparse::Spa
   compare_adaptive(seed, f, tf, model, root, adaptive_runs, adaptive);
 }
 
-// The cost of the deepest level's kernels in isolation (ns per call, best of
-// 7 repeats): what any session must pay 2 million (Gaussian steps) and 8
+// The deepest level's kernels in isolation (kernel_costs.hpp), printed before
+// the sessions: what any session pays 2 million (Gaussian steps) and 8
 // million (rewards) times at d = 3, C = N = 50, |A| = 4.
 nlohmann::json kernel_costs(const beacon::BeaconModel& model) {
-  constexpr int kCalls = 200000, kRepeats = 7;
-  const RandomStream stream(1, 2, Purpose::transition);
-  double sink = 0.0;
-  const auto best_ns = [&](auto&& body, int calls) {
-    double best = 1e300;
-    for (int r = 0; r < kRepeats; ++r) {
-      const double t0 = thread_cpu_seconds();
-      body();
-      best = std::min(best, (thread_cpu_seconds() - t0) * 1e9 / calls);
-    }
-    return best;
-  };
-  const double philox = best_ns(
-      [&] {
-        for (int i = 0; i < kCalls; ++i) sink += stream.block(static_cast<std::uint32_t>(i))[0];
-      },
-      kCalls);
-  const double pair = best_ns(
-      [&] {
-        for (int i = 0; i < kCalls; ++i) sink += model.draw_noise(stream, static_cast<std::uint32_t>(i)).first;
-      },
-      kCalls);
-  // As a node draws them: 50 steps per batch (sparse::normal_pairs).
-  std::array<sparse::NormalPair, 50> noises{};
-  const double batched_pair = best_ns(
-      [&] {
-        for (int i = 0; i < kCalls / 50; ++i) {
-          model.draw_noises(RandomStream(1, 2 + static_cast<std::uint64_t>(i), Purpose::transition), noises.size(),
-                            noises.data());
-          sink += noises[0].first;
-        }
-      },
-      kCalls);
-  std::array<beacon::Point2, 50> states{};
-  std::array<double, 50> rewards{};
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    states[i] = {0.1 * static_cast<double>(i), 0.1 * static_cast<double>(i % 7)};
-  }
-  const double reward = best_ns(
-      [&] {
-        for (int i = 0; i < kCalls / 50; ++i) {
-          states[static_cast<std::size_t>(i) % 50].x += 1e-9;  // new inputs each call
-          model.rewards(states.data(), states.size(), rewards.data());
-          sink += rewards[0];
-        }
-      },
-      kCalls);
+  constexpr int kRepeats = 7;
+  const KernelCosts k = measure_kernel_costs(model, kRepeats);
   std::fprintf(stderr,
                "Kernels (ns per call, best of %d): Philox4x32-10 block %.2f, Gaussian step (block + 2 ziggurat draws) "
-               "%.2f one at a time, %.2f in batches of 50; beacon reward (batches of 50) %.2f  [checksum %g]\n",
-               kRepeats, philox, pair, batched_pair, reward, sink);
-  return {{"philox_block_ns", philox},
-          {"gaussian_step_ns", pair},
-          {"gaussian_step_batched_ns", batched_pair},
-          {"beacon_reward_ns", reward}};
+               "%.2f one at a time, %.2f in batches of 50; beacon reward (batches of 50) %.2f "
+               "(sextant bench kernels sets them against this core's limits)\n",
+               kRepeats, k.philox_block_ns, k.gaussian_step_ns, k.gaussian_step_batched_ns, k.beacon_reward_ns);
+  return {{"philox_block_ns", k.philox_block_ns},
+          {"gaussian_step_ns", k.gaussian_step_ns},
+          {"gaussian_step_batched_ns", k.gaussian_step_batched_ns},
+          {"beacon_reward_ns", k.beacon_reward_ns}};
 }
 
 }  // namespace

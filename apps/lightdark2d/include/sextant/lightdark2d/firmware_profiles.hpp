@@ -27,7 +27,7 @@ struct McuFirmware : firmware::AdaptiveModelFirmware<LightDark2DWithFrontierPoli
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
-    c.filter_particles = 256;
+    c.filter_particles = static_cast<int>(kMaxFilterParticles);  // the filter runs full
     c.planner.depth = 2;
     c.planner.obs_samples = 8;
     c.planner.particles = 32;

@@ -48,19 +48,22 @@ struct PreciseBeaconMcuProfile {
 static_assert(sparse::fits_sparse_engine<PreciseBeaconMcuProfile>());
 
 // MCU: the adaptive planner with depth 3 (a depth-2 tree does not see the
-// gap from the start: docs/precise-beacon.md), C = 8, N = 32, 100
-// iterations; the filter holds more particles than the planner draws
+// gap from the start: docs/precise-beacon.md), C = 4, N = 28, 30
+// iterations: the cheapest tree measured that keeps 94% of the goals, a
+// median of half the project's 60 M instructions per session on the M7 and
+// the longest 4% above it (iteration 0 grows with (9 C)^2; with C = 8 the
+// median was 149 M). The filter holds more particles than the planner draws
 // (firmware/profile.hpp), 256 at 24 bytes each.
 struct McuFirmware : firmware::AdaptiveModelFirmware<PreciseBeaconModel, StartDraw, PreciseBeaconMcuProfile> {
   static constexpr std::size_t kMaxFilterParticles = 256;
 
   static constexpr firmware::MissionConfig config() {
     firmware::MissionConfig c;
-    c.filter_particles = 256;
+    c.filter_particles = static_cast<int>(kMaxFilterParticles);  // the filter runs full
     c.planner.depth = 3;
-    c.planner.obs_samples = 8;
-    c.planner.particles = 32;
-    c.planner.max_iterations = 100;
+    c.planner.obs_samples = 4;
+    c.planner.particles = 28;
+    c.planner.max_iterations = 30;
     return c;
   }
 };

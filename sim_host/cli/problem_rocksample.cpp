@@ -56,9 +56,7 @@ int run_on(const Model& model, const ProblemInput& input, const char* name, cons
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
   const rocksample::State truth = true_start(model, o.seed);
   // Particle i of b0 is configuration i: the filter starts exact.
-  const auto configuration = [&model](const RandomStream&, std::uint32_t i) {
-    return model.start(static_cast<std::uint16_t>(i % kConfigs));
-  };
+  const auto configuration = [&model](const RandomStream&, std::uint32_t i) { return model.configuration(i); };
   return run_model_mission<Model, decltype(configuration), RockSampleProfile>(name, model, configuration, truth, o,
                                                                               steps, static_cast<int>(kConfigs));
 }
@@ -128,8 +126,7 @@ SuiteProblem<Model> suite_problem(const Model& model) {
   p.sample_initial = [&model](const RandomStream& stream, std::uint32_t i) {
     return model.start(static_cast<std::uint16_t>(stream.below(i, kConfigs)));
   };
-  p.given_belief = {static_cast<int>(kConfigs),
-                    [&model](std::uint32_t i) { return model.start(static_cast<std::uint16_t>(i % kConfigs)); }};
+  p.given_belief = {static_cast<int>(kConfigs), [&model](std::uint32_t i) { return model.configuration(i); }};
   p.done = [&model](const rocksample::State& x) { return model.terminal(x); };
   p.particles = 100;
   p.max_iterations = 200;

@@ -31,9 +31,7 @@ inline constexpr std::uint32_t kConfigurations78 = 1u << RockSample78Tours::kRoc
 // Particle i of the initial belief: the robot at the start cell, the rocks
 // of configuration i (the stream is not needed: the belief is exact).
 struct ConfigurationDraw78 {
-  State operator()(const RandomStream&, std::uint32_t i) const {
-    return State{kMap78.start.x, kMap78.start.y, static_cast<std::uint16_t>(i % kConfigurations78)};
-  }
+  State operator()(const RandomStream&, std::uint32_t i) const { return configuration_particle(kMap78, i); }
 };
 
 // The capacities for the tours' setting: a tree of depth 1 (the tours look

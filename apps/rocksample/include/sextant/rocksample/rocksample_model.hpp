@@ -90,6 +90,14 @@ struct State {
 };
 static_assert(sizeof(State) == 4);
 
+// Particle i of the exact initial belief on `map`: the robot at the start,
+// the rocks of configuration i (mod 2^K), so particles 0 .. 2^K - 1 are every
+// configuration once.
+template <int K>
+constexpr State configuration_particle(const RockMap<K>& map, std::uint32_t i) {
+  return State{map.start.x, map.start.y, static_cast<std::uint16_t>(i % (1u << K))};
+}
+
 template <int K>
 class RockSampleModel {
   static_assert(K >= 1 && K <= 16, "rocks are bits of a 16-bit field");
@@ -133,6 +141,7 @@ class RockSampleModel {
 
   // The start: the robot at the map's start, the rocks given (bit i good).
   State start(std::uint16_t rocks) const { return State{map_.start.x, map_.start.y, rocks}; }
+  State configuration(std::uint32_t i) const { return configuration_particle(map_, i); }  // of b0, exact
   bool terminal(const State& x) const { return x.x == kExited; }
   // The rock in the robot's cell, -1 if none (or exited).
   int rock_here(const State& x) const { return terminal(x) ? -1 : rock_at_[x.x][x.y]; }

@@ -5,7 +5,10 @@
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__)
+// Where SEXTANT_VECTOR_CLONES builds the kernels' AVX-512 clones (the same
+// condition as base/vector_clones.hpp), the roofs use AVX-512 too.
+#if defined(__x86_64__) && defined(__linux__) && defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(SEXTANT_NO_VECTOR_CLONES)
 #include <immintrin.h>
 #define SEXTANT_AVX512_ROOFS 1
 #endif

@@ -208,18 +208,23 @@ CoreCeilings measure_core_ceilings(int repeats) {
   c.f64_add = per_cycle(rate([&](long n) { return add_loop(n, seed); }, 48.0, repeats, sink));
   c.f64_mul = per_cycle(rate([&](long n) { return mul_loop(n, seed); }, 48.0, repeats, sink));
   c.f64_div = per_cycle(rate([&](long n) { return div_loop(n / 8, seed); }, 48.0 / 8.0, repeats, sink));
-  c.f64_sqrt = per_cycle(rate([&](long n) { return sqrt_loop(n / 16, seed); }, 96.0 / 16.0, repeats, sink));
   c.u32_logic = per_cycle(rate([&](long n) { return logic_loop(n, seed); }, 6.0 * 16.0 * 2.0, repeats, sink));
-  c.u64_mul32 = per_cycle(rate([&](long n) { return mul32_loop(n, seed); }, 48.0, repeats, sink));
+  bool measured_avx512 = false;
 #if defined(SEXTANT_AVX512_ROOFS)
   if (avx512) {
     c.f64_sqrt = per_cycle(rate([&](long n) { return sqrt_loop_avx512(n / 8, seed); }, 48.0 / 8.0, repeats, sink));
     c.u64_mul32 = per_cycle(rate([&](long n) { return mul32_loop_avx512(n, seed); }, 48.0, repeats, sink));
+    measured_avx512 = true;
   }
 #endif
+  if (!measured_avx512) {
+    c.f64_sqrt = per_cycle(rate([&](long n) { return sqrt_loop(n / 16, seed); }, 96.0 / 16.0, repeats, sink));
+    c.u64_mul32 = per_cycle(rate([&](long n) { return mul32_loop(n, seed); }, 48.0, repeats, sink));
+  }
   // The table, the indices and the outputs in one page, apart, so that no
-  // store aliases a later load's address modulo 4 KiB (on the stack their
-  // distances varied, and with them the rate, by half).
+  // store aliases a later load's address modulo 4 KiB. The rate still varies
+  // between processes of one binary (0.54-0.94 per cycle on the project's
+  // Zen 5 machine; docs/benchmarks.md), for a reason not found.
   struct alignas(4096) LookupPage {
     std::array<double, 257> table{};
     std::array<std::uint8_t, 64> index{};

@@ -27,6 +27,7 @@
 #include "sextant/base/random.hpp"
 #include "sextant/model/batch.hpp"
 #include "sextant/model/knowledge.hpp"
+#include "sextant/sparse/leaf_memo.hpp"
 #include "sextant/sparse/particle_belief.hpp"
 #include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_types.hpp"
@@ -109,6 +110,7 @@ class SparseEngine {
     std::array<State, kN> prop{};          // propagated states of the current action
     std::array<double, kN> prop_reward{};  // R(prop_i) when the reward is state-only
     std::size_t prop_size = 0;
+    LeafMemo<Observation, LeafValue> leaves;  // original_leaf's values for prop, by observation
   };
 
   // Held by a plan call for its whole length: the engine reads the caller's
@@ -234,6 +236,7 @@ class SparseEngine {
   // state) by action a. Needs prepare(k).
   void propagate_all(int k, int a) {
     Level& l = levels_[k];
+    l.leaves.clear();
     if constexpr (model::HasFrontierPolicies<Model>) {
       if (k == policies_.level) policies_.level = -1;
     }
@@ -305,6 +308,25 @@ class SparseEngine {
     const std::size_t i = pick(k, j);
     const Observation z =
         model_->sample_observation(l.prop[i], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+    // Leaves with the same observation have the same value (leaf_memo.hpp).
+    const bool memo = per_action == nullptr;
+    if (memo) {
+      bool failed_before = false;
+      if (const LeafValue* held = l.leaves.find(a, z, failed_before)) {
+        if (failed_before) ++weight_failures_;
+        return *held;
+      }
+    }
+    bool failed = false;
+    const LeafValue v = leaf_of(k, a, z, per_action, failed);
+    if (memo) l.leaves.add(a, z, v, failed);
+    return v;
+  }
+
+  // original_leaf's value for observation z (level k propagated by a);
+  // `failed`: every likelihood was zero (counted in weight_failures()).
+  LeafValue leaf_of(int k, int a, const Observation& z, double* per_action, bool& failed) {
+    Level& l = levels_[k];
     std::array<double, kN>& lw = scratch_log_weights_;
     double top = -std::numeric_limits<double>::infinity();
     for (std::size_t m = 0; m < l.prop_size; ++m) {
@@ -312,7 +334,7 @@ class SparseEngine {
       lw[m] = prior + model_->log_observation(z, l.prop[m], a);
       if (lw[m] > top) top = lw[m];
     }
-    const bool failed = !std::isfinite(top);
+    failed = !std::isfinite(top);
     if (failed) ++weight_failures_;
     if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
     // sum of w L_q(x), for each frontier policy q (none without them)

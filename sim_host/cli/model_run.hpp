@@ -43,7 +43,7 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
                      " mission runs on simulated time (its board's clock stands "
                      "still while planning); the iteration budget bounds each cycle");
   }
-  const sparse::PlannerKind kind = chosen_planner<Model>(o.planner, problem);
+  const sparse::PlannerKind kind = chosen_planner(o.planner);
   using Adapter = firmware::ModelAdapter<Model, InitialState>;
   firmware::MissionConfig config;
   config.planner = to_params(o);

@@ -16,18 +16,10 @@
 
 namespace sextant::cli {
 
-// The planner `name` names, for planning on Model; UsageError for an unknown
-// name, and for the focused planner on a model with frontier policies, which
-// its cheap bounds do not cover (model/knowledge.hpp).
-template <typename Model>
-sparse::PlannerKind chosen_planner(const std::string& name, const std::string& problem) {
+// The planner `name` names; UsageError for an unknown name.
+inline sparse::PlannerKind chosen_planner(const std::string& name) {
   const auto kind = sparse::find_planner(name);
   if (!kind) throw UsageError("--planner: expected one of " + planning::sparse_planner_list() + ", got '" + name + "'");
-  if (*kind == sparse::PlannerKind::focused && model::HasLeafPolicies<Model>) {
-    throw UsageError("--planner focused: " + problem +
-                     " gives the tree frontier policies, which the focused planner's bounds do not cover; use "
-                     "adaptive or full");
-  }
   return *kind;
 }
 
@@ -36,7 +28,7 @@ template <typename Model, typename P = Profile>
 int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, P::kMaxParticles>& root,
                  const SparseCliOptions& o) {
   const sparse::SparseParams params = to_params(o);
-  const sparse::PlannerKind kind = chosen_planner<Model>(o.planner, "this problem");
+  const sparse::PlannerKind kind = chosen_planner(o.planner);
   sparse::SparseResult<P::kMaxActions> result;
   std::size_t memory = 0, heap = 0;
   std::vector<sparse::IterationRecord<P::kMaxActions>> iterations;

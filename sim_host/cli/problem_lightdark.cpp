@@ -136,7 +136,7 @@ std::vector<SuiteRow> suite_lightdark(const SuiteOptions& o) {
   // "...+p"): walks into the light and home that the tree may hand over to.
   SuiteProblem<LightDark1DWithFrontierPolicies> policies = suite_problem(kWithPolicies);
   policies.planner_suffix = "+p";
-  policies.only_planners = {"adaptive", "full"};
+  policies.only_planners = {"adaptive", "full", "focused"};
   const std::vector<SuiteRow> with_p = run_suite_problem(policies, o);
   rows.insert(rows.end(), with_p.begin(), with_p.end());
   return rows;

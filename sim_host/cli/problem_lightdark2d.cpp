@@ -133,7 +133,7 @@ std::vector<SuiteRow> suite_lightdark2d(const SuiteOptions& o) {
   // The tree planners with the frontier policies at the leaves (rows "+p").
   SuiteProblem<LightDark2DWithFrontierPolicies> policies = suite_problem(policies_model());
   policies.planner_suffix = "+p";
-  policies.only_planners = {"adaptive", "full"};
+  policies.only_planners = {"adaptive", "full", "focused"};
   const std::vector<SuiteRow> with_p = run_suite_problem(policies, o);
   rows.insert(rows.end(), with_p.begin(), with_p.end());
   return rows;

@@ -148,7 +148,7 @@ std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
   std::vector<SuiteRow> rows = run_suite_problem<rocksample::RockSample78, RockSampleProfile>(east, o);
   SuiteProblem<rocksample::RockSample78Tours> tours = suite_problem(tours78());
   tours.planner_suffix = "+t";
-  tours.only_planners = {"adaptive", "full"};
+  tours.only_planners = {"adaptive", "full", "focused"};
   tours.depth = 1;
   tours.obs_samples = 100;
   const std::vector<SuiteRow> more = run_suite_problem<rocksample::RockSample78Tours, RockSampleProfile>(tours, o);

@@ -190,10 +190,7 @@ std::vector<SuiteRow> run_suite_problem(const SuiteProblem<Model>& p, const Suit
     } else if (name == "full") {
       rows.push_back(suite_detail::run_planner<Model, sparse::FullSparsePlanner<Model, P>, P>(p, label, o));
     } else if (name == "focused") {
-      // Its cheap bounds do not cover leaf policies (model/knowledge.hpp): no row for such a variant.
-      if constexpr (!model::HasLeafPolicies<Model>) {
-        rows.push_back(suite_detail::run_planner<Model, sparse::FocusedSparsePlanner<Model, P>, P>(p, label, o));
-      }
+      rows.push_back(suite_detail::run_planner<Model, sparse::FocusedSparsePlanner<Model, P>, P>(p, label, o));
     } else if (name == "qmdp") {
       rows.push_back(suite_detail::run_planner<Model, baseline::QmdpGreedyPolicy<Model, P>, P>(p, label, o));
     } else if (name == "open-loop") {

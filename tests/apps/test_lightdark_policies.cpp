@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "adaptive_matches_full.hpp"
+#include "focused_matches_full.hpp"
 #include "same_value.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/lightdark/firmware_profiles.hpp"
@@ -181,10 +182,22 @@ TEST_CASE("the frontier policies value the detour into the light; the plain leaf
   CHECK(q1.q[kRight] > q1.q[kDeclare]);
 }
 
-TEST_CASE("the focused planner refuses a model with frontier policies") {
+TEST_CASE("with frontier policies, focused bounds bracket the full planner's Q, and a certified action is its") {
   const Model m;
-  const auto root = start_belief(1);
   auto focused = std::make_unique<sparse::FocusedSparsePlanner<Model, Profile>>();
-  const auto r = focused->plan(m, root, params(2, 1));
-  CHECK(r.status == Status::invalid_argument);
+  auto full = std::make_unique<sparse::FullSparsePlanner<Model, Profile>>();
+  const NoDeadline none;
+  test::Tally tally;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const auto root = start_belief(seed);
+    for (const int depth : {1, 2, 3}) {
+      test::check_against_full(*focused, *full, m, root, params(depth, seed), none, tally);
+      const test::CountdownDeadline soon(static_cast<int>(seed % 4));
+      test::check_against_full(*focused, *full, m, root, params(depth, seed), soon, tally);
+    }
+  }
+  MESSAGE("light-dark with policies: " << tally.certified << " of " << tally.sessions << " sessions certified, "
+                                       << tally.deadline << " cut short");
+  CHECK(tally.certified >= tally.sessions / 2);  // the certificate check is not vacuous
+  CHECK(tally.deadline > 0);
 }

@@ -14,6 +14,7 @@
 #include "sextant/rocksample/tour_family.hpp"
 #ifndef SEXTANT_TEST_ON_MCU
 #include "adaptive_matches_full.hpp"
+#include "focused_matches_full.hpp"
 #include "sextant/sparse/focused_planner.hpp"
 #endif
 
@@ -235,10 +236,23 @@ TEST_CASE("the tours raise every action's value above always-east's leaf, and a 
   CHECK(q1.q[kFirstCheck + 1] > q0.q[kFirstCheck + 1] + 1.0);
 }
 
-TEST_CASE("the focused planner refuses a model with a frontier family") {
+TEST_CASE("with the tours, focused bounds bracket the full planner's Q, and a certified action is its") {
   const Model m(kMap78);
   const auto root = exact_start(m);
   auto focused = std::make_unique<sparse::FocusedSparsePlanner<Model, Profile>>();
-  CHECK(focused->plan(m, root, params(1, 1)).status == Status::invalid_argument);
+  auto full = std::make_unique<sparse::FullSparsePlanner<Model, Profile>>();
+  const NoDeadline none;
+  test::Tally tally;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (const int depth : {1, 2}) {
+      test::check_against_full(*focused, *full, m, root, params(depth, seed), none, tally);
+      const test::CountdownDeadline soon(static_cast<int>(seed % 3));
+      test::check_against_full(*focused, *full, m, root, params(depth, seed), soon, tally);
+    }
+  }
+  MESSAGE("RockSample with tours: " << tally.certified << " of " << tally.sessions << " sessions certified, "
+                                    << tally.deadline << " cut short");
+  CHECK(tally.certified >= tally.sessions / 2);
+  CHECK(tally.deadline > 0);
 }
 #endif

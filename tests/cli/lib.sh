@@ -42,3 +42,27 @@ expect_contains() {
 # json_get EXPR: prints the Python expression EXPR over d, the JSON object of
 # $SCRATCH/out (the last run's stdout).
 json_get() { python3 -c "import json,sys; d=json.load(open('$SCRATCH/out')); print($1)"; }
+
+# expect_same_as_full PROBLEM ARGS...: the focused planner's `plan` is
+# certified with the full planner's action, and its 3-step `run` takes the
+# full planner's actions (ARGS: the planner settings, the same for both).
+expect_same_as_full() {
+  local problem="$1"
+  shift
+  expect_exit 0 plan --problem "$problem" --planner full "$@" --json
+  cp "$SCRATCH/out" "$SCRATCH/full_plan.json"
+  expect_exit 0 plan --problem "$problem" --planner focused "$@" --json
+  python3 - "$SCRATCH/full_plan.json" "$SCRATCH/out" <<'PY' || fail "$problem: the focused planner is not certified with the full planner's action"
+import json, sys
+full, focused = (json.load(open(p)) for p in sys.argv[1:3])
+assert focused["certified"] and focused["action"] == full["action"], (full["action"], focused)
+PY
+  expect_exit 0 run --problem "$problem" --planner full "$@" --steps 3 --json
+  cp "$SCRATCH/out" "$SCRATCH/full_run.json"
+  expect_exit 0 run --problem "$problem" --planner focused "$@" --steps 3 --json
+  python3 - "$SCRATCH/full_run.json" "$SCRATCH/out" <<'PY' || fail "$problem: the focused planner's mission differs from the full planner's"
+import json, sys
+full, focused = (json.load(open(p)) for p in sys.argv[1:3])
+assert focused["planner"] == "focused" and focused["actions"] == full["actions"], (full["actions"], focused["actions"])
+PY
+}

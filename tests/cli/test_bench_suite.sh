@@ -39,8 +39,8 @@ for planner in adaptive full focused qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| rocksample | $planner |"
   expect_contains "$SCRATCH/out" "| lightdark2d | $planner |"
 done
-for planner in adaptive+t full+t; do expect_contains "$SCRATCH/out" "| rocksample | $planner |"; done
-for planner in adaptive+h qmdp+h open-loop+h adaptive+p full+p; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
+for planner in adaptive+t full+t focused+t; do expect_contains "$SCRATCH/out" "| rocksample | $planner |"; done
+for planner in adaptive+h qmdp+h open-loop+h adaptive+p full+p focused+p; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
 expect_contains "$SCRATCH/err" "suite: lightdark / adaptive: 3/3 episodes"
 
 # JSON: one row per problem and planner with the documented keys; success
@@ -54,10 +54,10 @@ assert d["benchmark"] == "suite" and d["episodes"] == 3 and d["seed"] == 5, d
 rows = d["rows"]
 planners = ["adaptive", "full", "focused", "qmdp", "open-loop", "random"]
 assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in planners] + [
-    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]] + [
-    ("rocksample", q) for q in planners + ["adaptive+t", "full+t"]] + [
+    ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p", "focused+p"]] + [
+    ("rocksample", q) for q in planners + ["adaptive+t", "full+t", "focused+t"]] + [
     ("precise-beacon", q) for q in planners] + [
-    ("lightdark2d", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p"]], rows
+    ("lightdark2d", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p", "focused+p"]], rows
 keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
         "max_steps"}

@@ -4,8 +4,8 @@
 # north (straight at the wall's gap) from the start belief; `run` flies the
 # mission, repeatably for a seed, and stops once the goal or a collision has
 # ended it; `bench suite --problems lightdark2d` gives its rows with success
-# and collisions; inputs it does not read, and the focused planner with the
-# policies, are usage errors.
+# and collisions; inputs it does not read are usage errors; and the focused
+# planner, whose bounds cover the policies, takes the full planner's actions.
 source "$(dirname "$0")/lib.sh"
 
 small=(--depth 2 --obs-samples 4 --particles 40 --seed 2)
@@ -55,7 +55,7 @@ python3 - "$SCRATCH/out" <<'PY' || fail "lightdark2d suite rows"
 import json, sys
 rows = json.load(open(sys.argv[1]))["rows"]
 assert [r["planner"] for r in rows] == ["adaptive", "full", "focused", "qmdp", "open-loop", "random", "adaptive+h", "qmdp+h",
-                                        "open-loop+h", "adaptive+p", "full+p"], rows
+                                        "open-loop+h", "adaptive+p", "full+p", "focused+p"], rows
 for r in rows:
     assert r["problem"] == "lightdark2d" and r["episodes"] == 3, r
     assert 0 <= r["success_rate"] <= 1 and isinstance(r["collisions"], int) and 0 <= r["collisions"] <= 3, r
@@ -68,8 +68,5 @@ expect_exit 2 plan --problem lightdark2d --planner full --pomdp "$SEXTANT_SOURCE
 expect_contains "$SCRATCH/err" "lightdark2d"
 expect_exit 2 run --problem lightdark2d --scenario "$SEXTANT_SOURCE_DIR/examples/beacon-default.json"
 expect_exit 2 run --problem lightdark2d --deadline-ms 100
-for command in plan run; do
-  expect_exit 2 "$command" --problem lightdark2d-policies "${small[@]}" --planner focused
-  expect_contains "$SCRATCH/err" "frontier policies"
-done
+expect_same_as_full lightdark2d-policies "${small[@]}"
 echo "cli_test_lightdark2d: ok"

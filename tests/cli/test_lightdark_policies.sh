@@ -1,8 +1,8 @@
 # The problem lightdark-policies (docs/lightdark.md): LightDark1D with frontier
 # policies at the tree's leaves. At b0 the tree values walking right (into the
 # light) above declaring; a short mission walks right first; the same seed
-# gives the same mission; and the focused planner, whose bounds do not cover
-# the policies, is refused by name.
+# gives the same mission; and the focused planner, whose bounds cover the
+# policies, certifies the full planner's action and flies its mission.
 source "$(dirname "$0")/lib.sh"
 
 small=(--depth 2 --obs-samples 4 --particles 30)
@@ -19,8 +19,5 @@ import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
 PY
-for command in plan run; do
-  expect_exit 2 "$command" --problem lightdark-policies "${small[@]}" --planner focused
-  expect_contains "$SCRATCH/err" "frontier policies"
-done
+expect_same_as_full lightdark-policies "${small[@]}" --seed 2
 echo "lightdark-policies: ok"

@@ -41,7 +41,8 @@ PY
 
 # The tours at the leaves (tour_family.hpp): every action is worth at least
 # what it is worth with always-east's leaf, a check more, and adaptive and
-# full agree; the focused planner refuses the family by name.
+# full agree; the focused planner, whose bounds cover the family, certifies
+# the full planner's action and flies its mission.
 expect_exit 0 plan --problem rocksample-east --planner full "${small[@]}" --json
 cp "$SCRATCH/out" "$SCRATCH/east.json"
 expect_exit 0 plan --problem rocksample-tours --planner full "${small[@]}" --json
@@ -54,10 +55,7 @@ assert max(t - e for t, e in zip(tours[5:], east[5:])) > 1.0, (east, tours)
 PY
 expect_exit 0 plan --problem rocksample11-tours --planner full "${small[@]}" --json
 json_get 'len(d["q"]) == 16' | grep -q True || fail "rocksample11-tours: 16 actions expected"
-expect_exit 2 plan --problem rocksample-tours --planner focused "${small[@]}"
-expect_contains "$SCRATCH/err" "frontier policies"
-expect_exit 2 run --problem rocksample-tours --planner focused --steps 2
-expect_contains "$SCRATCH/err" "rocksample-tours"
+expect_same_as_full rocksample-tours "${small[@]}"
 run_args=(run --problem rocksample-tours --planner full --depth 1 --obs-samples 16 --particles 20 --steps 40 --seed 3 --json)
 expect_exit 0 "${run_args[@]}"
 cp "$SCRATCH/out" "$SCRATCH/first.json"

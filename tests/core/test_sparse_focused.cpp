@@ -8,7 +8,7 @@
 
 #include <memory>
 
-#include "alloc_guard.hpp"
+#include "focused_matches_full.hpp"
 #include "on_mcu.hpp"
 #include "sextant/base/ziggurat.hpp"
 #include "sextant/beacon/scenario.hpp"
@@ -26,56 +26,11 @@ using namespace sextant::sparse;
 using beacon::BeaconModel;
 using beacon::Point2;
 
+using test::check_against_full;
+using test::CountdownDeadline;
+using test::Tally;
+
 namespace {
-
-// Expires after `polls` reads: a deadline in the middle of a session,
-// reproducible on every target.
-class CountdownDeadline final : public Deadline {
- public:
-  explicit CountdownDeadline(int polls) : left_(polls) {}
-  bool expired() const override { return left_-- <= 0; }
-
- private:
-  mutable int left_;
-};
-
-struct Tally {
-  int sessions = 0, certified = 0, deadline = 0;
-};
-
-// One session of each planner on the same samples; the invariants.
-template <typename Focused, typename Full, typename Model, typename Belief>
-void check_against_full(Focused& focused, Full& full, const Model& model, const Belief& root, const SparseParams& p,
-                        const Deadline& deadline, Tally& tally) {
-  const typename Full::Result f = full.plan(model, root, p);
-  REQUIRE(f.outcome == Outcome::complete);
-  typename Focused::Result r;
-  {
-    test::AllocationGuard guard;
-    r = focused.plan(model, root, p, deadline);
-    CHECK(guard.allocations() == 0);
-  }
-  REQUIRE(r.status != Status::invalid_argument);
-  ++tally.sessions;
-  tally.certified += r.certified ? 1 : 0;
-  tally.deadline += r.outcome == Outcome::deadline ? 1 : 0;
-  for (int a = 0; a < r.num_actions; ++a) {
-    INFO("seed " << p.seed << " d=" << p.depth << " action " << a << ": lb " << r.lb[a] << " q " << f.q[a] << " ub "
-                 << r.ub[a]);
-    CHECK(r.lb[a] <= f.q[a]);
-    CHECK(f.q[a] <= r.ub[a]);
-  }
-  if (r.certified) CHECK(r.action == f.action);
-  // A session that was not cut short ends certified: nothing else stops it
-  // while the pool has room.
-  if (r.outcome != Outcome::deadline && r.outcome != Outcome::pool_exhausted) CHECK(r.certified);
-  // The regret bound is the one the bounds give.
-  double rival = -1e300;
-  for (int a = 0; a < r.num_actions; ++a) {
-    if (a != r.action && r.ub[a] > rival) rival = r.ub[a];
-  }
-  if (r.num_actions > 1) CHECK(r.regret_bound == doctest::Approx(rival - r.lb[r.action]));
-}
 
 SparseParams params(int depth, int c, int n, std::uint64_t seed, bool leaf_expectation) {
   SparseParams p;

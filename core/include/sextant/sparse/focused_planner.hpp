@@ -83,9 +83,7 @@ class FocusedSparsePlanner {
     const WorkersScope scope(*this, workers);
     Result result;
     stats_ = {};
-    // Its cheap bounds have no bound on frontier policies' values (model/knowledge.hpp).
-    constexpr bool kFrontierPolicies = model::HasLeafPolicies<Model>;
-    if (kFrontierPolicies || !engine_.begin(model, params, deadline) || root.size() == 0) {
+    if (!engine_.begin(model, params, deadline) || root.size() == 0) {
       result.status = Status::invalid_argument;
       return result;
     }
@@ -463,6 +461,9 @@ class FocusedSparsePlanner {
           lo += g * hmin;
         }
       }
+      if constexpr (model::HasLeafPolicies<Model>) {
+        if (steps == 0) leaf_option_bounds(e, k, hi, lo);
+      }
     }
     const double scale = 1.0 + std::fabs(r) + std::fabs(g * hi) + std::fabs(g * lo);
     ub = r + g * hi;
@@ -471,14 +472,57 @@ class FocusedSparsePlanner {
     if (std::isfinite(lb)) lb -= 1e-9 * scale;
   }
 
+  // The leaf's options beyond its last action (model/knowledge.hpp), for the
+  // children of (k, .) at the deepest level. A frontier policy's option is a
+  // weighted mean of L_q over the leaf's particles, all of them propagated
+  // particles of level k, so it lies between their least and greatest L_q.
+  // A family's option, its best member's mean, is at most the mean of each
+  // particle's own best member (the hook's value for that state alone), so
+  // at most the greatest of those, and at least the family's floor. The leaf
+  // is the max over its options, so each can only raise both ends of the
+  // interval on the last action's part [lo, hi].
+  void leaf_option_bounds(Engine& e, int k, double& hi, double& lo) const {
+    const auto& l = e.level(k);
+    const Model& m = e.model();
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      const int count = m.frontier_policy_count();
+      for (int q = 0; q < count; ++q) {
+        double most = -std::numeric_limits<double>::infinity(), least = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < l.prop_size; ++i) {
+          const double v = m.frontier_policy_value(l.prop[i], q);
+          most = v > most ? v : most;
+          least = v < least ? v : least;
+        }
+        hi = most > hi ? most : hi;
+        lo = least > lo ? least : lo;
+      }
+    }
+    if constexpr (model::HasFrontierFamily<Model>) {
+      constexpr double kOne = 1.0;
+      double most = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < l.prop_size; ++i) {
+        const double v = m.frontier_family_value(&l.prop[i], &kOne, 1, 1.0);
+        most = v > most ? v : most;
+      }
+      const double floor = m.frontier_family_floor();
+      hi = most > hi ? most : hi;
+      lo = floor > lo ? floor : lo;
+    }
+  }
+
   // Bound on sum_{t=1..steps} gamma^t R_t below a child of (k, .), from the
   // propagated particles of level k: per step, the extreme over the particles
   // of the model's reward_reach, or max_abs_reward without the hook; a
-  // terminal value beyond makes it unbounded (no hook bounds h).
+  // terminal value beyond makes it unbounded (no hook bounds h), and leaf
+  // options unbounded above (no hook bounds a policy's value from a state
+  // reached later; below, the leaf is at least its last action's part).
   double future(Engine& e, int k, int blind, int steps, bool upper) const {
     if (steps == 0) return 0.0;
     if constexpr (model::HasTerminalValue<Model>) {
       return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    }
+    if constexpr (model::HasLeafPolicies<Model>) {
+      if (upper) return std::numeric_limits<double>::infinity();
     }
     if constexpr (HasRewardReach<Model>) {
       const auto& l = e.level(k);

@@ -3,7 +3,8 @@
 // lower bound on its return, measured by running the policy on the model;
 // and the planners' leaves take the policies as extra options without losing
 // what the adaptive planner guarantees: at tau_Z it equals the full planner,
-// and refining from tau_O ends at the full planner's numbers.
+// and refining from tau_O ends at the full planner's numbers; the focused
+// planner's bounds bracket the full planner's values with them.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // model computes equals the best of every member, each run action by action
 // on the model from every particle; no member earns less than the floor; and
 // the planners take the family as a leaf option without losing what the
-// adaptive planner guarantees.
+// adaptive and the focused planners guarantee.
 #include <doctest/doctest.h>
 
 #include <cstdint>

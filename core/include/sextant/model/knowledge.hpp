@@ -78,8 +78,9 @@
 // the hook; and as every option is a policy the robot can run (when h is a
 // policy's value or absent), the leaf never claims more than some runnable
 // plan earns. A model with frontier policies must have rewards that depend
-// on the action (state_only_reward() false), and the focused planner, whose
-// cheap bounds know no bound on the policies' values, refuses it.
+// on the action (state_only_reward() false). The focused planner bounds a
+// policy's option at a leaf it has not built by the extremes of L_k over the
+// propagated particles the leaf is made of (docs/algorithm.md section 10).
 //
 //   double frontier_family_value(const State* x, const double* w, std::size_t n, double total) const;
 //   double frontier_family_floor() const;
@@ -95,7 +96,8 @@
 //       member's V_pi(x) for every x; the certified lb's min rule takes it in
 //       place of the family's min, which no search would find as cheaply. The
 //       same requirements as for frontier policies hold (rewards that depend
-//       on the action; the focused planner refuses such a model).
+//       on the action); the focused planner bounds the option by the largest
+//       single-state value over the propagated particles, and by the floor.
 #include <cstddef>
 
 #include "sextant/model/generative_model.hpp"
@@ -134,8 +136,8 @@ concept HasFrontierFamily = requires(const M& m, const typename M::State* x, con
   { m.frontier_family_floor() } -> std::convertible_to<double>;
 };
 
-// Either kind of leaf option beyond the actions: what the focused planner's
-// cheap bounds do not cover, and what needs rewards that depend on the action.
+// Either kind of leaf option beyond the actions: what needs rewards that
+// depend on the action, and what the focused planner bounds at its leaves.
 template <typename M>
 concept HasLeafPolicies = HasFrontierPolicies<M> || HasFrontierFamily<M>;
 

@@ -50,10 +50,11 @@ struct RockSampleMcuProfile {
 };
 static_assert(sparse::fits_sparse_engine<RockSampleMcuProfile>());
 
-// MCU: the adaptive planner with d = 1, C = 64, N = 48, 200 iterations, and
-// a filter of the 256 configurations. C and N are below the suite's "+t" rows
-// (100 and 100) so that a session fits the project's 60 M instructions on the
-// M7 (docs/rocksample.md, "On the boards", gives what that costs in return).
+// MCU: the adaptive planner with d = 1, C = 100, N = 100 (the suite's "+t"
+// rows), 200 iterations, and a filter of the 256 configurations. Of a node's
+// 100 leaves at most two are computed (a move observes "none", a check one of
+// two readings; sparse/leaf_memo.hpp), so a session takes a few million
+// instructions on the M7 (docs/rocksample.md, "On the boards").
 struct McuFirmware
     : firmware::AdaptiveModelFirmware<RockSample78ToursOnMap, ConfigurationDraw78, RockSampleMcuProfile> {
   static constexpr std::size_t kMaxFilterParticles = kConfigurations78;
@@ -62,8 +63,8 @@ struct McuFirmware
     firmware::MissionConfig c;
     c.filter_particles = static_cast<int>(kConfigurations78);
     c.planner.depth = 1;
-    c.planner.obs_samples = 64;
-    c.planner.particles = 48;
+    c.planner.obs_samples = 100;
+    c.planner.particles = 100;
     c.planner.max_iterations = 200;
     return c;
   }

@@ -33,23 +33,15 @@ constexpr long kIterations = 4'000'000;
 // `ops_per_iteration` of them per iteration; best of `repeats`.
 template <typename Loop>
 double rate(Loop&& loop, double ops_per_iteration, int repeats, double& sink) {
-  double best = 0.0;
-  for (int r = 0; r < repeats; ++r) {
-    const double t0 = io::thread_cpu_seconds();
-    sink += loop(kIterations);
-    const double ns = (io::thread_cpu_seconds() - t0) * 1e9;
-    if (ns > 0.0) best = std::max(best, ops_per_iteration * static_cast<double>(kIterations) / ns);
-  }
-  return best;
+  const double ns = io::best_cpu_seconds(repeats, [&] { sink += loop(kIterations); }) * 1e9;
+  return ns > 0.0 ? ops_per_iteration * static_cast<double>(kIterations) / ns : 0.0;
 }
 
 // A chain of dependent integer adds, one per cycle on every core this runs on.
 double clock_ghz(int repeats) {
 #if defined(__x86_64__) || defined(__aarch64__)
-  double best = 0.0;
-  for (int r = 0; r < repeats; ++r) {
-    std::uint64_t x = 0;
-    const double t0 = io::thread_cpu_seconds();
+  std::uint64_t x = 0;
+  const double ns = io::best_cpu_seconds(repeats, [&] {
     for (long i = 0; i < kIterations * 10; ++i) {
 #if defined(__x86_64__)
       asm volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0" : "+r"(x));
@@ -57,10 +49,8 @@ double clock_ghz(int repeats) {
       asm volatile("add %0, %0, #1\n\tadd %0, %0, #1\n\tadd %0, %0, #1\n\tadd %0, %0, #1\n\tadd %0, %0, #1" : "+r"(x));
 #endif
     }
-    const double ns = (io::thread_cpu_seconds() - t0) * 1e9;
-    if (ns > 0.0) best = std::max(best, 5.0 * static_cast<double>(kIterations) * 10.0 / ns);
-  }
-  return best;
+  }) * 1e9;
+  return ns > 0.0 ? 5.0 * static_cast<double>(kIterations) * 10.0 / ns : 0.0;
 #else
   (void)repeats;
   return 0.0;

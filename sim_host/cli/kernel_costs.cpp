@@ -1,6 +1,5 @@
 #include "kernel_costs.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -16,15 +15,7 @@ KernelCosts measure_kernel_costs(const beacon::BeaconModel& model, int repeats) 
   constexpr int kBatches = kCalls / static_cast<int>(kBatch);
   const RandomStream stream(1, 2, Purpose::transition);
   double sink = 0.0;
-  const auto best_ns = [&](auto&& body) {
-    double best = 1e300;
-    for (int r = 0; r < repeats; ++r) {
-      const double t0 = io::thread_cpu_seconds();
-      body();
-      best = std::min(best, (io::thread_cpu_seconds() - t0) * 1e9 / kCalls);
-    }
-    return best;
-  };
+  const auto best_ns = [&](auto&& body) { return io::best_cpu_seconds(repeats, body) * 1e9 / kCalls; };
   // A new stream per batch, as every node has its own.
   const auto batch_stream = [](int i) {
     return RandomStream(1, 2 + static_cast<std::uint64_t>(i), Purpose::transition);

@@ -41,7 +41,7 @@ double rate(Loop&& loop, double ops_per_iteration, int repeats, double& sink) {
 double clock_ghz(int repeats) {
 #if defined(__x86_64__) || defined(__aarch64__)
   std::uint64_t x = 0;
-  const double ns = io::best_cpu_seconds(repeats, [&] {
+  const auto chain = [&x] {
     for (long i = 0; i < kIterations * 10; ++i) {
 #if defined(__x86_64__)
       asm volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0" : "+r"(x));
@@ -49,7 +49,8 @@ double clock_ghz(int repeats) {
       asm volatile("add %0, %0, #1\n\tadd %0, %0, #1\n\tadd %0, %0, #1\n\tadd %0, %0, #1\n\tadd %0, %0, #1" : "+r"(x));
 #endif
     }
-  }) * 1e9;
+  };
+  const double ns = io::best_cpu_seconds(repeats, chain) * 1e9;
   return ns > 0.0 ? 5.0 * static_cast<double>(kIterations) * 10.0 / ns : 0.0;
 #else
   (void)repeats;

@@ -22,6 +22,7 @@
 #include "sextant/sparse/focused_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "sparse_params.hpp"
 
 using namespace sextant;
 using namespace sextant::lightdark;
@@ -62,14 +63,7 @@ ReadRun run_read_policy(const Model& m, LightDarkState x, int q, const RandomStr
 
 using Profile = sparse::McuProfile;
 
-sparse::SparseParams params(int depth, std::uint64_t seed) {
-  sparse::SparseParams p;
-  p.depth = depth;
-  p.obs_samples = 4;
-  p.particles = 16;
-  p.seed = seed;
-  return p;
-}
+sparse::SparseParams params(int depth, std::uint64_t seed) { return test::sparse_params(depth, 4, 16, seed); }
 
 sparse::ParticleBelief<LightDarkState, Profile::kMaxParticles> start_belief(std::uint64_t seed) {
   sparse::ParticleBelief<LightDarkState, Profile::kMaxParticles> b;

@@ -16,6 +16,7 @@
 #include "adaptive_matches_full.hpp"
 #include "focused_matches_full.hpp"
 #include "sextant/sparse/focused_planner.hpp"
+#include "sparse_params.hpp"
 #endif
 
 using namespace sextant;
@@ -185,14 +186,7 @@ namespace {
 
 using Profile = RockSampleProfile;
 
-sparse::SparseParams params(int depth, std::uint64_t seed) {
-  sparse::SparseParams p;
-  p.depth = depth;
-  p.obs_samples = 3;
-  p.particles = 24;
-  p.seed = seed;
-  return p;
-}
+sparse::SparseParams params(int depth, std::uint64_t seed) { return test::sparse_params(depth, 3, 24, seed); }
 
 template <typename M>
 sparse::ParticleBelief<State, Profile::kMaxParticles> exact_start(const M& m) {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "alloc_guard.hpp"
+#include "countdown_deadline.hpp"
 #include "same_result.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
@@ -27,6 +28,7 @@
 #include "sextant/sparse/focused_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/threads/thread_pool.hpp"
+#include "sparse_params.hpp"
 #include "tabular_problem.hpp"
 #include "thread_counts.hpp"
 
@@ -37,17 +39,8 @@ using beacon::Point2;
 
 namespace {
 
+using test::CountdownDeadline;
 using test::thread_counts;
-
-// Expires after `polls` reads: the same point of a session on every run.
-class CountdownDeadline final : public Deadline {
- public:
-  explicit CountdownDeadline(int polls) : left_(polls) {}
-  bool expired() const override { return left_-- <= 0; }
-
- private:
-  mutable int left_;
-};
 
 // A pool with its workers' workspaces, made before planning.
 template <class Planner>
@@ -105,15 +98,7 @@ void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& m
   tally.expansions += serial_stats.expanded_nodes;
 }
 
-SparseParams params(int depth, int c, int n, std::uint64_t seed, bool leaf_expectation) {
-  SparseParams p;
-  p.depth = depth;
-  p.obs_samples = c;
-  p.particles = n;
-  p.seed = seed;
-  p.leaf_expectation = leaf_expectation;
-  return p;
-}
+using test::sparse_params;
 
 // The sessions compared are not trivial: most run expansions, some end
 // certified and some are cut short.
@@ -146,7 +131,7 @@ TEST_CASE(
           CAPTURE(seed);
           CAPTURE(depth);
           CAPTURE(le);
-          const SparseParams p = params(depth, 7, 12, 100 * seed + 3, le);
+          const SparseParams p = sparse_params(depth, 7, 12, 100 * seed + 3, le);
           check_session(*planner, parallel, model, root, p, 0, tally);
           check_session(*planner, parallel, model, root, p, static_cast<int>(2 + seed), tally);
         }
@@ -174,7 +159,7 @@ TEST_CASE(
           CAPTURE(seed);
           CAPTURE(depth);
           CAPTURE(le);
-          const SparseParams p = params(depth, 5, 10, seed * 31, le);
+          const SparseParams p = sparse_params(depth, 5, 10, seed * 31, le);
           check_session(*planner, parallel, problem.model, root, p, 0, tally);
           check_session(*planner, parallel, problem.model, root, p, static_cast<int>(1 + seed % 3), tally);
         }
@@ -205,7 +190,7 @@ TEST_CASE(
       for (int depth = 2; depth <= 4; ++depth) {
         CAPTURE(seed);
         CAPTURE(depth);
-        check_session(*planner, parallel, model, root, params(depth, 1, 2, seed * 7 + 1, false), 0, tally);
+        check_session(*planner, parallel, model, root, sparse_params(depth, 1, 2, seed * 7 + 1, false), 0, tally);
       }
     }
     CHECK(tally.certified > 0);

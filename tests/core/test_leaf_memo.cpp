@@ -15,6 +15,7 @@
 #include "sextant/sparse/leaf_memo.hpp"
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
+#include "sparse_params.hpp"
 #include "tabular_problem.hpp"
 #include "test_models.hpp"
 
@@ -28,8 +29,8 @@ using Engine = SparseEngine<TabularGenerative, DefaultProfile>;
 // Every leaf of every action at the root, once through the memo and once
 // computed. With C = 12 leaves and two sounds, most of Tiger's leaves repeat
 // an observation an earlier leaf of their action drew.
-void compare_leaves(Engine& engine, const TabularGenerative& model, const ParticleBelief<int, DefaultProfile::kMaxParticles>& root,
-                   const SparseParams& p) {
+void compare_leaves(Engine& engine, const TabularGenerative& model,
+                    const ParticleBelief<int, DefaultProfile::kMaxParticles>& root, const SparseParams& p) {
   const NoDeadline none;
   const Engine::Session session(engine);
   REQUIRE(engine.begin(model, p, none));
@@ -77,32 +78,16 @@ TEST_CASE("a leaf the memo answers has the bits of the computed leaf (Tiger, ran
   auto engine = std::make_unique<Engine>();
   ParticleBelief<int, DefaultProfile::kMaxParticles> root;
 
-  static TabularPomdpArrays<2, 3, 2> tiger;
-  test::make_tiger(tiger);
-  static AliasEntry alias[3 * 2 * 2 + 3 * 2 * 2];
-  static double log_obs[3 * 2 * 2];
-  static std::uint32_t scratch_i[2];
-  static double scratch_v[2];
-  TabularGenerative model;
-  REQUIRE(model.build(tiger.view(), alias, log_obs, scratch_i, scratch_v) == Status::ok);
+  static const test::TabularProblem<2, 3, 2> tiger(test::kTiger);
+  const TabularGenerative& model = tiger.model;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    sample_root_from_b0(tiger.view(), 20, seed, root);
-    SparseParams p;
-    p.depth = 1;
-    p.obs_samples = 12;
-    p.particles = 20;
-    p.seed = seed;
-    compare_leaves(*engine, model, root, p);
+    sample_root_from_b0(tiger.storage.view(), 20, seed, root);
+    compare_leaves(*engine, model, root, test::sparse_params(1, 12, 20, seed));
   }
 
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const test::TabularProblem<6, 3, 4> problem(seed, 0.9);
     sample_root_from_b0(problem.storage.view(), 16, seed, root);
-    SparseParams p;
-    p.depth = 1;
-    p.obs_samples = 10;
-    p.particles = 16;
-    p.seed = seed * 7;
-    compare_leaves(*engine, problem.model, root, p);
+    compare_leaves(*engine, problem.model, root, test::sparse_params(1, 10, 16, seed * 7));
   }
 }

@@ -14,6 +14,7 @@
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
+#include "sparse_params.hpp"
 
 using namespace sextant;
 using namespace sextant::sparse;
@@ -38,14 +39,7 @@ struct Fixture {
 // Bitwise-equal doubles (without tripping -Wfloat-equal).
 using test::same;
 
-SparseParams small_params(int depth, int c, int n, std::uint64_t seed) {
-  SparseParams p;
-  p.depth = depth;
-  p.obs_samples = c;
-  p.particles = n;
-  p.seed = seed;
-  return p;
-}
+using test::sparse_params;
 
 }  // namespace
 
@@ -55,7 +49,7 @@ TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)" *
   Fixture f(12);
   for (int depth = 1; depth <= 3; ++depth) {
     for (bool leaf_expectation : {false, true}) {
-      SparseParams p = small_params(depth, 6, 12, 1000 + static_cast<std::uint64_t>(depth));
+      SparseParams p = sparse_params(depth, 6, 12, 1000 + static_cast<std::uint64_t>(depth));
       p.leaf_expectation = leaf_expectation;
       p.initial_original_fraction = 1.0;
       test::AllocationGuard guard;
@@ -80,7 +74,7 @@ TEST_CASE("adaptive at tau_Z equals full sparse sampling exactly (beacon)" *
 TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3" *
           SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   Fixture f(10);
-  SparseParams p = small_params(3, 5, 10, 77);
+  SparseParams p = sparse_params(3, 5, 10, 77);
   p.initial_original_fraction = 1.0;
   const Full::Result full = f.full->plan(f.model, f.root, p);
   for (int stored = 1; stored <= 3; ++stored) {
@@ -96,7 +90,7 @@ TEST_CASE("adaptive at tau_Z equals full with stored depths 1..3" *
 TEST_CASE("the same seed gives the same result; another seed another one" *
           SEXTANT_SKIP_ON_MCU("builds the DefaultProfile adaptive planner (16.0 MB, sizeof on x86-64) on the heap")) {
   Fixture f(20);
-  SparseParams p = small_params(2, 8, 20, 31);
+  SparseParams p = sparse_params(2, 8, 20, 31);
   const Adaptive::Result a1 = f.adaptive->plan(f.model, f.root, p);
   const Adaptive::Result a2 = f.adaptive->plan(f.model, f.root, p);
   p.seed = 32;

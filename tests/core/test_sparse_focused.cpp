@@ -18,6 +18,7 @@
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_default.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "sparse_params.hpp"
 #include "tabular_problem.hpp"
 #include "test_models.hpp"
 
@@ -32,15 +33,7 @@ using test::Tally;
 
 namespace {
 
-SparseParams params(int depth, int c, int n, std::uint64_t seed, bool leaf_expectation) {
-  SparseParams p;
-  p.depth = depth;
-  p.obs_samples = c;
-  p.particles = n;
-  p.seed = seed;
-  p.leaf_expectation = leaf_expectation;
-  return p;
-}
+using test::sparse_params;
 
 }  // namespace
 
@@ -66,9 +59,9 @@ TEST_CASE("focused bounds bracket the full planner's Q on the same samples (beac
     REQUIRE(beacon::sample_initial_belief(mission, 12, seed, root) == Status::ok);
     for (int depth = 1; depth <= 3; ++depth) {
       for (bool le : {false, true}) {
-        check_against_full(*focused, *full, model, root, params(depth, 6, 12, 100 * seed + 7, le), none, tally);
+        check_against_full(*focused, *full, model, root, sparse_params(depth, 6, 12, 100 * seed + 7, le), none, tally);
         const CountdownDeadline soon(static_cast<int>(seed % 5));
-        check_against_full(*focused, *full, model, root, params(depth, 6, 12, 100 * seed + 7, le), soon, tally);
+        check_against_full(*focused, *full, model, root, sparse_params(depth, 6, 12, 100 * seed + 7, le), soon, tally);
       }
     }
   }
@@ -89,27 +82,23 @@ TEST_CASE("focused bounds bracket the full planner's Q on random tabular POMDPs 
     const test::TabularProblem<4, 2, 3> problem(seed, 0.9);
     sample_root_from_b0(problem.storage.view(), 10, seed, root);
     for (int depth = 1; depth <= 3; ++depth) {
-      check_against_full(*focused, *full, problem.model, root, params(depth, 5, 10, seed * 31, false), none, tally);
+      check_against_full(*focused, *full, problem.model, root, sparse_params(depth, 5, 10, seed * 31, false), none,
+                         tally);
       const CountdownDeadline soon(static_cast<int>(seed % 4));
-      check_against_full(*focused, *full, problem.model, root, params(depth, 5, 10, seed * 31, false), soon, tally);
+      check_against_full(*focused, *full, problem.model, root, sparse_params(depth, 5, 10, seed * 31, false), soon,
+                         tally);
     }
   }
   MESSAGE("tabular: " << tally.certified << " of " << tally.sessions << " sessions certified");
   CHECK(tally.certified > 0);
 
-  static TabularPomdpArrays<2, 3, 2> tiger;
-  test::make_tiger(tiger);
-  static AliasEntry alias[3 * 2 * 2 + 3 * 2 * 2];
-  static double log_obs[3 * 2 * 2];
-  static std::uint32_t scratch_i[2];
-  static double scratch_v[2];
-  TabularGenerative model;
-  REQUIRE(model.build(tiger.view(), alias, log_obs, scratch_i, scratch_v) == Status::ok);
+  static const test::TabularProblem<2, 3, 2> tiger(test::kTiger);
+  const TabularGenerative& model = tiger.model;
   Tally tiger_tally;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    sample_root_from_b0(tiger.view(), 8, seed, root);
+    sample_root_from_b0(tiger.storage.view(), 8, seed, root);
     for (int depth = 1; depth <= 3; ++depth) {
-      check_against_full(*focused, *full, model, root, params(depth, 4, 8, seed, false), none, tiger_tally);
+      check_against_full(*focused, *full, model, root, sparse_params(depth, 4, 8, seed, false), none, tiger_tally);
     }
   }
   MESSAGE("Tiger: " << tiger_tally.certified << " of " << tiger_tally.sessions << " sessions certified");
@@ -126,16 +115,16 @@ TEST_CASE("the MCU-profile focused planner plans the default mission without hea
   const NoDeadline none;
   Tally tally;
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-    check_against_full(focused, full, model, root, params(3, 8, 32, seed, false), none, tally);
+    check_against_full(focused, full, model, root, sparse_params(3, 8, 32, seed, false), none, tally);
   }
   {
     test::AllocationGuard guard;
-    (void)focused.plan(model, root, params(3, 16, 32, 5, false));
+    (void)focused.plan(model, root, sparse_params(3, 16, 32, 5, false));
     CHECK(guard.allocations() == 0);
   }
   MESSAGE("MCU: " << tally.certified << " of " << tally.sessions << " sessions certified, workspace " << sizeof(focused)
                   << " bytes");
   CHECK(sizeof(focused) < 256 * 1024);
-  SparseParams too_many = params(3, 17, 32, 1, false);
+  SparseParams too_many = sparse_params(3, 17, 32, 1, false);
   CHECK(focused.plan(model, root, too_many).status == Status::invalid_argument);
 }

@@ -15,6 +15,7 @@
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "sparse_params.hpp"
 
 using namespace sextant;
 using namespace sextant::sparse;
@@ -76,14 +77,7 @@ struct Fixture {
 
 using test::same;
 
-SparseParams params(int depth, std::uint64_t seed) {
-  SparseParams p;
-  p.depth = depth;
-  p.obs_samples = 5;
-  p.particles = 12;
-  p.seed = seed;
-  return p;
-}
+SparseParams params(int depth, std::uint64_t seed) { return test::sparse_params(depth, 5, 12, seed); }
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "alloc_guard.hpp"
+#include "countdown_deadline.hpp"
 #include "sextant/base/deadline.hpp"
 #include "sextant/base/outcome.hpp"
 #include "sextant/base/status.hpp"
@@ -17,25 +18,14 @@
 
 namespace sextant::test {
 
-// Expires after `polls` reads: a deadline in the middle of a session,
-// reproducible on every target.
-class CountdownDeadline final : public Deadline {
- public:
-  explicit CountdownDeadline(int polls) : left_(polls) {}
-  bool expired() const override { return left_-- <= 0; }
-
- private:
-  mutable int left_;
-};
-
 struct Tally {
   int sessions = 0, certified = 0, deadline = 0;
 };
 
 // One session of each planner on the same samples; the invariants.
 template <typename Focused, typename Full, typename Model, typename Belief>
-void check_against_full(Focused& focused, Full& full, const Model& model, const Belief& root, const sparse::SparseParams& p,
-                        const Deadline& deadline, Tally& tally) {
+void check_against_full(Focused& focused, Full& full, const Model& model, const Belief& root,
+                        const sparse::SparseParams& p, const Deadline& deadline, Tally& tally) {
   const typename Full::Result f = full.plan(model, root, p);
   REQUIRE(f.outcome == Outcome::complete);
   typename Focused::Result r;

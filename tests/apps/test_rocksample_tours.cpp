@@ -168,6 +168,28 @@ TEST_CASE("the tour family's value is the best of its members, each run on the m
   CHECK(m.frontier_family_value(&exited, &kOne, 1, 1.0) == 0.0);
 }
 
+TEST_CASE("the family's bound is at least its best member's value from every state alone") {
+  const Model m(kMap78);
+  constexpr double kOne = 1.0;
+  int strictly_above = 0;
+  for (std::uint8_t x = 0; x < 7; ++x) {
+    for (std::uint8_t y = 0; y < 7; ++y) {
+      for (std::uint32_t rocks = 0; rocks < (1u << Model::kRocks); rocks += 7) {
+        const State s{x, y, static_cast<std::uint16_t>(rocks)};
+        const double value = m.frontier_family_value(&s, &kOne, 1, 1.0);
+        CAPTURE(x);
+        CAPTURE(y);
+        CAPTURE(rocks);
+        CHECK(m.frontier_family_bound(s) >= value);
+        strictly_above += m.frontier_family_bound(s) > value + 1e-9 ? 1 : 0;
+      }
+    }
+  }
+  CHECK(strictly_above > 0);  // the check steps cost the members something
+  const State exited{kExited, 0, 0xFF};
+  CHECK(m.frontier_family_bound(exited) == 0.0);
+}
+
 TEST_CASE("the empty tour is always east; a known-good rock on the way is worth its detour") {
   const Model m(kMap78);
   const State none{0, 3, 0};

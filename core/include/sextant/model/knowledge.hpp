@@ -98,6 +98,14 @@
 //       same requirements as for frontier policies hold (rewards that depend
 //       on the action); the focused planner bounds the option by the largest
 //       single-state value over the propagated particles, and by the floor.
+//
+//   double frontier_family_bound(const State& x) const;
+//       Optional, with a family: at least every member's V_pi(x) from the
+//       single state x, and cheaper than frontier_family_value(&x, ..., 1)
+//       (e.g. the value with everything known). The focused planner takes
+//       its largest over a node's propagated particles as the family's upper
+//       end at a leaf it has not built; without it, the family's own value
+//       of each particle alone.
 #include <cstddef>
 
 #include "sextant/model/generative_model.hpp"
@@ -134,6 +142,11 @@ concept HasFrontierFamily = requires(const M& m, const typename M::State* x, con
                                      double total) {
   { m.frontier_family_value(x, w, n, total) } -> std::convertible_to<double>;
   { m.frontier_family_floor() } -> std::convertible_to<double>;
+};
+
+template <typename M>
+concept HasFrontierFamilyBound = HasFrontierFamily<M> && requires(const M& m, const typename M::State& x) {
+  { m.frontier_family_bound(x) } -> std::convertible_to<double>;
 };
 
 // Either kind of leaf option beyond the actions: what needs rewards that

@@ -501,7 +501,12 @@ class FocusedSparsePlanner {
       constexpr double kOne = 1.0;
       double most = -std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < l.prop_size; ++i) {
-        const double v = m.frontier_family_value(&l.prop[i], &kOne, 1, 1.0);
+        double v = 0.0;
+        if constexpr (model::HasFrontierFamilyBound<Model>) {
+          v = m.frontier_family_bound(l.prop[i]);  // cheaper, and at least the family's value there
+        } else {
+          v = m.frontier_family_value(&l.prop[i], &kOne, 1, 1.0);
+        }
         most = v > most ? v : most;
       }
       const double floor = m.frontier_family_floor();

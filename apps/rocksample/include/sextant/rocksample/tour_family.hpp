@@ -150,6 +150,12 @@ class RockSampleWithTours : public RockSampleModel<K> {
   }
   double frontier_family_floor() const { return 0.0; }
 
+  // At least every member's value from x: with the rocks of x known, a member
+  // samples only good rocks, in some order, and exits, with check steps that
+  // earn nothing in between; V_known(x) is the best such order without them.
+  // A table lookup, where the family's own value of x alone is a programme.
+  double frontier_family_bound(const State& x) const { return this->known_value(x); }
+
  private:
   Cell rock_cell(int i) const { return this->map().rocks[i]; }
   bool west_of(int a, int b) const {

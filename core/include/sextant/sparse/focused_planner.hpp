@@ -33,6 +33,7 @@
 // the serial order, each task builds and bounds its own node (or writes its
 // leaf's value to its own slot), and the leaves are summed in child order, so
 // every number is the serial planner's.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -485,16 +486,23 @@ class FocusedSparsePlanner {
     const auto& l = e.level(k);
     const Model& m = e.model();
     if constexpr (model::HasFrontierPolicies<Model>) {
+      // The engine's cache of L_q, which the exact leaves of this node read too.
       const int count = m.frontier_policy_count();
-      for (int q = 0; q < count; ++q) {
-        double most = -std::numeric_limits<double>::infinity(), least = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < l.prop_size; ++i) {
-          const double v = m.frontier_policy_value(l.prop[i], q);
-          most = v > most ? v : most;
-          least = v < least ? v : least;
+      std::array<double, model::kMaxFrontierPolicies> most{}, least{};
+      most.fill(-std::numeric_limits<double>::infinity());
+      least.fill(std::numeric_limits<double>::infinity());
+      for (std::size_t i = 0; i < l.prop_size; ++i) {
+        const double* values = e.propagated_policy_values(k, i);
+        for (int q = 0; q < count; ++q) {
+          const auto qq = static_cast<std::size_t>(q);
+          most[qq] = values[q] > most[qq] ? values[q] : most[qq];
+          least[qq] = values[q] < least[qq] ? values[q] : least[qq];
         }
-        hi = most > hi ? most : hi;
-        lo = least > lo ? least : lo;
+      }
+      for (int q = 0; q < count; ++q) {
+        const auto qq = static_cast<std::size_t>(q);
+        hi = most[qq] > hi ? most[qq] : hi;
+        lo = least[qq] > lo ? least[qq] : lo;
       }
     }
     if constexpr (model::HasFrontierFamily<Model>) {

@@ -323,67 +323,6 @@ class SparseEngine {
     return v;
   }
 
-  // original_leaf's value for observation z (level k propagated by a);
-  // `failed`: every likelihood was zero (counted in weight_failures()).
-  LeafValue leaf_of(int k, int a, const Observation& z, double* per_action, bool& failed) {
-    Level& l = levels_[k];
-    std::array<double, kN>& lw = scratch_log_weights_;
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t m = 0; m < l.prop_size; ++m) {
-      const double prior = l.delta ? 0.0 : l.post.log_weight(m);
-      lw[m] = prior + model_->log_observation(z, l.prop[m], a);
-      if (lw[m] > top) top = lw[m];
-    }
-    failed = !std::isfinite(top);
-    if (failed) ++weight_failures_;
-    if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
-    // sum of w L_q(x), for each frontier policy q (none without them)
-    std::array<double, model::HasFrontierPolicies<Model> ? model::kMaxFrontierPolicies : 0> policy{};
-    double r[kA] = {};
-    double total = 0.0;
-    double terminal = 0.0;  // sum of w h(x) (non-state-only rewards; else inside prop_reward)
-    const int computed = state_only_ ? 1 : num_actions_;
-    for (std::size_t m = 0; m < l.prop_size; ++m) {
-      const double w = failed ? 1.0 : (std::isnan(lw[m]) ? 0.0 : std::exp(lw[m] - top));
-      total += w;
-      if (state_only_) {
-        r[0] += w * l.prop_reward[m];
-      } else {
-        for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
-        if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
-        if constexpr (model::HasFrontierPolicies<Model>) {
-          const double* values = policies_.row(m);
-          for (int q = 0; q < policies_.count; ++q) policy[static_cast<std::size_t>(q)] += w * values[q];
-        }
-        if constexpr (model::HasFrontierFamily<Model>) lw[m] = w;  // the family's weights, read below
-      }
-    }
-    LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-    for (int b = 0; b < computed; ++b) {
-      double rb = r[b] / total;
-      if constexpr (model::HasTerminalValue<Model>) {
-        if (!state_only_) rb += discount_ * (terminal / total);
-      }
-      v.max = rb > v.max ? rb : v.max;
-      v.min = rb < v.min ? rb : v.min;
-      if (per_action != nullptr) per_action[b] = rb;
-    }
-    if (per_action != nullptr) {
-      for (int b = computed; b < num_actions_; ++b) per_action[b] = per_action[0];
-    }
-    if constexpr (model::HasFrontierPolicies<Model>) {
-      for (int q = 0; q < policies_.count; ++q) {
-        const double vq = policy[static_cast<std::size_t>(q)] / total;
-        v.max = vq > v.max ? vq : v.max;
-        v.min = vq < v.min ? vq : v.min;
-      }
-    }
-    if constexpr (model::HasFrontierFamily<Model>) {
-      add_family(v, model_->frontier_family_value(l.prop.data(), lw.data(), l.prop_size, total));
-    }
-    return v;
-  }
-
   // max_a / min_a R(x_j, a) of simplified child j at the deepest level.
   // `per_action` (optional): R(x_j, b) for every action b.
   LeafValue simplified_leaf(int k, int a, int j, double* per_action = nullptr) {
@@ -496,6 +435,12 @@ class SparseEngine {
   int num_actions() const { return num_actions_; }
   bool state_only() const { return state_only_; }
   bool use_leaf_expectation() const { return params_.leaf_expectation && state_only_; }
+  // L_q of propagated particle m of level k, for every frontier policy q (the
+  // cache the leaves read, filled on first use after propagate_all(k, .)).
+  const double* propagated_policy_values(int k, std::size_t m) {
+    cache_policy_values(k);
+    return policies_.row(m);
+  }
   double discount() const { return discount_; }
   double inv_c() const { return inv_c_; }
   bool aborted() const { return aborted_; }
@@ -560,6 +505,67 @@ class SparseEngine {
     if (l.delta) return model_->apply(l.delta_state, a, l.noise[static_cast<std::size_t>(j)]);
     const std::size_t i = pick(k, j);
     return model_->apply(l.post.state(i), a, l.noise[i]);
+  }
+
+  // original_leaf's value for observation z (level k propagated by a);
+  // `failed`: every likelihood was zero (counted in weight_failures()).
+  LeafValue leaf_of(int k, int a, const Observation& z, double* per_action, bool& failed) {
+    Level& l = levels_[k];
+    std::array<double, kN>& lw = scratch_log_weights_;
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      const double prior = l.delta ? 0.0 : l.post.log_weight(m);
+      lw[m] = prior + model_->log_observation(z, l.prop[m], a);
+      if (lw[m] > top) top = lw[m];
+    }
+    failed = !std::isfinite(top);
+    if (failed) ++weight_failures_;
+    if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
+    // sum of w L_q(x), for each frontier policy q (none without them)
+    std::array<double, model::HasFrontierPolicies<Model> ? model::kMaxFrontierPolicies : 0> policy{};
+    double r[kA] = {};
+    double total = 0.0;
+    double terminal = 0.0;  // sum of w h(x) (non-state-only rewards; else inside prop_reward)
+    const int computed = state_only_ ? 1 : num_actions_;
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      const double w = failed ? 1.0 : (std::isnan(lw[m]) ? 0.0 : std::exp(lw[m] - top));
+      total += w;
+      if (state_only_) {
+        r[0] += w * l.prop_reward[m];
+      } else {
+        for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
+        if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
+        if constexpr (model::HasFrontierPolicies<Model>) {
+          const double* values = policies_.row(m);
+          for (int q = 0; q < policies_.count; ++q) policy[static_cast<std::size_t>(q)] += w * values[q];
+        }
+        if constexpr (model::HasFrontierFamily<Model>) lw[m] = w;  // the family's weights, read below
+      }
+    }
+    LeafValue v{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    for (int b = 0; b < computed; ++b) {
+      double rb = r[b] / total;
+      if constexpr (model::HasTerminalValue<Model>) {
+        if (!state_only_) rb += discount_ * (terminal / total);
+      }
+      v.max = rb > v.max ? rb : v.max;
+      v.min = rb < v.min ? rb : v.min;
+      if (per_action != nullptr) per_action[b] = rb;
+    }
+    if (per_action != nullptr) {
+      for (int b = computed; b < num_actions_; ++b) per_action[b] = per_action[0];
+    }
+    if constexpr (model::HasFrontierPolicies<Model>) {
+      for (int q = 0; q < policies_.count; ++q) {
+        const double vq = policy[static_cast<std::size_t>(q)] / total;
+        v.max = vq > v.max ? vq : v.max;
+        v.min = vq < v.min ? vq : v.min;
+      }
+    }
+    if constexpr (model::HasFrontierFamily<Model>) {
+      add_family(v, model_->frontier_family_value(l.prop.data(), lw.data(), l.prop_size, total));
+    }
+    return v;
   }
 
   std::array<Level, Profile::kMaxDepth + 1> levels_{};

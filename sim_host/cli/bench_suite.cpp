@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <tuple>
 
 #include "bench_stats.hpp"
 #include "cli_common.hpp"
@@ -93,9 +94,11 @@ int bench_suite(int argc, char** argv) {
       ->check(seed_value());
   app.add_option("--depth", o.depth, "tree depth of the sparse planners (and QMDP's lookahead + 1), in [1, 4]")
       ->check(CLI::Range(1, Profile::kMaxDepth));
-  app.add_option("--obs-samples", o.obs_samples, "C, in [1, 100]")->check(CLI::Range(1, Profile::kMaxObsSamples));
-  app.add_option("--particles", o.particles, "N, the planners' and the filter's particles, in [1, 100]")
-      ->check(CLI::Range(1, static_cast<int>(Profile::kMaxParticles)));
+  app.add_option("--obs-samples", o.obs_samples, "C, at least 1 and at most each problem's profile holds")
+      ->check(CLI::Range(1, kFlagMaxObsSamples));
+  app.add_option("--particles", o.particles,
+                 "N, the planners' and the filter's particles, at least 1 and at most each problem's profile holds")
+      ->check(CLI::Range(1, kFlagMaxParticles));
   app.add_option("--max-iterations", o.max_iterations, "the adaptive planner's iteration budget, in [0, 2000]")
       ->check(CLI::Range(0, Profile::kMaxIterations));
   app.add_option("--max-steps", o.max_steps, "the episode's step cap, in [1, 10000]")->check(CLI::Range(1, 10000));
@@ -111,6 +114,16 @@ int bench_suite(int argc, char** argv) {
       std::cerr << "bench suite: --problems: expected a comma-separated list of " << joined(available) << ", got '"
                 << name << "'" << (p != nullptr ? " (a problem that is not in the suite)" : "") << "\n";
       return kExitUsage;
+    }    // Every chosen problem's planners must hold the C and N asked for,
+    // checked before the first episode rather than at its problem's turn.
+    const ProfileCapacity& cap = p->capacity;
+    for (const auto& [flag, value, most] : {std::tuple{"--obs-samples", o.obs_samples, cap.obs_samples},
+                                            std::tuple{"--particles", o.particles, cap.particles}}) {
+      if (value > most) {
+        std::cerr << "bench suite: " << flag << ": at most " << most << " for problem " << name
+                  << " (its planner profile '" << cap.profile << "'), got " << value << "\n";
+        return kExitUsage;
+      }
     }
   }
   if (!planners_text.empty()) {

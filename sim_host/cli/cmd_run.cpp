@@ -62,6 +62,7 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
   if (choice.profile == beacon::host::ProfileKind::mcu) {
     config = beacon::McuFirmware::config();
   } else {
+    check_fits_profile<Profile>(o.obs_samples, o.particles);
     config.planner = to_params(o);
     config.filter_particles = o.particles;
   }

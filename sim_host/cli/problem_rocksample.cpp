@@ -138,9 +138,11 @@ SuiteProblem<Model> suite_problem(const Model& model) {
 
 // The baselines and the tree planners with always-east's leaf value (d = 2,
 // C = 4, the setting of docs/rocksample.md's first table), then the tree
-// planners with the tours at the leaves (rows "...+t"), at d = 1 and C = 100:
-// with the tours a deeper tree gains nothing, and many observation samples
-// make a check's value exact enough to rank it against a move.
+// planners with the tours at the leaves (rows "...+t"), at d = 1, C = 1000
+// and N = 256 (the exact belief): with the tours a deeper tree gains nothing,
+// and many observation samples make a check's value exact enough to rank it
+// against a move (the leaf memo computes at most two leaves per check,
+// whatever C).
 std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
   SuiteProblem<rocksample::RockSample78> east = suite_problem(model78(kEast));
   east.depth = 2;
@@ -150,7 +152,8 @@ std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
   tours.planner_suffix = "+t";
   tours.only_planners = {"adaptive", "full", "focused"};
   tours.depth = 1;
-  tours.obs_samples = 100;
+  tours.obs_samples = 1000;
+  tours.particles = static_cast<int>(1u << rocksample::RockSample78Tours::kRocks);
   const std::vector<SuiteRow> more = run_suite_problem<rocksample::RockSample78Tours, RockSampleProfile>(tours, o);
   rows.insert(rows.end(), more.begin(), more.end());
   return rows;

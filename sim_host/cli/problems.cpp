@@ -3,8 +3,14 @@
 #include <array>
 
 #include "cli_common.hpp"
+#include "sextant/precise_beacon/precise_beacon_profile.hpp"
+#include "sextant/rocksample/rocksample_profile.hpp"
 
 namespace sextant::cli {
+
+namespace {
+constexpr ProfileCapacity kRockSample = capacity_of<rocksample::RockSampleProfile>();
+}  // namespace
 
 std::span<const Problem> problems() {
   static constexpr std::array<Problem, 14> kTable = {{
@@ -21,23 +27,23 @@ std::span<const Problem> problems() {
        "LightDark1D with frontier policies at the leaves: walks into the light and home the tree may hand over to",
        "none (the model is fixed)", false, plan_lightdark_policies, run_lightdark_policies},
       {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
-       "none (the standard map)", false, plan_rocksample, run_rocksample, suite_rocksample},
+       "none (the standard map)", false, plan_rocksample, run_rocksample, suite_rocksample, nullptr, nullptr, kRockSample},
       {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",
-       false, plan_rocksample11, run_rocksample11},
+       false, plan_rocksample11, run_rocksample11, nullptr, nullptr, nullptr, kRockSample},
       {"rocksample-east", "RockSample(7, 8) with always-east's value at the leaves instead of the hindsight value",
-       "none (the standard map)", false, plan_rocksample_east, run_rocksample_east},
+       "none (the standard map)", false, plan_rocksample_east, run_rocksample_east, nullptr, nullptr, nullptr, kRockSample},
       {"rocksample11-east", "RockSample(11, 11) with always-east's value at the leaves", "none (the standard map)",
-       false, plan_rocksample11_east, run_rocksample11_east},
+       false, plan_rocksample11_east, run_rocksample11_east, nullptr, nullptr, nullptr, kRockSample},
       {"rocksample-tours",
        "RockSample(7, 8) whose leaves may hand over to the best tour that checks rocks at their cells and exits",
        "none (the standard map)", false, plan_rocksample_tours, run_rocksample_tours, nullptr, pil_rocksample_tours,
-       run_rocksample_tours_mcu},
+       run_rocksample_tours_mcu, kRockSample},
       {"rocksample11-tours", "RockSample(11, 11) with the tours at the leaves", "none (the standard map)", false,
-       plan_rocksample11_tours, run_rocksample11_tours},
+       plan_rocksample11_tours, run_rocksample11_tours, nullptr, nullptr, nullptr, kRockSample},
       {"precise-beacon",
        "precise beacon navigation (apps/precise_beacon): read a short-range beacon, then pass a narrow gap",
        "none (the layout is fixed)", false, plan_precise_beacon, run_precise_beacon, suite_precise_beacon,
-       pil_precise_beacon, run_precise_beacon_mcu},
+       pil_precise_beacon, run_precise_beacon_mcu, capacity_of<precise_beacon::PreciseBeaconProfile>()},
       {"lightdark2d",
        "light-dark in 2-D (apps/lightdark2d): read in a light band, then pass a wall's gap to a goal in the dark",
        "none (the layout is fixed)", false, plan_lightdark2d, run_lightdark2d, suite_lightdark2d},

@@ -20,6 +20,19 @@ struct ProblemInput {
   std::string pomdp;     // --pomdp FILE
 };
 
+// What a problem's planner profile holds of the flags --obs-samples and
+// --particles (listed by `sextant problems`; the commands refuse more with
+// check_fits_profile).
+struct ProfileCapacity {
+  std::string_view profile;
+  int obs_samples;
+  int particles;
+};
+template <typename P>
+constexpr ProfileCapacity capacity_of() {
+  return {P::kName, P::kMaxObsSamples, static_cast<int>(P::kMaxParticles)};
+}
+
 struct Problem {
   std::string_view name;
   std::string_view summary;
@@ -41,6 +54,7 @@ struct Problem {
   // `sextant run --profile mcu`: the image's settings in process, the same
   // actions as pil_model for the same seed; nullptr: run takes the planner flags only.
   int (*run_model_mcu)(const ProblemInput& input, const SparseCliOptions& options, int steps) = nullptr;
+  ProfileCapacity capacity = capacity_of<Profile>();
 };
 
 std::span<const Problem> problems();

@@ -18,10 +18,13 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   auto* planner = app.add_option("--planner", o.planner, names)->check(CLI::IsMember(planning::sparse_planner_names()));
   if (planner_required) planner->required();
   app.add_option("--depth", o.depth, "observation levels below the root (d)")->check(CLI::Range(1, Profile::kMaxDepth));
-  app.add_option("--obs-samples", o.obs_samples, "observation samples per propagated node (C, the paper's K)")
-      ->check(CLI::Range(1, Profile::kMaxObsSamples));
-  app.add_option("--particles", o.particles, "particles per belief (N)")
-      ->check(CLI::Range(1, static_cast<int>(Profile::kMaxParticles)));
+  app.add_option("--obs-samples", o.obs_samples,
+                 "observation samples per propagated node (C, the paper's K), at least 1 and at most the "
+                 "problem's profile holds (`sextant problems` lists it)")
+      ->check(CLI::Range(1, kFlagMaxObsSamples));
+  app.add_option("--particles", o.particles,
+                 "particles per belief (N), at least 1 and at most the problem's profile holds (`sextant problems`)")
+      ->check(CLI::Range(1, kFlagMaxParticles));
   app.add_option("--strategy", o.strategy,
                  "topology refinement: gap (default: the bound overlap) | random (the paper's experiments)")
       ->check(CLI::IsMember({"random", "gap"}));
@@ -52,6 +55,12 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
                "instead of C sampled children (speeds up both planners)");
   add_threads_option(app, o.threads);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
+}
+
+void check_capacity(const char* flag, int value, int capacity, const char* profile) {
+  if (value <= capacity) return;
+  throw UsageError(std::string(flag) + ": at most " + std::to_string(capacity) + " for this problem (its planner profile '" +
+                   profile + "'), got " + std::to_string(value));
 }
 
 void add_threads_option(CLI::App& app, int& threads) {

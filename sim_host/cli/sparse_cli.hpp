@@ -50,6 +50,24 @@ sparse::SparseParams to_params(const SparseCliOptions& o);
 using Profile = sparse::DefaultProfile;
 using SparseResult = sparse::SparseResult<Profile::kMaxActions>;
 
+// The flags --obs-samples and --particles are range-checked when parsed only
+// against what any planner profile can hold (kFlagMaxObsSamples,
+// kFlagMaxParticles): each problem's profile sets its own capacities
+// (RockSample's holds far more observation samples than the default one), so
+// the problem's command checks them with fits_profile<P> once the problem is
+// known.
+inline constexpr int kFlagMaxObsSamples = 1000000;
+inline constexpr int kFlagMaxParticles = static_cast<int>(sparse::kPickParticleLimit);
+
+// UsageError naming the flag, the profile and its capacity when C or N
+// exceeds what profile P holds.
+void check_capacity(const char* flag, int value, int capacity, const char* profile);
+template <typename P>
+void check_fits_profile(int obs_samples, int particles) {
+  check_capacity("--obs-samples", obs_samples, P::kMaxObsSamples, P::kName);
+  check_capacity("--particles", particles, static_cast<int>(P::kMaxParticles), P::kName);
+}
+
 // A deadline on the steady clock.
 class SteadyDeadline final : public Deadline {
  public:

@@ -18,6 +18,31 @@ json_get 'all(set(p) >= {"name", "summary", "inputs", "commands"} for p in d["pr
 json_get '[p["commands"] for p in d["problems"] if p["name"] == "beacon"][0] == ["plan", "run", "pil"]' \
   | grep -q True || fail "beacon flies missions"
 
+# Each problem's planner profile sets how many observation samples and
+# particles its commands take: listed, and anything larger is a usage error
+# that names the flag and the profile, on every command that plans.
+json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "tiger"][0] == ("default", 100, 100)' \
+  | grep -q True || fail "tiger's capacity"
+json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "rocksample-tours"][0] == ("rocksample", 1000, 2048)' \
+  | grep -q True || fail "rocksample-tours' capacity"
+expect_exit 2 plan --problem tiger --planner full --obs-samples 101
+expect_contains "$SCRATCH/err" "--obs-samples: at most 100"
+expect_contains "$SCRATCH/err" "'default'"
+expect_exit 2 run --problem lightdark --planner full --particles 101
+expect_contains "$SCRATCH/err" "--particles: at most 100"
+expect_exit 2 run --planner full --particles 101 --steps 1
+expect_contains "$SCRATCH/err" "--particles: at most 100"
+expect_exit 2 plan --problem rocksample-tours --planner full --obs-samples 1001
+expect_contains "$SCRATCH/err" "--obs-samples: at most 1000"
+expect_contains "$SCRATCH/err" "'rocksample'"
+expect_exit 2 bench suite --problems tiger --obs-samples 101
+expect_contains "$SCRATCH/err" "at most 100 for problem tiger"
+expect_exit 2 plan --problem tiger --planner full --particles 70000
+expect_contains "$SCRATCH/err" "--particles"
+# RockSample's profile takes C = 1000 on the exact belief (N = 256).
+expect_exit 0 plan --problem rocksample-tours --planner full --depth 1 --obs-samples 1000 --particles 256 --json
+[[ "$(json_get 'd["heap_allocations"]')" == 0 ]] || fail "rocksample-tours at C = 1000: planning allocated"
+
 # Beacon is the default: the same session with or without --problem beacon.
 for planner in full adaptive; do
   expect_exit 0 plan --planner "$planner" "${small[@]}" --json

@@ -36,13 +36,13 @@ struct ConfigurationDraw78 {
 
 // The capacities for the tours' setting: a tree of depth 1 (the tours look
 // beyond it, and a deeper tree gains nothing with them: docs/rocksample.md),
-// up to 100 observation samples and 100 particles, 13 actions. The tree is
-// the root and its leaves, so the pool holds little.
+// up to 1000 observation samples and the 256 particles of the exact belief,
+// 13 actions. The tree is the root and its leaves, so the pool holds little.
 struct RockSampleMcuProfile {
   static constexpr int kMaxDepth = 1;
   static constexpr int kMaxActions = 13;
-  static constexpr int kMaxObsSamples = 100;
-  static constexpr std::size_t kMaxParticles = 100;
+  static constexpr int kMaxObsSamples = 1000;
+  static constexpr std::size_t kMaxParticles = kConfigurations78;
   static constexpr int kMaxStoredDepth = 1;
   static constexpr std::size_t kMaxPoolNodes = 64;
   static constexpr int kMaxIterations = 200;
@@ -50,11 +50,12 @@ struct RockSampleMcuProfile {
 };
 static_assert(sparse::fits_sparse_engine<RockSampleMcuProfile>());
 
-// MCU: the adaptive planner with d = 1, C = 100, N = 100 (the suite's "+t"
-// rows), 200 iterations, and a filter of the 256 configurations. Of a node's
-// 100 leaves at most two are computed (a move observes "none", a check one of
-// two readings; sparse/leaf_memo.hpp), so a session takes a few million
-// instructions on the M7 (docs/rocksample.md, "On the boards").
+// MCU: the adaptive planner with d = 1, C = 1000 on the exact belief
+// (N = 256; the suite's "+t" rows), 200 iterations, and a filter of the 256
+// configurations. Of a node's 1000 leaves at most two are computed (a move
+// observes "none", a check one of two readings; sparse/leaf_memo.hpp), so a
+// session takes under ten million instructions on the M7 (docs/rocksample.md,
+// "On the boards").
 struct McuFirmware
     : firmware::AdaptiveModelFirmware<RockSample78ToursOnMap, ConfigurationDraw78, RockSampleMcuProfile> {
   static constexpr std::size_t kMaxFilterParticles = kConfigurations78;
@@ -63,8 +64,8 @@ struct McuFirmware
     firmware::MissionConfig c;
     c.filter_particles = static_cast<int>(kConfigurations78);
     c.planner.depth = 1;
-    c.planner.obs_samples = 100;
-    c.planner.particles = 100;
+    c.planner.obs_samples = 1000;
+    c.planner.particles = static_cast<int>(kConfigurations78);
     c.planner.max_iterations = 200;
     return c;
   }

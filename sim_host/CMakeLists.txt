@@ -32,6 +32,7 @@ add_library(sextant_host STATIC
   cli/painted_stack.cpp
   cli/plan_instructions.cpp
   cli/problem_beacon.cpp
+  cli/problem_laser_tag.cpp
   cli/problem_lightdark.cpp
   cli/problem_lightdark2d.cpp
   cli/problem_precise_beacon.cpp
@@ -56,6 +57,8 @@ target_link_libraries(sextant_host PUBLIC sextant_app_lightdark)
 target_link_libraries(sextant_host PUBLIC sextant_app_precise_beacon)
 # Light-dark in two dimensions (problem_lightdark2d.cpp).
 target_link_libraries(sextant_host PUBLIC sextant_app_lightdark2d)
+# Laser Tag (problem_laser_tag.cpp).
+target_link_libraries(sextant_host PUBLIC sextant_app_laser_tag)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sextant_host PUBLIC CLI11::CLI11)
 endif()

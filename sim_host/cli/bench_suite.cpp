@@ -114,7 +114,7 @@ int bench_suite(int argc, char** argv) {
       std::cerr << "bench suite: --problems: expected a comma-separated list of " << joined(available) << ", got '"
                 << name << "'" << (p != nullptr ? " (a problem that is not in the suite)" : "") << "\n";
       return kExitUsage;
-    }    // Every chosen problem's planners must hold the C and N asked for,
+    }  // Every chosen problem's planners must hold the C and N asked for,
     // checked before the first episode rather than at its problem's turn.
     const ProfileCapacity& cap = p->capacity;
     for (const auto& [flag, value, most] : {std::tuple{"--obs-samples", o.obs_samples, cap.obs_samples},

@@ -30,11 +30,12 @@ int cmd_problems(int argc, char** argv) {
     return kExitOk;
   }
   for (const Problem& p : problems()) {
-    std::printf("%-10s %s\n%-10s   input: %s; commands: plan%s\n%-10s   planner profile %s: --obs-samples <= %d, "
-                "--particles <= %d\n",
-                std::string(p.name).c_str(), std::string(p.summary).c_str(), "", std::string(p.inputs).c_str(),
-                p.closed_loop || p.pil_model != nullptr ? ", run, pil" : (p.run_model != nullptr ? ", run" : ""), "",
-                std::string(p.capacity.profile).c_str(), p.capacity.obs_samples, p.capacity.particles);
+    std::printf(
+        "%-10s %s\n%-10s   input: %s; commands: plan%s\n%-10s   planner profile %s: --obs-samples <= %d, "
+        "--particles <= %d\n",
+        std::string(p.name).c_str(), std::string(p.summary).c_str(), "", std::string(p.inputs).c_str(),
+        p.closed_loop || p.pil_model != nullptr ? ", run, pil" : (p.run_model != nullptr ? ", run" : ""), "",
+        std::string(p.capacity.profile).c_str(), p.capacity.obs_samples, p.capacity.particles);
   }
   return kExitOk;
 }

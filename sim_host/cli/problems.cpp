@@ -3,6 +3,7 @@
 #include <array>
 
 #include "cli_common.hpp"
+#include "sextant/laser_tag/laser_tag_profile.hpp"
 #include "sextant/precise_beacon/precise_beacon_profile.hpp"
 #include "sextant/rocksample/rocksample_profile.hpp"
 
@@ -13,7 +14,7 @@ constexpr ProfileCapacity kRockSample = capacity_of<rocksample::RockSampleProfil
 }  // namespace
 
 std::span<const Problem> problems() {
-  static constexpr std::array<Problem, 14> kTable = {{
+  static constexpr std::array<Problem, 15> kTable = {{
       {"beacon", "beacon navigation: localise from beacon readings, avoid obstacles, reach the goal (the default)",
        "--scenario FILE (default: the built-in mission)", true, plan_beacon},
       {"tabular", "a discrete POMDP from a Cassandra .POMDP file, through its generative model",
@@ -27,11 +28,13 @@ std::span<const Problem> problems() {
        "LightDark1D with frontier policies at the leaves: walks into the light and home the tree may hand over to",
        "none (the model is fixed)", false, plan_lightdark_policies, run_lightdark_policies},
       {"rocksample", "RockSample(7, 8) (apps/rocksample): check rocks from afar, sample the good ones, exit east",
-       "none (the standard map)", false, plan_rocksample, run_rocksample, suite_rocksample, nullptr, nullptr, kRockSample},
+       "none (the standard map)", false, plan_rocksample, run_rocksample, suite_rocksample, nullptr, nullptr,
+       kRockSample},
       {"rocksample11", "RockSample(11, 11) (apps/rocksample): the larger standard map", "none (the standard map)",
        false, plan_rocksample11, run_rocksample11, nullptr, nullptr, nullptr, kRockSample},
       {"rocksample-east", "RockSample(7, 8) with always-east's value at the leaves instead of the hindsight value",
-       "none (the standard map)", false, plan_rocksample_east, run_rocksample_east, nullptr, nullptr, nullptr, kRockSample},
+       "none (the standard map)", false, plan_rocksample_east, run_rocksample_east, nullptr, nullptr, nullptr,
+       kRockSample},
       {"rocksample11-east", "RockSample(11, 11) with always-east's value at the leaves", "none (the standard map)",
        false, plan_rocksample11_east, run_rocksample11_east, nullptr, nullptr, nullptr, kRockSample},
       {"rocksample-tours",
@@ -51,6 +54,9 @@ std::span<const Problem> problems() {
        "light-dark in 2-D with frontier policies at the leaves: walks into the light and through the gap",
        "none (the layout is fixed)", false, plan_lightdark2d_policies, run_lightdark2d_policies, nullptr,
        pil_lightdark2d, run_lightdark2d_mcu},
+      {"laser-tag", "Laser Tag (apps/laser_tag): find and tag an opponent that runs away, from eight noisy laser beams",
+       "none (the map is fixed)", false, plan_laser_tag, run_laser_tag, suite_laser_tag, nullptr, nullptr,
+       capacity_of<laser_tag::LaserTagProfile>()},
   }};
   return kTable;
 }

@@ -73,6 +73,9 @@ const Problem& closed_loop_problem(const std::string& name, const char* command,
 
 // The entries (one file each).
 int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
+int plan_laser_tag(const ProblemInput& input, const SparseCliOptions& options);
+int run_laser_tag(const ProblemInput& input, const SparseCliOptions& options, int steps);
+std::vector<SuiteRow> suite_laser_tag(const SuiteOptions& options);
 int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample(const ProblemInput& input, const SparseCliOptions& options);

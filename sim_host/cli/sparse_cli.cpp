@@ -59,8 +59,8 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
 
 void check_capacity(const char* flag, int value, int capacity, const char* profile) {
   if (value <= capacity) return;
-  throw UsageError(std::string(flag) + ": at most " + std::to_string(capacity) + " for this problem (its planner profile '" +
-                   profile + "'), got " + std::to_string(value));
+  throw UsageError(std::string(flag) + ": at most " + std::to_string(capacity) +
+                   " for this problem (its planner profile '" + profile + "'), got " + std::to_string(value));
 }
 
 void add_threads_option(CLI::App& app, int& threads) {
@@ -201,26 +201,20 @@ std::string result_text_for(const std::string& planner, const sparse::SparseResu
   return s.str();
 }
 
-template nlohmann::json result_json_for<Profile::kMaxActions>(
-    const std::string&, const sparse::SparseResult<Profile::kMaxActions>&,
-    std::span<const sparse::IterationRecord<Profile::kMaxActions>>, const std::vector<double>&, double,
-    const sparse::SparseParams&);
-template std::string result_text_for<Profile::kMaxActions>(
-    const std::string&, const sparse::SparseResult<Profile::kMaxActions>&,
-    std::span<const sparse::IterationRecord<Profile::kMaxActions>>, const std::vector<double>&, double,
-    const sparse::SparseParams&);
-template nlohmann::json result_json_for<16>(const std::string&, const sparse::SparseResult<16>&,
-                                            std::span<const sparse::IterationRecord<16>>, const std::vector<double>&,
-                                            double, const sparse::SparseParams&);
-template std::string result_text_for<16>(const std::string&, const sparse::SparseResult<16>&,
-                                         std::span<const sparse::IterationRecord<16>>, const std::vector<double>&,
-                                         double, const sparse::SparseParams&);
-// Precise beacon navigation's 9 actions (precise_beacon_profile.hpp).
-template nlohmann::json result_json_for<9>(const std::string&, const sparse::SparseResult<9>&,
-                                           std::span<const sparse::IterationRecord<9>>, const std::vector<double>&,
-                                           double, const sparse::SparseParams&);
-template std::string result_text_for<9>(const std::string&, const sparse::SparseResult<9>&,
-                                        std::span<const sparse::IterationRecord<9>>, const std::vector<double>&, double,
-                                        const sparse::SparseParams&);
+// The printers for each action count a profile has: the default profile's
+// 4, Laser Tag's 5, precise beacon's 9 and RockSample's 16
+// (apps/*/include/sextant/*/*_profile.hpp).
+#define SEXTANT_RESULT_PRINTERS(A)                                                                                    \
+  template nlohmann::json result_json_for<A>(const std::string&, const sparse::SparseResult<A>&,                      \
+                                             std::span<const sparse::IterationRecord<A>>, const std::vector<double>&, \
+                                             double, const sparse::SparseParams&);                                    \
+  template std::string result_text_for<A>(const std::string&, const sparse::SparseResult<A>&,                         \
+                                          std::span<const sparse::IterationRecord<A>>, const std::vector<double>&,    \
+                                          double, const sparse::SparseParams&);
+SEXTANT_RESULT_PRINTERS(Profile::kMaxActions)
+SEXTANT_RESULT_PRINTERS(5)
+SEXTANT_RESULT_PRINTERS(9)
+SEXTANT_RESULT_PRINTERS(16)
+#undef SEXTANT_RESULT_PRINTERS
 
 }  // namespace sextant::cli

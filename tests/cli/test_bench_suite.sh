@@ -38,6 +38,7 @@ for planner in adaptive full focused qmdp open-loop random; do
   expect_contains "$SCRATCH/out" "| precise-beacon | $planner |"
   expect_contains "$SCRATCH/out" "| rocksample | $planner |"
   expect_contains "$SCRATCH/out" "| lightdark2d | $planner |"
+  expect_contains "$SCRATCH/out" "| laser-tag | $planner |"
 done
 for planner in adaptive+t full+t focused+t; do expect_contains "$SCRATCH/out" "| rocksample | $planner |"; done
 for planner in adaptive+h qmdp+h open-loop+h adaptive+p full+p focused+p; do expect_contains "$SCRATCH/out" "| lightdark | $planner |"; done
@@ -57,7 +58,8 @@ assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in pl
     ("lightdark", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p", "focused+p"]] + [
     ("rocksample", q) for q in planners + ["adaptive+t", "full+t", "focused+t"]] + [
     ("precise-beacon", q) for q in planners] + [
-    ("lightdark2d", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p", "focused+p"]], rows
+    ("lightdark2d", q) for q in planners + ["adaptive+h", "qmdp+h", "open-loop+h", "adaptive+p", "full+p", "focused+p"]] + [
+    ("laser-tag", q) for q in planners], rows
 keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
         "max_steps"}
@@ -78,6 +80,11 @@ for r in rows:
     if r["problem"] == "rocksample":
         # The exit ends an episode; no success is defined.
         assert r["success_rate"] is None and 1 <= r["mean_steps"] <= 8
+        continue
+    if r["problem"] == "laser-tag":
+        # The tag ends an episode and is its success; a return is at least
+        # 8 steps' worth of -10 and at most one tag's +10.
+        assert 0 <= r["success_rate"] <= 1 and 1 <= r["mean_steps"] <= 8 and -80 <= r["mean_return"] <= 10
         continue
     if r["problem"] == "lightdark":
         assert 0 <= r["success_rate"] <= 1 and 1 <= r["mean_steps"] <= 8

@@ -49,10 +49,10 @@
 #include <cstdint>
 #include <limits>
 
+#include "sextant/base/portable_math.hpp"
 #include "sextant/base/random.hpp"
 #include "sextant/model/generative_model.hpp"
 #include "sextant/model/knowledge.hpp"
-#include "sextant/rocksample/portable_math.hpp"
 #include "sextant/rocksample/rocksample_map.hpp"
 
 namespace sextant::rocksample {

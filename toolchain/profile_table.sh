@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The size and time table per firmware profile of docs/targets.md: for each
 # Cortex-M7 image of a cortex-m7 build tree (beacon, tiger, lightdark,
-# lightdark2d, precise_beacon, rocksample, each with the profile the tree was
+# lightdark2d, precise_beacon, rocksample, laser_tag, each with the profile the tree was
 # configured with), its flash (text + data) and
 # RAM (data + bss + the stack reserve, arm-none-eabi-size), the stack it used
 # (the image's own report), the instructions of its planning sessions under
@@ -11,8 +11,9 @@
 # JSON gives the median and maximum of each mission's sessions, and
 # lightdark2d flies `--problem lightdark2d-policies` up to 50 steps and
 # precise_beacon `--problem precise-beacon` up to 40, which end at the goal
-# or a collision, and rocksample `--problem rocksample-tours` up to 100,
-# which end at the exit.
+# or a collision, rocksample `--problem rocksample-tours` up to 100,
+# which end at the exit, and laser_tag `--problem laser-tag` up to 100,
+# which end at the tag.
 #   toolchain/profile_table.sh SEXTANT M7_BUILD_DIR
 # e.g. toolchain/profile_table.sh build/host-release/sextant build/cortex-m7
 set -euo pipefail
@@ -31,7 +32,7 @@ seeds=30
 images=(beacon:sextant_firmware_mps2_an500.elf tiger:sextant_firmware_mps2_an500_tiger.elf
   lightdark:sextant_firmware_mps2_an500_lightdark.elf lightdark2d-policies:sextant_firmware_mps2_an500_lightdark2d.elf
   precise-beacon:sextant_firmware_mps2_an500_precise_beacon.elf
-  rocksample-tours:sextant_firmware_mps2_an500_rocksample.elf)
+  rocksample-tours:sextant_firmware_mps2_an500_rocksample.elf laser-tag:sextant_firmware_mps2_an500_laser_tag.elf)
 for entry in "${images[@]}"; do
   problem=${entry%%:*}
   image=$build/${entry#*:}
@@ -45,6 +46,7 @@ for entry in "${images[@]}"; do
     [ "$problem" = lightdark2d-policies ] && steps=50
     [ "$problem" = precise-beacon ] && steps=40
     [ "$problem" = rocksample-tours ] && steps=100
+    [ "$problem" = laser-tag ] && steps=100
     for s in $(seq 1 $seeds); do
       "$sextant" pil --problem "$problem" --target mps2-an500 --firmware "$image" --seed "$s" --steps $steps --json \
         2>"$scratch/$problem.$s.err"
@@ -58,7 +60,8 @@ scratch, reserve, seeds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 print("| image, profile | flash (text + data) | RAM (data + bss + stack reserve) | stack used | "
       "instructions per session: median | max | goal without collision | mean reward |")
 print("|---|---|---|---|---|---|---|---|")
-for problem in ("beacon", "tiger", "lightdark", "lightdark2d-policies", "precise-beacon", "rocksample-tours"):
+for problem in ("beacon", "tiger", "lightdark", "lightdark2d-policies", "precise-beacon", "rocksample-tours",
+                "laser-tag"):
     text, data, bss = (int(x) for x in open(f"{scratch}/{problem}.size").read().split()[:3])
     ram = data + bss + reserve
     if problem == "beacon":
@@ -82,9 +85,12 @@ for problem in ("beacon", "tiger", "lightdark", "lightdark2d-policies", "precise
         # positive means the goal.
         events = problem in ("lightdark2d-policies", "precise-beacon")
         goal = f"{sum(r['total_reward'] > 0 for r in runs)}/{len(runs)}" if events else "-"
+        if problem == "laser-tag":  # the tag ends a mission: the goal column counts the tagged ones
+            goal = f"{sum(r['steps'] < 100 for r in runs)}/{len(runs)}"
         reward = sum(r["total_reward"] for r in runs) / len(runs)
     print(f"| {problem}, {profile} | {text + data:,} B | {ram:,} B = {100 * ram / 524288:.0f}% of 512 KiB "
           f"| {stack:,} of {reserve:,} B | {median} | {top} | {goal} | {reward:.2f} |")
 print(f"(seeds 1-{seeds}, no sensor faults; beacon: the default mission of 10 steps; tiger and lightdark: "
-      "10 steps each; lightdark2d-policies: up to 50 steps, precise-beacon: up to 40, to the goal or a collision; rocksample-tours: up to 100, to the exit)")
+      "10 steps each; lightdark2d-policies: up to 50 steps, precise-beacon: up to 40, to the goal or a collision; rocksample-tours: up to 100, to the exit; "
+      "laser-tag: up to 100, to the tag)")
 PY

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "model_pil.hpp"
 #include "model_run.hpp"
 #include "plan_session.hpp"
 #include "problems.hpp"
+#include "sextant/laser_tag/firmware_profiles.hpp"
 #include "sextant/laser_tag/laser_tag_model.hpp"
 #include "sextant/laser_tag/laser_tag_profile.hpp"
 #include "suite_runner.hpp"
@@ -32,27 +34,7 @@ const LaserTagWithKnownValue& model() {
   return m;
 }
 
-constexpr std::uint64_t kRobotKey = 0x1A5E7A6ull;
-
-// The start of seed s: the robot's cell a function of the seed alone (the
-// robot knows it, so every particle of its belief and the truth share it),
-// the opponent's cell draw i of the stream given: draw 0 of the world's
-// stream is the true opponent, the draws of the filter's stream the belief.
-struct StartDraw {
-  LtState operator()(const RandomStream& stream, std::uint32_t i) const {
-    const RandomStream robot(stream.seed(), kRobotKey, Purpose::world);
-    const laser_tag::Cell r =
-        laser_tag::LaserTagModel::free_cell(static_cast<int>(robot.below(0, laser_tag::kFreeCells)));
-    const laser_tag::Cell o =
-        laser_tag::LaserTagModel::free_cell(static_cast<int>(stream.below(i, laser_tag::kFreeCells)));
-    LtState x;
-    x.rx = static_cast<std::uint8_t>(r.x);
-    x.ry = static_cast<std::uint8_t>(r.y);
-    x.ox = static_cast<std::uint8_t>(o.x);
-    x.oy = static_cast<std::uint8_t>(o.y);
-    return x;
-  }
-};
+using laser_tag::StartDraw;
 
 constexpr std::uint64_t kStartKey = 0x1A5E75Dull;
 
@@ -76,6 +58,21 @@ int run_laser_tag(const ProblemInput& input, const SparseCliOptions& o, int step
   const LtState truth = StartDraw{}(RandomStream(o.seed, kStartKey, Purpose::world), 0);
   return run_model_mission<LaserTagWithKnownValue, StartDraw, LaserTagProfile>("laser-tag", model(), StartDraw{}, truth,
                                                                                o, steps);
+}
+
+// `run --profile mcu`: what the laser_tag image runs (laser_tag::McuFirmware),
+// in process, from the same start; the planner flags do not apply.
+int run_laser_tag_mcu(const ProblemInput& input, const SparseCliOptions& o, int steps) {
+  refuse_inputs(input);
+  const LtState truth = StartDraw{}(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return run_firmware_profile<laser_tag::McuFirmware>("laser-tag", model(), StartDraw{}, truth, o, steps);
+}
+
+// `pil --problem laser-tag`: the laser_tag image behind the link, the model's world on the host.
+int pil_laser_tag(const ProblemInput& input, const PilOptions& o) {
+  refuse_inputs(input);
+  const LtState truth = StartDraw{}(RandomStream(o.seed, kStartKey, Purpose::world), 0);
+  return pil_model_mission<laser_tag::McuFirmware>("laser-tag", "laser_tag", model(), truth, o);
 }
 
 // The suite's Laser Tag: episodes of at most 100 steps from a start drawn by

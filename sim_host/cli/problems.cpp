@@ -55,8 +55,8 @@ std::span<const Problem> problems() {
        "none (the layout is fixed)", false, plan_lightdark2d_policies, run_lightdark2d_policies, nullptr,
        pil_lightdark2d, run_lightdark2d_mcu},
       {"laser-tag", "Laser Tag (apps/laser_tag): find and tag an opponent that runs away, from eight noisy laser beams",
-       "none (the map is fixed)", false, plan_laser_tag, run_laser_tag, suite_laser_tag, nullptr, nullptr,
-       capacity_of<laser_tag::LaserTagProfile>()},
+       "none (the map is fixed)", false, plan_laser_tag, run_laser_tag, suite_laser_tag, pil_laser_tag,
+       run_laser_tag_mcu, capacity_of<laser_tag::LaserTagProfile>()},
   }};
   return kTable;
 }

@@ -76,6 +76,8 @@ int plan_beacon(const ProblemInput& input, const SparseCliOptions& options);
 int plan_laser_tag(const ProblemInput& input, const SparseCliOptions& options);
 int run_laser_tag(const ProblemInput& input, const SparseCliOptions& options, int steps);
 std::vector<SuiteRow> suite_laser_tag(const SuiteOptions& options);
+int run_laser_tag_mcu(const ProblemInput& input, const SparseCliOptions& options, int steps);
+int pil_laser_tag(const ProblemInput& input, const PilOptions& options);
 int plan_tabular(const ProblemInput& input, const SparseCliOptions& options);
 int plan_tiger(const ProblemInput& input, const SparseCliOptions& options);
 int plan_rocksample(const ProblemInput& input, const SparseCliOptions& options);

@@ -10,7 +10,7 @@ source "$(dirname "$0")/lib.sh"
 small=(--depth 2 --obs-samples 3 --particles 40 --seed 2)
 
 expect_exit 0 problems --json
-json_get '[(p["profile"], p["max_particles"], p["commands"]) for p in d["problems"] if p["name"] == "laser-tag"][0] == ("laser-tag", 1000, ["plan", "run"])' \
+json_get '[(p["profile"], p["max_particles"], p["commands"]) for p in d["problems"] if p["name"] == "laser-tag"][0] == ("laser-tag", 1000, ["plan", "run", "pil"])' \
   | grep -q True || fail "laser-tag: not listed with its profile"
 
 for planner in full adaptive focused; do

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # sextant pil --problem tiger (and lightdark, lightdark2d-policies,
-# precise-beacon, rocksample-tours): the problem's image (next to this
+# precise-beacon, rocksample-tours, laser-tag): the problem's image (next to this
 # sextant) flies on a world that is the model, on the host, and gives the
 # actions of the same mission in process with the image's settings (run
 # --profile mcu); an image of another application is refused before any
@@ -56,6 +56,8 @@ pil_matches_run precise-beacon precise_beacon 2 6
 # RockSample(7, 8) with its tours: 13 actions, a reading that is an int, a
 # filter of the 256 rock configurations.
 pil_matches_run rocksample-tours rocksample 3 6
+# Laser Tag: 5 actions, a reading of eight bytes, a filter of 200 particles.
+pil_matches_run laser-tag laser_tag 2 6
 
 # Every action is one of Tiger's three, and a planned cycle was timed by the image.
 expect_exit 0 pil --problem tiger --target native --seed 2 --steps 6 --json
@@ -78,6 +80,6 @@ expect_exit 2 pil --problem tabular --target native
 expect_contains "$SCRATCH/err" "problems with one: beacon, tiger, lightdark"
 # sextant problems lists pil among tiger's commands.
 expect_exit 0 problems --json
-grep -qF '"commands":["plan","run","pil"],"inputs":"none (the model is fixed)","name":"tiger"' "$SCRATCH/out" ||
+json_get '[p["commands"] for p in d["problems"] if p["name"] == "tiger"][0] == ["plan", "run", "pil"]' | grep -q True ||
   fail "problems --json: tiger's commands lack pil: $(cat "$SCRATCH/out")"
 echo "ok"

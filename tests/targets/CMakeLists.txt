@@ -70,7 +70,7 @@ if(SEXTANT_TARGET STREQUAL "cortex-m7" AND TARGET sextant_firmware_mps2_an500)
   # `pil` flies, and how many missions of how many steps are compared;
   # precise beacon's sessions take the longest under qemu).
   foreach(entry tiger:tiger:3:12 lightdark:lightdark:3:12 lightdark2d:lightdark2d-policies:3:12
-          precise_beacon:precise-beacon:2:8 rocksample:rocksample-tours:2:5)
+          precise_beacon:precise-beacon:2:8 rocksample:rocksample-tours:2:5 laser_tag:laser-tag:2:8)
     string(REPLACE ":" ";" entry ${entry})
     list(GET entry 0 app)
     list(GET entry 1 problem)

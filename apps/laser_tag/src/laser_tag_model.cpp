@@ -49,3 +49,6 @@ static_assert(model::HasTerminalValue<LaserTagWithKnownValue>);
 static_assert(LaserTagModel::free_cell(kFreeCells - 1).x == kColumns - 1);
 
 }  // namespace sextant::laser_tag
+
+// The firmware profile too: the images compile it under the same flags.
+#include "sextant/laser_tag/firmware_profiles.hpp"

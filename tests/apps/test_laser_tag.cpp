@@ -213,6 +213,9 @@ TEST_CASE("the known-opponent value is consistent, so at least V* for a known st
           REQUIRE(m.known_value(x) >= backed - 1e-12);
         }
       }
+      const model::ValueRange range = m.terminal_value_range();
+      REQUIRE(range.lo <= m.terminal_value(x));
+      REQUIRE(m.terminal_value(x) <= range.hi);
       // The leaf's best action for the known state plus gamma h is U itself.
       const double leaf = (LaserTagModel::same_cell(x) ? 10.0 : -1.0) + m.discount() * m.terminal_value(x);
       REQUIRE(leaf == doctest::Approx(m.known_value(x)).epsilon(1e-12));
@@ -273,6 +276,16 @@ TEST_CASE("Laser Tag: focused bounds bracket the full planner's Q, and a certifi
       const test::CountdownDeadline soon(static_cast<int>(seed % 3));
       test::check_against_full(*focused, *full, m, root, p, soon, tally);
     }
+  }
+  // Cut short before anything below the root is expanded, every action is
+  // still bounded: the terminal value's range bounds what lies beyond.
+  const sparse::SparseParams p = test::sparse_params(2, 3, kFreeCells, 7, false);
+  const test::CountdownDeadline at_once(0);
+  const auto r = focused->plan(m, root, p, at_once);
+  REQUIRE(r.outcome == Outcome::deadline);
+  for (int a = 0; a < r.num_actions; ++a) {
+    CHECK(std::isfinite(r.lb[a]));
+    CHECK(std::isfinite(r.ub[a]));
   }
   MESSAGE("Laser Tag: " << tally.certified << " of " << tally.sessions << " sessions certified, " << tally.deadline
                         << " cut short");

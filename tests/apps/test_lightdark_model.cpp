@@ -107,6 +107,14 @@ TEST_CASE("LightDark1D's terminal value is the known-position value 10 * 0.9^ste
   CHECK(same(m.terminal_value(at(0.5)), 10.0));
   CHECK(std::fabs(m.terminal_value(at(3.2)) - 10.0 * 0.9 * 0.9 * 0.9) < 1e-12);
   CHECK(same(m.terminal_value(at(0.5, 1)), 0.0));
+  // Within the range the focused planner bounds unexpanded subtrees by.
+  const model::ValueRange range = m.terminal_value_range();
+  for (double y = -40.0; y <= 40.0; y += 0.25) {
+    for (const int done : {0, 1}) {
+      CHECK(range.lo <= m.terminal_value(at(y, done)));
+      CHECK(m.terminal_value(at(y, done)) <= range.hi);
+    }
+  }
 }
 
 TEST_CASE("LightDark1D passes the conformance kit, with and without the terminal value") {

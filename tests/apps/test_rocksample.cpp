@@ -26,6 +26,10 @@ const RockSample1111& rs1111() {
   static const RockSample1111 m(kMap1111);
   return m;
 }
+const RockSample78& model78_east() {
+  static const RockSample78 m(kMap78, Frontier::east);
+  return m;
+}
 
 constexpr double kGamma = 0.95;
 
@@ -171,6 +175,21 @@ TEST_CASE("the hindsight value equals an exhaustive search over tours, and the b
   CHECK(m.terminal_value(exited) == 0.0);
   CHECK(m.upper_bound(exited, 5) == 0.0);
   CHECK(m.lower_bound(exited, 5) == 0.0);
+  // h within the range the focused planner bounds unexpanded subtrees by,
+  // for both leaves, on every cell and a spread of rock sets.
+  for (const RockSample78* model : {&rs78(), &model78_east()}) {
+    const model::ValueRange range = model->terminal_value_range();
+    for (const std::uint32_t good : {0x00u, 0x01u, 0x80u, 0xA5u, 0xFFu}) {
+      for (int y = 0; y < 7; ++y) {
+        for (const int x : {0, 1, 2, 3, 4, 5, 6, static_cast<int>(kExited)}) {
+          const double h = model->terminal_value(
+              State{static_cast<std::uint8_t>(x), static_cast<std::uint8_t>(y), static_cast<std::uint16_t>(good)});
+          CHECK(range.lo <= h);
+          CHECK(h <= range.hi);
+        }
+      }
+    }
+  }
   // (11, 11): a few states against the search.
   const RockSample1111& b = rs1111();
   for (const std::uint32_t good : {0x000u, 0x401u, 0x0F0u, 0x10Au}) {

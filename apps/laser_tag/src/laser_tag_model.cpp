@@ -47,6 +47,7 @@ static_assert(model::GenerativeModel<LaserTagModel>);
 static_assert(model::GenerativeModel<LaserTagWithKnownValue>);
 static_assert(model::HasTerminalValue<LaserTagWithKnownValue>);
 static_assert(LaserTagModel::free_cell(kFreeCells - 1).x == kColumns - 1);
+static_assert(model::HasTerminalValueRange<LaserTagWithKnownValue>);
 
 }  // namespace sextant::laser_tag
 

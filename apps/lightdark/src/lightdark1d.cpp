@@ -8,6 +8,7 @@ namespace sextant::lightdark {
 static_assert(model::GenerativeModel<LightDark1D>);
 static_assert(model::GenerativeModel<LightDark1DWithTerminalValue>);
 static_assert(model::HasTerminalValue<LightDark1DWithTerminalValue>);
+static_assert(model::HasTerminalValueRange<LightDark1DWithTerminalValue>);
 
 }  // namespace sextant::lightdark
 // The firmware profile too: the images compile it under the same flags.

@@ -10,6 +10,7 @@ static_assert(model::GenerativeModel<RockSample78>);
 static_assert(model::GenerativeModel<RockSample1111>);
 static_assert(model::GenerativeModel<RockSample78Tours>);
 static_assert(model::HasFrontierFamily<RockSample1111Tours>);
+static_assert(model::HasTerminalValueRange<RockSample78>);
 
 // Instantiated, so that the embedded build and clang-tidy see every member.
 template class RockSampleWithTours<8>;

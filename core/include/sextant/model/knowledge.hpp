@@ -25,6 +25,12 @@
 // Without the hook the planners solve the finite-horizon problem of depth d,
 // as the paper does.
 //
+//   model::ValueRange terminal_value_range() const;
+//       Optional, with terminal_value: lo <= h(x) <= hi for every state x the
+//       model can produce. The focused planner bounds a subtree it has not
+//       expanded with it (docs/algorithm.md section 10); without it a
+//       terminal value beyond such a subtree leaves its bounds infinite.
+//
 //   double upper_bound(const State& x, int steps_to_go) const;
 //   double lower_bound(const State& x, int steps_to_go) const;
 //       U(x, k) and L(x, k): bounds on the discounted reward of the next k
@@ -115,6 +121,17 @@ namespace sextant::model {
 template <typename M>
 concept HasTerminalValue = requires(const M& m, const typename M::State& x) {
   { m.terminal_value(x) } -> std::convertible_to<double>;
+};
+
+// The range of a terminal value over every state (terminal_value_range).
+struct ValueRange {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+template <typename M>
+concept HasTerminalValueRange = HasTerminalValue<M> && requires(const M& m) {
+  { m.terminal_value_range() } -> std::convertible_to<ValueRange>;
 };
 
 template <typename M>

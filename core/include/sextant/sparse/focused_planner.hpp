@@ -525,18 +525,39 @@ class FocusedSparsePlanner {
 
   // Bound on sum_{t=1..steps} gamma^t R_t below a child of (k, .), from the
   // propagated particles of level k: per step, the extreme over the particles
-  // of the model's reward_reach, or max_abs_reward without the hook; a
-  // terminal value beyond makes it unbounded (no hook bounds h), and leaf
-  // options unbounded above (no hook bounds a policy's value from a state
-  // reached later; below, the leaf is at least its last action's part).
+  // of the model's reward_reach, or max_abs_reward without the hook; then a
+  // terminal value's gamma^(steps+1) h at the leaves, bounded by the model's
+  // terminal_value_range (without that hook h is unbounded, and so is this);
+  // leaf options make it unbounded above (no hook bounds a policy's value
+  // from a state reached later; below, the leaf is at least its last
+  // action's part).
   double future(Engine& e, int k, int blind, int steps, bool upper) const {
     if (steps == 0) return 0.0;
-    if constexpr (model::HasTerminalValue<Model>) {
+    if constexpr (model::HasTerminalValue<Model> && !model::HasTerminalValueRange<Model>) {
       return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
     }
     if constexpr (model::HasLeafPolicies<Model>) {
       if (upper) return std::numeric_limits<double>::infinity();
     }
+    return rewards_below(e, k, blind, steps, upper) + terminal_below(e, steps, upper);
+  }
+
+  // gamma^(steps+1) times the end of the terminal value's range that bounds
+  // h at the leaves `steps` reward steps below a child; 0 without h.
+  double terminal_below(Engine& e, int steps, bool upper) const {
+    if constexpr (model::HasTerminalValueRange<Model>) {
+      const model::ValueRange range = e.model().terminal_value_range();
+      double power = 1.0;
+      for (int t = 0; t <= steps; ++t) power *= e.discount();
+      return power * (upper ? range.hi : range.lo);
+    } else {
+      (void)e, (void)steps, (void)upper;
+      return 0.0;
+    }
+  }
+
+  // The rewards' part of future().
+  double rewards_below(Engine& e, int k, int blind, int steps, bool upper) const {
     if constexpr (HasRewardReach<Model>) {
       const auto& l = e.level(k);
       const Model& m = e.model();

@@ -35,6 +35,7 @@
 
 #include "sextant/base/random.hpp"
 #include "sextant/model/generative_model.hpp"
+#include "sextant/model/knowledge.hpp"
 
 namespace sextant::laser_tag {
 
@@ -260,9 +261,9 @@ class LaserTagModel {
   // The opponent never shortens the Manhattan distance (it steps away, or
   // stays), and a move shortens it by at most one, so no policy tags sooner:
   // U(x) >= V*(x) for a known state.
-  double known_value(const State& x) const {
-    if (x.done != 0) return 0.0;
-    const int m = manhattan(x);
+  double known_value(const State& x) const { return x.done != 0 ? 0.0 : known_value_at(manhattan(x)); }
+  // U for a Manhattan distance m.
+  double known_value_at(int m) const {
     return -(1.0 - gamma_pow_[static_cast<std::size_t>(m)]) / (1.0 - kDiscount) +
            kTagReward * gamma_pow_[static_cast<std::size_t>(m)];
   }
@@ -304,8 +305,24 @@ class LaserTagWithKnownValue : public LaserTagModel {
  public:
   double terminal_value(const State& x) const {
     if (x.done != 0) return 0.0;
-    const double r0 = same_cell(x) ? kTagReward : kMoveReward;
-    return (known_value(x) - r0) / kDiscount;
+    return value_after(manhattan(x));
+  }
+  // h depends on the state through the Manhattan distance m alone (0 to
+  // kColumns + kRows - 2), and is 0 at the end: its range is over those.
+  model::ValueRange terminal_value_range() const {
+    model::ValueRange range{0.0, 0.0};
+    for (int m = 0; m <= kColumns + kRows - 2; ++m) {
+      const double h = value_after(m);
+      range.lo = h < range.lo ? h : range.lo;
+      range.hi = h > range.hi ? h : range.hi;
+    }
+    return range;
+  }
+
+ private:
+  double value_after(int m) const {
+    const double r0 = m == 0 ? kTagReward : kMoveReward;
+    return (known_value_at(m) - r0) / kDiscount;
   }
 };
 

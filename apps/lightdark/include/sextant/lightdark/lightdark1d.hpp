@@ -23,6 +23,7 @@
 
 #include "sextant/base/random.hpp"
 #include "sextant/model/generative_model.hpp"
+#include "sextant/model/knowledge.hpp"
 
 namespace sextant::lightdark {
 
@@ -151,6 +152,8 @@ class LightDark1DWithTerminalValue : public LightDark1D {
     for (int k = steps_home(x.y); k > 0; --k) v *= discount();
     return v;
   }
+  // 10 gamma^k lies in (0, 10]; the end state's 0 joins it.
+  static constexpr model::ValueRange terminal_value_range() { return {0.0, kCorrectReward}; }
 };
 
 }  // namespace sextant::lightdark

@@ -233,6 +233,13 @@ class RockSampleModel {
     const double r0 = x.x + 1 == map_.size ? kExitReward : 0.0;
     return (w - r0) / kDiscount;
   }
+  // W >= r0 (in the east column W includes the exit's +10), so h >= 0; W is
+  // at most 10 gamma^m for always-east outside the east column (10 in it),
+  // and at most every rock's +10 and the exit's for V_known.
+  model::ValueRange terminal_value_range() const {
+    const double most = frontier_ == Frontier::east ? kExitReward : kGoodSample * K + kExitReward;
+    return {0.0, most / kDiscount};
+  }
 
   double upper_bound(const State& x, int /*steps_to_go*/) const { return known_value(x) / kDiscount; }
 

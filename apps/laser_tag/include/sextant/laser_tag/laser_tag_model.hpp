@@ -51,11 +51,17 @@ struct Cell {
 inline constexpr std::array<Cell, kObstacles> kObstacleCells = {
     {{1, 5}, {2, 1}, {3, 4}, {5, 2}, {5, 5}, {7, 1}, {8, 4}, {9, 2}}};
 
-// Free cells by index y * kColumns + x.
-inline constexpr std::array<bool, kColumns* kRows> kFreeMap = [] {
-  std::array<bool, kColumns * kRows> map{};
+// Cells by index y * kColumns + x (x, y inside the grid).
+inline constexpr std::size_t kCells = std::size_t{kColumns} * std::size_t{kRows};
+constexpr std::size_t cell_index(int x, int y) {
+  return static_cast<std::size_t>(y) * std::size_t{kColumns} + static_cast<std::size_t>(x);
+}
+
+// Which cells are free.
+inline constexpr std::array<bool, kCells> kFreeMap = [] {
+  std::array<bool, kCells> map{};
   map.fill(true);
-  for (const Cell& c : kObstacleCells) map[static_cast<std::size_t>(c.y * kColumns + c.x)] = false;
+  for (const Cell& c : kObstacleCells) map[cell_index(c.x, c.y)] = false;
   return map;
 }();
 
@@ -74,8 +80,8 @@ inline constexpr int kMaxBeamCells = kColumns;
 
 // For each cell and beam, the cells to the first one off the grid or on an
 // obstacle (at least 1).
-inline constexpr std::array<std::array<std::uint8_t, kBeams>, kColumns* kRows> kWallCells = [] {
-  std::array<std::array<std::uint8_t, kBeams>, kColumns * kRows> cells{};
+inline constexpr std::array<std::array<std::uint8_t, kBeams>, kCells> kWallCells = [] {
+  std::array<std::array<std::uint8_t, kBeams>, kCells> cells{};
   for (int y = 0; y < kRows; ++y) {
     for (int x = 0; x < kColumns; ++x) {
       for (int k = 0; k < kBeams; ++k) {
@@ -83,12 +89,11 @@ inline constexpr std::array<std::array<std::uint8_t, kBeams>, kColumns* kRows> k
         for (;; ++d) {
           const int cx = x + d * kBeamDx[static_cast<std::size_t>(k)],
                     cy = y + d * kBeamDy[static_cast<std::size_t>(k)];
-          if (cx < 0 || cy < 0 || cx >= kColumns || cy >= kRows ||
-              !kFreeMap[static_cast<std::size_t>(cy * kColumns + cx)]) {
+          if (cx < 0 || cy < 0 || cx >= kColumns || cy >= kRows || !kFreeMap[cell_index(cx, cy)]) {
             break;
           }
         }
-        cells[static_cast<std::size_t>(y * kColumns + x)][static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(d);
+        cells[cell_index(x, y)][static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(d);
       }
     }
   }
@@ -140,7 +145,7 @@ class LaserTagModel {
 
   static constexpr bool free(int x, int y) {
     if (x < 0 || y < 0 || x >= kColumns || y >= kRows) return false;
-    return kFreeMap[static_cast<std::size_t>(y * kColumns + x)];
+    return kFreeMap[cell_index(x, y)];
   }
   // Free cell i (0 .. kFreeCells - 1), row by row from the south-west.
   static constexpr Cell free_cell(int i) {
@@ -196,7 +201,7 @@ class LaserTagModel {
   // robot's cell (kWallCells), shortened when the opponent stands on the
   // beam before it.
   static constexpr int beam_cells(const State& x, int k) {
-    const int walls = kWallCells[static_cast<std::size_t>(x.ry * kColumns + x.rx)][static_cast<std::size_t>(k)];
+    const int walls = kWallCells[cell_index(x.rx, x.ry)][static_cast<std::size_t>(k)];
     const int dx = kBeamDx[static_cast<std::size_t>(k)], dy = kBeamDy[static_cast<std::size_t>(k)];
     const int ex = static_cast<int>(x.ox) - static_cast<int>(x.rx),
               ey = static_cast<int>(x.oy) - static_cast<int>(x.ry);

@@ -66,3 +66,17 @@ full, focused = (json.load(open(p)) for p in sys.argv[1:3])
 assert focused["planner"] == "focused" and focused["actions"] == full["actions"], (full["actions"], focused["actions"])
 PY
 }
+
+# expect_repeatable_run ARGS...: `sextant ARGS` (a `run ... --json`) twice
+# gives the same actions and the same discounted return; the first run's JSON
+# is left in $SCRATCH/first.json for the caller's own checks.
+expect_repeatable_run() {
+  expect_exit 0 "$@"
+  cp "$SCRATCH/out" "$SCRATCH/first.json"
+  expect_exit 0 "$@"
+  python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "sextant $*: not repeatable"
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+PY
+}

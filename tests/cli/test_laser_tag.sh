@@ -24,13 +24,10 @@ expect_same_as_full laser-tag "${small[@]}"
 
 # The mission: repeatable for a seed, and ended by the tag when it is shorter than --steps.
 run_args=(run --problem laser-tag --planner full --depth 2 --obs-samples 4 --particles 100 --steps 60 --seed 5 --json)
-expect_exit 0 "${run_args[@]}"
-cp "$SCRATCH/out" "$SCRATCH/first.json"
-expect_exit 0 "${run_args[@]}"
-python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "laser-tag run: not repeatable, or not ended by the tag"
+expect_repeatable_run "${run_args[@]}"
+python3 - "$SCRATCH/first.json" <<'PY' || fail "laser-tag run: not ended by the tag"
 import json, sys
-a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
-assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+a = json.load(open(sys.argv[1]))
 assert a["problem"] == "laser-tag" and 1 <= a["steps"] <= 60
 if a["steps"] < 60:
     assert a["actions"][-1] == 4, a["actions"]

@@ -30,13 +30,10 @@ json_get 'all(l <= u for l, u in zip(d["lb"], d["ub"]))' | grep -q True ||
 # goal (+100) or a collision (-100) stops there.
 run_args=(run --problem lightdark2d-policies --planner adaptive --depth 2 --obs-samples 4 --particles 50 --steps 40
   --seed 3 --json)
-expect_exit 0 "${run_args[@]}"
-cp "$SCRATCH/out" "$SCRATCH/first.json"
-expect_exit 0 "${run_args[@]}"
-python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "lightdark2d run: not repeatable, or past its end"
+expect_repeatable_run "${run_args[@]}"
+python3 - "$SCRATCH/first.json" <<'PY' || fail "lightdark2d run: past its end"
 import json, sys
-a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
-assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+a = json.load(open(sys.argv[1]))
 assert a["problem"] == "lightdark2d-policies" and 1 <= a["steps"] <= 40, a
 assert all(0 <= x < 4 for x in a["actions"]), a["actions"]
 assert a["actions"][0] == 0, a["actions"]  # toward the light first

@@ -25,13 +25,10 @@ json_get 'len(d["ub"]) == 9 and 0 <= d["action"] < 9' | grep -q True \
 # goal (+100) or the wall (-100) stops there.
 run_args=(run --problem precise-beacon --planner adaptive --depth 2 --obs-samples 3 --particles 30 --steps 30 --seed 3
   --json)
-expect_exit 0 "${run_args[@]}"
-cp "$SCRATCH/out" "$SCRATCH/first.json"
-expect_exit 0 "${run_args[@]}"
-python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "precise-beacon run: not repeatable, or past its end"
+expect_repeatable_run "${run_args[@]}"
+python3 - "$SCRATCH/first.json" <<'PY' || fail "precise-beacon run: past its end"
 import json, sys
-a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
-assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+a = json.load(open(sys.argv[1]))
 assert a["problem"] == "precise-beacon" and 1 <= a["steps"] <= 30, a
 assert all(0 <= x < 9 for x in a["actions"]), a["actions"]
 # At most one event (+100 or -100) and -1 per other step.

@@ -26,13 +26,10 @@ json_get 'len(d["q"]) == 16' | grep -q True || fail "rocksample11: 16 actions ex
 
 # The mission: the same seed gives the same actions; it never runs past the exit.
 run_args=(run --problem rocksample-east --planner full --depth 2 --obs-samples 2 --particles 20 --steps 20 --seed 4 --json)
-expect_exit 0 "${run_args[@]}"
-cp "$SCRATCH/out" "$SCRATCH/first.json"
-expect_exit 0 "${run_args[@]}"
-python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "rocksample run: not repeatable, or past the exit"
+expect_repeatable_run "${run_args[@]}"
+python3 - "$SCRATCH/first.json" <<'PY' || fail "rocksample run: past the exit"
 import json, sys
-a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
-assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+a = json.load(open(sys.argv[1]))
 assert a["problem"] == "rocksample-east" and 1 <= a["steps"] <= 20
 # An episode that earned the exit's +10 ended with it.
 if a["steps"] < 20:
@@ -57,13 +54,10 @@ expect_exit 0 plan --problem rocksample11-tours --planner full "${small[@]}" --j
 json_get 'len(d["q"]) == 16' | grep -q True || fail "rocksample11-tours: 16 actions expected"
 expect_same_as_full rocksample-tours "${small[@]}"
 run_args=(run --problem rocksample-tours --planner full --depth 1 --obs-samples 16 --particles 20 --steps 40 --seed 3 --json)
-expect_exit 0 "${run_args[@]}"
-cp "$SCRATCH/out" "$SCRATCH/first.json"
-expect_exit 0 "${run_args[@]}"
-python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "rocksample-tours run: not repeatable"
+expect_repeatable_run "${run_args[@]}"
+python3 - "$SCRATCH/first.json" <<'PY' || fail "rocksample-tours run: another problem"
 import json, sys
-a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
-assert a["actions"] == b["actions"] and a["discounted_return"] == b["discounted_return"], (a, b)
+a = json.load(open(sys.argv[1]))
 assert a["problem"] == "rocksample-tours"
 PY
 

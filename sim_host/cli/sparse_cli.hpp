@@ -54,7 +54,7 @@ using SparseResult = sparse::SparseResult<Profile::kMaxActions>;
 // against what any planner profile can hold (kFlagMaxObsSamples,
 // kFlagMaxParticles): each problem's profile sets its own capacities
 // (RockSample's holds far more observation samples than the default one), so
-// the problem's command checks them with fits_profile<P> once the problem is
+// the problem's command checks them with check_fits_profile<P> once the problem is
 // known.
 inline constexpr int kFlagMaxObsSamples = 1000000;
 inline constexpr int kFlagMaxParticles = static_cast<int>(sparse::kPickParticleLimit);

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <string>
-#include <tuple>
 
 #include "bench_stats.hpp"
 #include "cli_common.hpp"
@@ -114,16 +113,6 @@ int bench_suite(int argc, char** argv) {
       std::cerr << "bench suite: --problems: expected a comma-separated list of " << joined(available) << ", got '"
                 << name << "'" << (p != nullptr ? " (a problem that is not in the suite)" : "") << "\n";
       return kExitUsage;
-    }  // Every chosen problem's planners must hold the C and N asked for,
-    // checked before the first episode rather than at its problem's turn.
-    const ProfileCapacity& cap = p->capacity;
-    for (const auto& [flag, value, most] : {std::tuple{"--obs-samples", o.obs_samples, cap.obs_samples},
-                                            std::tuple{"--particles", o.particles, cap.particles}}) {
-      if (value > most) {
-        std::cerr << "bench suite: " << flag << ": at most " << most << " for problem " << name
-                  << " (its planner profile '" << cap.profile << "'), got " << value << "\n";
-        return kExitUsage;
-      }
     }
   }
   if (!planners_text.empty()) {
@@ -139,6 +128,9 @@ int bench_suite(int argc, char** argv) {
   }
 
   return run_guarded("bench suite", [&]() -> int {
+    // Every chosen problem's planners must hold the C and N asked for,
+    // checked before the first episode rather than at its problem's turn.
+    for (const std::string& name : chosen) check_fits(find_problem(name)->capacity, o.obs_samples, o.particles, name);
     if (!out_dir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(out_dir, ec);

@@ -23,7 +23,11 @@ int cmd_plan(int argc, char** argv) {
   scen->excludes(pomdp);
   add_planner_options(app, o, true);
   if (auto code = parse_arguments(app, argc, argv)) return *code;
-  return run_guarded("sextant plan", [&]() -> int { return chosen_problem(problem, input).plan(input, o); });
+  return run_guarded("sextant plan", [&]() -> int {
+    const Problem& chosen = chosen_problem(problem, input);
+    check_fits(chosen.capacity, o.obs_samples, o.particles, chosen.name);
+    return chosen.plan(input, o);
+  });
 }
 
 }  // namespace sextant::cli

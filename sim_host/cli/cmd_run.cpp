@@ -62,7 +62,6 @@ int run_with(const beacon::host::ScenarioFile& sc, const SparseCliOptions& o, in
   if (choice.profile == beacon::host::ProfileKind::mcu) {
     config = beacon::McuFirmware::config();
   } else {
-    check_fits_profile<Profile>(o.obs_samples, o.particles);
     config.planner = to_params(o);
     config.filter_particles = o.particles;
   }
@@ -200,6 +199,8 @@ int cmd_run(int argc, char** argv) {
   return run_guarded("sextant run", [&]() -> int {
     const Problem& chosen =
         closed_loop_problem(problem.empty() && !pomdp_path.empty() ? "tabular" : problem, "run", true);
+    // --profile mcu flies the image's settings; the flags do not apply.
+    if (profile == "default") check_fits(chosen.capacity, o.obs_samples, o.particles, chosen.name);
     if (!chosen.closed_loop) {
       // The problem flies on a board whose world is its model: the beacon
       // world's options do not apply.

@@ -43,7 +43,6 @@ int run_model_mission(const std::string& problem, const Model& model, InitialSta
                      " mission runs on simulated time (its board's clock stands "
                      "still while planning); the iteration budget bounds each cycle");
   }
-  if (fixed == nullptr) check_fits_profile<P>(o.obs_samples, o.particles);
   const sparse::PlannerKind kind = chosen_planner(o.planner);
   using Adapter = firmware::ModelAdapter<Model, InitialState>;
   firmware::MissionConfig config;

@@ -27,7 +27,6 @@ inline sparse::PlannerKind chosen_planner(const std::string& name) {
 template <typename Model, typename P = Profile>
 int plan_session(const Model& model, const sparse::ParticleBelief<typename Model::State, P::kMaxParticles>& root,
                  const SparseCliOptions& o) {
-  check_fits_profile<P>(o.obs_samples, o.particles);
   const sparse::SparseParams params = to_params(o);
   const sparse::PlannerKind kind = chosen_planner(o.planner);
   sparse::SparseResult<P::kMaxActions> result;

@@ -44,7 +44,6 @@ int plan_laser_tag(const ProblemInput& input, const SparseCliOptions& o) {
   refuse_inputs(input);
   static sparse::ParticleBelief<LtState, LaserTagProfile::kMaxParticles> root;
   const RandomStream stream(o.seed, kStartKey, Purpose::problem);
-  check_fits_profile<LaserTagProfile>(o.obs_samples, o.particles);
   (void)root.assign_drawn(static_cast<std::size_t>(o.particles),
                           [&](std::size_t i) { return StartDraw{}(stream, static_cast<std::uint32_t>(i)); });
   return plan_session<LaserTagWithKnownValue, LaserTagProfile>(model(), root, o);

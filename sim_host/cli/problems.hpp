@@ -20,19 +20,6 @@ struct ProblemInput {
   std::string pomdp;     // --pomdp FILE
 };
 
-// What a problem's planner profile holds of the flags --obs-samples and
-// --particles (listed by `sextant problems`; the commands refuse more with
-// check_fits_profile).
-struct ProfileCapacity {
-  std::string_view profile;
-  int obs_samples;
-  int particles;
-};
-template <typename P>
-constexpr ProfileCapacity capacity_of() {
-  return {P::kName, P::kMaxObsSamples, static_cast<int>(P::kMaxParticles)};
-}
-
 struct Problem {
   std::string_view name;
   std::string_view summary;
@@ -54,6 +41,8 @@ struct Problem {
   // `sextant run --profile mcu`: the image's settings in process, the same
   // actions as pil_model for the same seed; nullptr: run takes the planner flags only.
   int (*run_model_mcu)(const ProblemInput& input, const SparseCliOptions& options, int steps) = nullptr;
+  // What its planner profile holds (sparse_cli.hpp): `plan`, `run` and
+  // `bench suite` refuse more before the problem's functions run.
   ProfileCapacity capacity = capacity_of<Profile>();
 };
 

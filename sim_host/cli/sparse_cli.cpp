@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "cli_common.hpp"
 #include "io/cpu_clock.hpp"
@@ -57,10 +58,13 @@ void add_planner_options(CLI::App& app, SparseCliOptions& o, bool planner_requir
   app.add_flag("--json", o.json, "print one JSON object on stdout");
 }
 
-void check_capacity(const char* flag, int value, int capacity, const char* profile) {
-  if (value <= capacity) return;
-  throw UsageError(std::string(flag) + ": at most " + std::to_string(capacity) +
-                   " for this problem (its planner profile '" + profile + "'), got " + std::to_string(value));
+void check_fits(const ProfileCapacity& cap, int obs_samples, int particles, std::string_view problem) {
+  for (const auto& [flag, value, most] : {std::tuple{"--obs-samples", obs_samples, cap.obs_samples},
+                                          std::tuple{"--particles", particles, cap.particles}}) {
+    if (value <= most) continue;
+    throw UsageError(std::string(flag) + ": at most " + std::to_string(most) + " for problem " + std::string(problem) +
+                     " (its planner profile '" + std::string(cap.profile) + "'), got " + std::to_string(value));
+  }
 }
 
 void add_threads_option(CLI::App& app, int& threads) {

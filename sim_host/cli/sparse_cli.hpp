@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sextant/base/deadline.hpp"
@@ -54,19 +55,26 @@ using SparseResult = sparse::SparseResult<Profile::kMaxActions>;
 // against what any planner profile can hold (kFlagMaxObsSamples,
 // kFlagMaxParticles): each problem's profile sets its own capacities
 // (RockSample's holds far more observation samples than the default one), so
-// the problem's command checks them with check_fits_profile<P> once the problem is
-// known.
+// the commands check them with check_fits once the problem is known, before
+// anything is sized by them.
 inline constexpr int kFlagMaxObsSamples = 1000000;
 inline constexpr int kFlagMaxParticles = static_cast<int>(sparse::kPickParticleLimit);
 
-// UsageError naming the flag, the profile and its capacity when C or N
-// exceeds what profile P holds.
-void check_capacity(const char* flag, int value, int capacity, const char* profile);
+// What a planner profile holds of --obs-samples and --particles (listed by
+// `sextant problems`).
+struct ProfileCapacity {
+  std::string_view profile;
+  int obs_samples;
+  int particles;
+};
 template <typename P>
-void check_fits_profile(int obs_samples, int particles) {
-  check_capacity("--obs-samples", obs_samples, P::kMaxObsSamples, P::kName);
-  check_capacity("--particles", particles, static_cast<int>(P::kMaxParticles), P::kName);
+constexpr ProfileCapacity capacity_of() {
+  return {P::kName, P::kMaxObsSamples, static_cast<int>(P::kMaxParticles)};
 }
+
+// UsageError naming the flag, its limit, `problem` and the profile when C or
+// N (a value <= 0: the problem's own setting) exceeds what `cap` holds.
+void check_fits(const ProfileCapacity& cap, int obs_samples, int particles, std::string_view problem);
 
 // A deadline on the steady clock.
 class SteadyDeadline final : public Deadline {

@@ -95,7 +95,6 @@ SuiteRow run_planner(const SuiteProblem<Model>& p, const std::string& planner_na
   row.particles = o.particles > 0 ? o.particles : p.particles;
   row.max_iterations = o.max_iterations >= 0 ? o.max_iterations : p.max_iterations;
   row.max_steps = o.max_steps > 0 ? o.max_steps : p.max_steps;
-  check_fits_profile<P>(row.obs_samples, row.particles);
   sparse::SparseParams params;
   params.depth = row.depth;
   params.obs_samples = row.obs_samples;

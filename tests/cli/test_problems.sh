@@ -39,6 +39,17 @@ expect_exit 2 bench suite --problems tiger --obs-samples 101
 expect_contains "$SCRATCH/err" "at most 100 for problem tiger"
 expect_exit 2 plan --problem tiger --planner full --particles 70000
 expect_contains "$SCRATCH/err" "--particles"
+# Every problem's `plan` refuses more particles than its profile holds
+# before it builds its initial belief from them (no abort).
+for name in tiger lightdark lightdark-policies lightdark2d lightdark2d-policies precise-beacon beacon; do
+  expect_exit 2 plan --problem "$name" --planner full --particles 101
+  expect_contains "$SCRATCH/err" "--particles: at most 100 for problem $name"
+done
+expect_exit 2 plan --pomdp "$tiger" --planner full --particles 101
+expect_contains "$SCRATCH/err" "--particles: at most 100 for problem tabular"
+expect_exit 2 plan --problem laser-tag --planner full --particles 1001
+expect_contains "$SCRATCH/err" "--particles: at most 1000 for problem laser-tag"
+expect_exit 0 run --problem rocksample-tours --profile mcu --particles 5000 --steps 1
 # RockSample's profile takes C = 1000 on the exact belief (N = 256).
 expect_exit 0 plan --problem rocksample-tours --planner full --depth 1 --obs-samples 1000 --particles 256 --json
 [[ "$(json_get 'd["heap_allocations"]')" == 0 ]] || fail "rocksample-tours at C = 1000: planning allocated"

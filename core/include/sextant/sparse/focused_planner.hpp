@@ -174,6 +174,16 @@ class FocusedSparsePlanner {
       power *= g;
       sum += power;
     }
+    // gamma^(t+1) times the ends of the terminal value's range, read once.
+    if constexpr (model::HasTerminalValueRange<Model>) {
+      const model::ValueRange range = model.terminal_value_range();
+      power = 1.0;
+      for (int t = 0; t <= Profile::kMaxDepth; ++t) {
+        power *= g;
+        terminal_future_.lo[t] = power * range.lo;
+        terminal_future_.hi[t] = power * range.hi;
+      }
+    }
   }
 
   bool selectable(const Node& n) const { return n.open != 0 && n.vub > n.vlb; }
@@ -539,19 +549,16 @@ class FocusedSparsePlanner {
     if constexpr (model::HasLeafPolicies<Model>) {
       if (upper) return std::numeric_limits<double>::infinity();
     }
-    return rewards_below(e, k, blind, steps, upper) + terminal_below(e, steps, upper);
+    return rewards_below(e, k, blind, steps, upper) + terminal_below(steps, upper);
   }
 
   // gamma^(steps+1) times the end of the terminal value's range that bounds
   // h at the leaves `steps` reward steps below a child; 0 without h.
-  double terminal_below(Engine& e, int steps, bool upper) const {
+  double terminal_below(int steps, bool upper) const {
     if constexpr (model::HasTerminalValueRange<Model>) {
-      const model::ValueRange range = e.model().terminal_value_range();
-      double power = 1.0;
-      for (int t = 0; t <= steps; ++t) power *= e.discount();
-      return power * (upper ? range.hi : range.lo);
+      return upper ? terminal_future_.hi[steps] : terminal_future_.lo[steps];
     } else {
-      (void)e, (void)steps, (void)upper;
+      (void)steps, (void)upper;
       return 0.0;
     }
   }
@@ -643,6 +650,15 @@ class FocusedSparsePlanner {
   int num_actions_ = 1;
   FocusedStats stats_{};
   double generic_future_[Profile::kMaxDepth + 1] = {};
+  // gamma^(t+1) lo and gamma^(t+1) hi of terminal_value_range, for models
+  // with the hook (no storage for the others).
+  struct TerminalFuture {
+    double lo[Profile::kMaxDepth + 1] = {};
+    double hi[Profile::kMaxDepth + 1] = {};
+  };
+  struct NoTerminalFuture {};
+  [[no_unique_address]] std::conditional_t<model::HasTerminalValueRange<Model>, TerminalFuture, NoTerminalFuture>
+      terminal_future_{};
   bool level_valid_[Profile::kMaxDepth + 1] = {};
   std::uint64_t level_key_[Profile::kMaxDepth + 1] = {};
   int prop_action_[Profile::kMaxDepth + 1] = {};

@@ -10,8 +10,10 @@ expect_contains "$SCRATCH/out" "Subcommands:"
 # Subcommand names: the indented first words of the lines after "Subcommands:".
 mapfile -t subcommands < <(awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }' "$SCRATCH/out")
 (( ${#subcommands[@]} >= 7 )) || fail "expected at least 7 subcommands in 'sextant --help', got ${#subcommands[@]}"
+# (A word match in bash, not `printf | grep -q`: under pipefail, grep -q
+# leaving at its first match can kill printf with SIGPIPE and fail the check.)
 for required in random-pomdp exact plan run pil deploy bench; do
-  printf '%s\n' "${subcommands[@]}" | grep -qx "$required" || fail "'sextant --help' does not list $required"
+  [[ " ${subcommands[*]} " == *" $required "* ]] || fail "'sextant --help' does not list $required"
 done
 
 expect_exit 0 bench --help

@@ -66,27 +66,6 @@ class BatchClock final : public Executor {
   SerialExecutor serial_;
 };
 
-// The first sessions planned serially and on worker threads, wall clock.
-struct ThreadSeries {
-  std::vector<double> serial, threaded, fraction;
-  int identical = 0;
-
-  void add(double serial_s, double threaded_s, bool same_result, double serial_fraction) {
-    serial.push_back(serial_s);
-    threaded.push_back(threaded_s);
-    fraction.push_back(serial_fraction);
-    identical += same_result ? 1 : 0;
-  }
-  void write(nlohmann::json& row) const {
-    const double ms = median(serial), mt = median(threaded);
-    row["median_focused_serial_wall_s"] = ms;
-    row["median_focused_threads_wall_s"] = mt;
-    row["speedup_threads"] = mt > 0 ? ms / mt : 0.0;
-    row["identical_to_serial"] = identical;
-    row["median_serial_fraction"] = median(fraction);
-  }
-};
-
 sparse::SparseParams exp3_params(std::uint64_t seed, bool leaf_expectation) {
   sparse::SparseParams p;
   p.depth = 3;
@@ -118,6 +97,20 @@ void print_focused_row(const nlohmann::json& r) {
     std::fprintf(stderr, "    *** WARNING: %d certified sessions chose another action than the full planner ***\n",
                  r["certified_broken"].get<int>());
   }
+  if (r.contains("median_focused_threads_wall_s")) {
+    std::fprintf(stderr,
+                 "    %d threads (wall clock): serial %.4f s, threads %.4f s, speed-up %.2fx; identical to serial "
+                 "%d/%d; serial fraction %.4f\n",
+                 r["threads"].get<int>(), r["median_focused_serial_wall_s"].get<double>(),
+                 r["median_focused_threads_wall_s"].get<double>(), r["speedup_threads"].get<double>(),
+                 r["identical_to_serial"].get<int>(), r["sessions"].get<int>(),
+                 r["median_serial_fraction"].get<double>());
+  }
+  if (r.contains("missions")) {
+    std::fprintf(stderr, "  missions: %d/%d reached the goal, %d collisions; median mission planning time %.3f s\n",
+                 r["reached_goal"].get<int>(), r["missions"].get<int>(), r["collisions"].get<int>(),
+                 r["median_mission_focused_s"].get<double>());
+  }
 }
 
 nlohmann::json bench_focused(const FocusedBenchOptions& o) {
@@ -139,14 +132,15 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
   std::fprintf(stderr, "Focused planner, Experiment 3 first planning session (d=3, C=N=50), %d seeds...\n", o.seeds);
   for (bool le : {false, true}) {
     FocusedSeries series;
-    ThreadSeries parallel;
+    series.threads = static_cast<int>(threads.threads());
     for (int s = 1; s <= o.seeds; ++s) {
+      if (!o.shard.has(s)) continue;
       (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
       const sparse::SparseParams p = exp3_params(static_cast<std::uint64_t>(s), le);
       const double w0 = wall_seconds();
       double t0 = thread_cpu_seconds();
       const SparseResult r = focused->plan(model, *root, p);
-      series.add(r, focused->stats(), thread_cpu_seconds() - t0);
+      series.add(r, focused->stats(), thread_cpu_seconds() - t0, s, 0);
       if (workers.get() != nullptr) {
         const double w1 = wall_seconds();
         const sparse::FocusedStats serial_stats = focused->stats();
@@ -157,38 +151,27 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
         const double c0 = thread_cpu_seconds();
         (void)focused->plan(model, *root, p, none, &clocked);
         const double session_s = thread_cpu_seconds() - c0;
-        parallel.add(w1 - w0, threaded_s, same_result,
-                     session_s > 0 ? (session_s - batch_clock.inside) / session_s : 0.0);
+        series.add_threads(w1 - w0, threaded_s, same_result,
+                           session_s > 0 ? (session_s - batch_clock.inside) / session_s : 0.0);
       }
       if (s <= (le ? o.seeds : o.full_seeds)) {
         t0 = thread_cpu_seconds();
         const SparseResult f = full->plan(model, *root, p);
-        series.check(r, f, thread_cpu_seconds() - t0, s, 0);
+        series.check(r, f, thread_cpu_seconds() - t0);
       }
     }
     rows.push_back(series.json(le ? "exp3 first session: focused+le vs improved full"
                                   : "exp3 first session: focused vs plain full"));
-    rows.back()["threads"] = threads.threads();
-    if (workers.get() != nullptr) parallel.write(rows.back());
     print_focused_row(rows.back());
-    if (workers.get() != nullptr) {
-      std::fprintf(stderr,
-                   "    %zu threads (wall clock): serial %.4f s, threads %.4f s, speed-up %.2fx; identical to serial "
-                   "%d/%d; serial fraction %.4f\n",
-                   threads.threads(), rows.back()["median_focused_serial_wall_s"].get<double>(),
-                   rows.back()["median_focused_threads_wall_s"].get<double>(),
-                   rows.back()["speedup_threads"].get<double>(), rows.back()["identical_to_serial"].get<int>(),
-                   series.sessions, rows.back()["median_serial_fraction"].get<double>());
-    }
   }
 
   if (o.mission_seeds > 0) {
     std::fprintf(stderr, "Focused planner, 10-step missions, %d seeds...\n", o.mission_seeds);
     for (bool le : {false, true}) {
       FocusedSeries steps;
-      int reached = 0, collisions = 0;
-      std::vector<double> mission_time;
+      steps.mission_row = true;
       for (int s = 1; s <= o.mission_seeds; ++s) {
+        if (!o.shard.has(s)) continue;
         sparse::ReplanningLoop<beacon::BeaconModel, Focused, Profile::kMaxParticles> mission(
             model, *focused, exp3_params(0, le), static_cast<std::uint64_t>(s));
         (void)beacon::sample_initial_belief(sc.scenario, 50, static_cast<std::uint64_t>(s), *root);
@@ -196,45 +179,39 @@ nlohmann::json bench_focused(const FocusedBenchOptions& o) {
         beacon::host::BeaconWorld world(sc.scenario, mix64(static_cast<std::uint64_t>(s) ^ 0x3017Dull));
         beacon::Point2 reading;
         bool have = false;
-        double total = 0.0;
+        FocusedMission m;
+        m.seed = s;
         for (int k = 0; k < sc.scenario.steps; ++k) {
           const double t0 = thread_cpu_seconds();
           const auto st = mission.step(have ? &reading : nullptr);
           const double t1 = thread_cpu_seconds();
-          total += t1 - t0;
-          steps.add(st.plan, focused->stats(), t1 - t0);
+          m.focused_s += t1 - t0;
+          steps.add(st.plan, focused->stats(), t1 - t0, s, k + 1);
           if (s <= (le ? o.mission_seeds : o.full_mission_seeds)) {
             // The same belief and the same session seed as the loop's (replanning_loop.hpp).
             sparse::SparseParams p = exp3_params(0, le);
             p.seed = mix64(static_cast<std::uint64_t>(s) ^ mix64(static_cast<std::uint64_t>(k) + 0x5E55ull));
             const double t2 = thread_cpu_seconds();
             const SparseResult f = full->plan(model, mission.belief(), p);
-            steps.check(st.plan, f, thread_cpu_seconds() - t2, s, k + 1);
+            steps.check(st.plan, f, thread_cpu_seconds() - t2);
             if (f.action != st.action)
               std::fprintf(stderr, "    mission %d step %d: focused %d (%s), full %d\n", s, k + 1, st.action,
                            st.plan.certified ? "certified" : "not certified", f.action);
           }
           const beacon::host::WorldStep w = world.apply(st.action);
-          if (w.collided) ++collisions;
+          if (w.collided) ++m.collisions;
           reading = w.reading;
           have = true;
           if (w.at_goal) {
-            ++reached;
+            m.reached = true;
             break;
           }
         }
-        mission_time.push_back(total);
+        steps.add_mission(m);
       }
-      nlohmann::json r = steps.json(le ? "exp3 mission steps: focused+le vs improved full"
-                                       : "exp3 mission steps: focused vs plain full");
-      r["missions"] = o.mission_seeds;
-      r["reached_goal"] = reached;
-      r["collisions"] = collisions;
-      r["median_mission_focused_s"] = median(mission_time);
-      rows.push_back(r);
-      print_focused_row(r);
-      std::fprintf(stderr, "  missions: %d/%d reached the goal, %d collisions; median mission planning time %.3f s\n",
-                   reached, o.mission_seeds, collisions, median(mission_time));
+      rows.push_back(steps.json(le ? "exp3 mission steps: focused+le vs improved full"
+                                   : "exp3 mission steps: focused vs plain full"));
+      print_focused_row(rows.back());
     }
   }
   return rows;

@@ -2,13 +2,16 @@
 // `sextant bench sparse ... --shard i/n` run (every i from 1 to n, once, with
 // the same options) combined into the rows of the whole run: each row's
 // sessions are put back in seed order and summarised by the same code as an
-// unsharded run (bench_series.hpp). The kernels' line is shard 1's. A file
+// unsharded run (bench_series.hpp for the adaptive rows,
+// bench_focused_series.hpp for the focused planner's). The kernels' line is
+// shard 1's. A file
 // that is not such a shard is bad input (exit 3), named in the message.
 #include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "bench_focused_series.hpp"
 #include "bench_series.hpp"
 #include "cli_common.hpp"
 #include "io/deploy_beacons.hpp"
@@ -99,8 +102,12 @@ int bench_merge(int argc, char** argv) {
     nlohmann::json rows = nlohmann::json::array();
     const std::size_t n_rows = shards.front().j["rows"].size();
     for (std::size_t r = 0; r < n_rows; ++r) {
-      const std::string name = shards.front().j["rows"][r].value("name", "");
+      const nlohmann::json& first = shards.front().j["rows"][r];
+      const std::string name = first.value("name", "");
+      const bool focused_row = first.value("kind", "") == "focused";
       Series series;
+      FocusedSeries focused;
+      focused.threads = first.value("threads", 1);
       std::vector<BenchMission> missions;
       bool mission_row = false;
       for (const ShardFile& f : shards) {
@@ -108,21 +115,41 @@ int bench_merge(int argc, char** argv) {
         if (row.value("name", "") != name)
           bad(f.path, "rows[" + std::to_string(r) + "]: expected the row '" + name + "'");
         try {
-          for (const auto& s : row.at("session_records")) series.add(session_of(s));
+          for (const auto& s : row.at("session_records")) {
+            if (focused_row) {
+              focused.sessions.push_back(focused_session_of(s));
+            } else {
+              series.add(session_of(s));
+            }
+          }
           if (row.contains("mission_records")) {
             mission_row = true;
-            for (const auto& m : row.at("mission_records")) missions.push_back(mission_of(m));
+            for (const auto& m : row.at("mission_records")) {
+              if (focused_row) {
+                focused.add_mission(focused_mission_of(m));
+              } else {
+                missions.push_back(mission_of(m));
+              }
+            }
           }
         } catch (const nlohmann::json::exception& e) {
           bad(f.path, "rows[" + std::to_string(r) + "] ('" + name + "'): expected session records (" + e.what() + ")");
         }
       }
-      std::stable_sort(series.sessions.begin(), series.sessions.end(),
-                       [](const BenchSession& a, const BenchSession& b) {
-                         return a.seed != b.seed ? a.seed < b.seed : a.step < b.step;
-                       });
-      std::stable_sort(missions.begin(), missions.end(),
-                       [](const BenchMission& a, const BenchMission& b) { return a.seed < b.seed; });
+      const auto by_seed_and_step = [](const auto& a, const auto& b) {
+        return a.seed != b.seed ? a.seed < b.seed : a.step < b.step;
+      };
+      const auto by_seed = [](const auto& a, const auto& b) { return a.seed < b.seed; };
+      if (focused_row) {
+        std::stable_sort(focused.sessions.begin(), focused.sessions.end(), by_seed_and_step);
+        std::stable_sort(focused.missions.begin(), focused.missions.end(), by_seed);
+        focused.mission_row = mission_row;
+        rows.push_back(focused.json(name));
+        print_focused_row(rows.back());
+        continue;
+      }
+      std::stable_sort(series.sessions.begin(), series.sessions.end(), by_seed_and_step);
+      std::stable_sort(missions.begin(), missions.end(), by_seed);
       rows.push_back(mission_row ? mission_row_json(series, missions, name) : series.json(name));
       print_row(rows.back());
       if (mission_row) print_mission_summary(rows.back());

@@ -114,16 +114,6 @@ void compare_adaptive(int seed, const SparseResult& f, double tf, const Model& m
   }
 }
 
-// One session of the full planner, then the adaptive one under each (params, series) pair.
-template <typename Model, typename Belief>
-void compare(int seed, const Model& model, const Belief& root, const sparse::SparseParams& full_params,
-             std::initializer_list<std::pair<sparse::SparseParams, Series*>> adaptive_runs,
-             sparse::FullSparsePlanner<Model, Profile>& full, sparse::AdaptiveSparsePlanner<Model, Profile>& adaptive) {
-  double tf = 0.0;
-  const SparseResult f = timed_plan(full, model, root, full_params, tf);
-  compare_adaptive(seed, f, tf, model, root, adaptive_runs, adaptive);
-}
-
 // The deepest level's kernels in isolation (kernel_costs.hpp), printed before
 // the sessions: what any session pays 2 million (Gaussian steps) and 8
 // million (rewards) times at d = 3, C = N = 50, |A| = 4.
@@ -209,15 +199,18 @@ int bench_sparse(int argc, char** argv) {
         sparse::SparseParams le = p;
         le.leaf_expectation = true;
         const sparse::SparseParams paper = with_config(p, kPaperConfig), ours = with_config(p, kOurConfig);
+        double tf = 0.0;
         if (s <= plain_seeds) {
-          compare(s, model, *root, p, {{paper, &plain_paper}, {ours, &plain_ours}}, *full, *adaptive);
+          const SparseResult f = timed_plan(*full, model, *root, p, tf);
+          compare_adaptive(s, f, tf, model, *root, {{paper, &plain_paper}, {ours, &plain_ours}}, *adaptive);
         }
-        compare(s, model, *root, le,
-                {{paper, &improved_paper},
-                 {ours, &improved_ours},
-                 {with_config(le, kOurConfig), &improved_ours_le},
-                 {with_config(p, kOurBlindConfig), &improved_blind}},
-                *full, *adaptive);
+        const SparseResult f = timed_plan(*full, model, *root, le, tf);
+        compare_adaptive(s, f, tf, model, *root,
+                         {{paper, &improved_paper},
+                          {ours, &improved_ours},
+                          {with_config(le, kOurConfig), &improved_ours_le},
+                          {with_config(p, kOurBlindConfig), &improved_blind}},
+                         *adaptive);
       }
       rows.push_back(plain_paper.json(label("exp3 first session: plain full vs adaptive", kPaperConfig)));
       rows.push_back(plain_ours.json(label("exp3 first session: plain full vs adaptive", kOurConfig)));
@@ -289,6 +282,7 @@ int bench_sparse(int argc, char** argv) {
       focused.full_seeds = std::min(focused.full_seeds, seeds);
       focused.mission_seeds = skip_mission ? 0 : mission_seeds;
       focused.full_mission_seeds = std::min(focused.full_mission_seeds, focused.mission_seeds);
+      focused.shard = shard;
       for (auto& row : bench_focused(focused)) rows.push_back(row);
     }
 
@@ -335,8 +329,8 @@ int bench_sparse(int argc, char** argv) {
             // The full planner's params: its bounds are on that session's Q.
             double to = 0.0;
             const SparseResult r = timed_plan(*focused_planner, model, *root, p, to);
-            focused_series.add(r, focused_planner->stats(), to);
-            focused_series.check(r, f, tf, s, 0);
+            focused_series.add(r, focused_planner->stats(), to, s, 0);
+            focused_series.check(r, f, tf);
           }
         }
         const std::string name = "exp2 K=N=" + std::to_string(size) + ": full vs adaptive";
@@ -363,7 +357,11 @@ int bench_sparse(int argc, char** argv) {
                           {"mission_seeds", skip_mission ? 0 : mission_seeds},
                           {"exp2_seeds", skip_exp2 ? 0 : exp2_seeds},
                           {"exp2_sizes", exp2_sizes},
-                          {"threads", focused.threads}};
+                          {"threads", focused.threads},
+                          {"skip_focused", skip_focused},
+                          {"only_focused", only_focused},
+                          {"focused_full_seeds", focused.full_seeds},
+                          {"focused_full_mission_seeds", focused.full_mission_seeds}};
       }
       print_json(out);
     }

@@ -6,6 +6,8 @@
 // inside the obstacles and at the goal.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "sextant/base/random.hpp"
 #include "sextant/beacon/scenario.hpp"
 
@@ -54,6 +56,38 @@ TEST_CASE("beacon reward_reach brackets the rewards of every reachable state") {
       CHECK(y.x == doctest::Approx(x.x + 1.0 + sigma * nx));
       CHECK(model.reward(y, 0) >= r.lo);
       CHECK(model.reward(y, 0) <= r.hi);
+    }
+  }
+}
+
+// The batch forms the focused planner calls give the very extremes of the
+// per-state hook: the same doubles, over sets of states spread over the map,
+// obstacles and goal included (a cheaper bound would change the planner's
+// numbers; a tighter one would break its certificate).
+TEST_CASE("beacon reward_reach's batch extremes equal the extremes of the per-state bounds") {
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model(mission.model);
+  const RandomStream draws(7, 3, Purpose::generic);
+  Point2 xs[50];
+  for (std::uint32_t set = 0; set < 200; ++set) {
+    const std::size_t n = 1 + set % 50;
+    // Sets spread over the whole map, and tight ones around one point.
+    const double spread = set % 2 == 0 ? 7.0 : 0.3;
+    const double cx = -1.0 + 7.0 * draws.uniform(4 * set), cy = -1.0 + 7.0 * draws.uniform(4 * set + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::uint32_t>(1000 + 100 * set + 2 * i);
+      xs[i] = {cx + spread * (draws.uniform(k) - 0.5), cy + spread * (draws.uniform(k + 1) - 0.5)};
+    }
+    if (set == 7) xs[0] = mission.model.goal;
+    for (int steps = 1; steps <= 3; ++steps) {
+      double hi = -1e300;
+      for (std::size_t i = 0; i < n; ++i) hi = std::fmax(hi, model.reward_reach(xs[i], steps, 0).hi);
+      CHECK(model.reward_reach_greatest_hi(xs, n, steps) == hi);
+      for (int blind = 0; blind < model.num_actions(); ++blind) {
+        double lo = 1e300;
+        for (std::size_t i = 0; i < n; ++i) lo = std::fmin(lo, model.reward_reach(xs[i], steps, blind).lo);
+        CHECK(model.reward_reach_least_lo(xs, n, steps, blind) == lo);
+      }
     }
   }
 }

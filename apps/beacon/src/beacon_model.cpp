@@ -54,6 +54,8 @@ BeaconModel::BeaconModel(const BeaconParams& params)
   double penalties = 0.0;
   for (const Obstacle& o : params.obstacles) penalties += std::fabs(o.penalty);
   max_abs_reward_ = params.reward_scale / params.goal_epsilon + penalties;
+  for (const Point2& m : params.actions) longest_move_ = std::fmax(longest_move_, std::hypot(m.x, m.y));
+  for (const Obstacle& o : params.obstacles) reach_bonus_ += std::fmax(0.0, -o.penalty);
 }
 
 namespace {
@@ -166,32 +168,63 @@ bool BeaconModel::in_obstacle(const State& x) const {
   return false;
 }
 
-sparse::RewardReach BeaconModel::reward_reach(const State& x, int steps, int blind_action) const {
+// reward_reach's hi for a state at distance `goal_distance` from the goal:
+// the goal term at the least distance any state within reach can have; a
+// negative penalty (a bonus) may apply anywhere. Non-increasing in the
+// distance, every operation being monotone.
+double BeaconModel::reach_hi(double goal_distance, int steps) const {
   const BeaconParams& p = *params_;
   const double t = static_cast<double>(steps);
   const double spread = t * motion_sigma_ * sparse::kNormalDrawBound;  // per axis
-  double longest = 0.0;
-  for (const Point2& m : p.actions) longest = std::fmax(longest, std::hypot(m.x, m.y));
-  // hi: the goal term at the least distance any state within reach can have;
-  // a negative penalty (a bonus) may apply anywhere.
-  const double reach = t * longest + spread * std::sqrt(2.0);
-  const double near = std::fmax(0.0, std::hypot(x.x - p.goal.x, x.y - p.goal.y) - reach);
-  double bonus = 0.0;
-  for (const Obstacle& o : p.obstacles) bonus += std::fmax(0.0, -o.penalty);
-  sparse::RewardReach r;
-  r.hi = p.reward_scale / (near + p.goal_epsilon) + bonus;
-  // lo: the box around x + steps * a: the goal term at its farthest corner,
-  // minus every penalty whose disc meets the box.
+  const double reach = t * longest_move_ + spread * std::sqrt(2.0);
+  const double near = std::fmax(0.0, goal_distance - reach);
+  return p.reward_scale / (near + p.goal_epsilon) + reach_bonus_;
+}
+
+// reward_reach's lo: the box around x + steps * a: the goal term at its
+// farthest corner, minus every penalty whose disc meets the box.
+double BeaconModel::reach_lo(const State& x, int steps, int blind_action) const {
+  const BeaconParams& p = *params_;
+  const double t = static_cast<double>(steps);
+  const double spread = t * motion_sigma_ * sparse::kNormalDrawBound;  // per axis
   const Point2& a = p.actions[static_cast<std::size_t>(blind_action)];
   const double cx = x.x + t * a.x, cy = x.y + t * a.y;
   const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
-  r.lo = p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon);
+  double lo = p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon);
   for (const Obstacle& o : p.obstacles) {
     const double dx = std::fmax(0.0, std::fabs(o.center.x - cx) - spread);
     const double dy = std::fmax(0.0, std::fabs(o.center.y - cy) - spread);
-    if (std::hypot(dx, dy) <= o.radius * (1.0 + 1e-9)) r.lo -= std::fmax(0.0, o.penalty);
+    const double limit = o.radius * (1.0 + 1e-9);
+    // hypot(dx, dy) >= max(dx, dy): a box this far off cannot meet the disc,
+    // and the hypot need not be computed.
+    if (dx > limit || dy > limit) continue;
+    if (std::hypot(dx, dy) <= limit) lo -= std::fmax(0.0, o.penalty);
   }
-  return r;
+  return lo;
+}
+
+sparse::RewardReach BeaconModel::reward_reach(const State& x, int steps, int blind_action) const {
+  const BeaconParams& p = *params_;
+  return {reach_lo(x, steps, blind_action), reach_hi(std::hypot(x.x - p.goal.x, x.y - p.goal.y), steps)};
+}
+
+double BeaconModel::reward_reach_greatest_hi(const State* xs, std::size_t n, int steps) const {
+  const BeaconParams& p = *params_;
+  if (n == 0) return -std::numeric_limits<double>::infinity();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) nearest = std::fmin(nearest, std::hypot(xs[i].x - p.goal.x, xs[i].y - p.goal.y));
+  // hi is non-increasing in the distance: its greatest value over the states
+  // is its value at the least distance.
+  return reach_hi(nearest, steps);
+}
+
+double BeaconModel::reward_reach_least_lo(const State* xs, std::size_t n, int steps, int blind_action) const {
+  double lo = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = reach_lo(xs[i], steps, blind_action);
+    lo = v < lo ? v : lo;
+  }
+  return lo;
 }
 
 }  // namespace sextant::beacon

@@ -11,6 +11,7 @@
 // plus per-step bounds on the rewards further down. Those come from the
 // optional model hook below, or from max_abs_reward() when a model has none.
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "sextant/model/generative_model.hpp"
@@ -30,6 +31,12 @@ namespace sextant::sparse {
 //       which is what keeps them valid under the tree's reweighting (the
 //       maximum over the particles of a summed trajectory bound is not a bound
 //       on a reweighted tree's value).
+//
+//   double reward_reach_greatest_hi(const State* xs, std::size_t n, int steps) const;
+//   double reward_reach_least_lo(const State* xs, std::size_t n, int steps, int blind_action) const;
+//       Optional, with reward_reach: the greatest hi and the least lo of
+//       reward_reach(xs[i], steps, .) over i < n (n > 0), the same values,
+//       for a model that can find them faster than state by state.
 struct RewardReach {
   double lo = 0.0;
   double hi = 0.0;
@@ -38,6 +45,13 @@ struct RewardReach {
 template <typename M>
 concept HasRewardReach = requires(const M& m, const typename M::State& x, int steps, int action) {
   { m.reward_reach(x, steps, action) } -> std::convertible_to<RewardReach>;
+};
+
+template <typename M>
+concept HasRewardReachExtremes = HasRewardReach<M> &&
+    requires(const M& m, const typename M::State* xs, std::size_t n, int steps, int action) {
+  { m.reward_reach_greatest_hi(xs, n, steps) } -> std::convertible_to<double>;
+  { m.reward_reach_least_lo(xs, n, steps, action) } -> std::convertible_to<double>;
 };
 
 // The largest |z| of any standard normal the ziggurat sampler returns

@@ -572,9 +572,16 @@ class FocusedSparsePlanner {
       for (int t = 1; t <= steps; ++t) {
         power *= e.discount();
         double ext = upper ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < l.prop_size; ++i) {
-          const RewardReach rr = m.reward_reach(l.prop[i], t, blind);
-          ext = upper ? (rr.hi > ext ? rr.hi : ext) : (rr.lo < ext ? rr.lo : ext);
+        if constexpr (HasRewardReachExtremes<Model>) {
+          if (l.prop_size > 0) {
+            ext = upper ? m.reward_reach_greatest_hi(l.prop.data(), l.prop_size, t)
+                        : m.reward_reach_least_lo(l.prop.data(), l.prop_size, t, blind);
+          }
+        } else {
+          for (std::size_t i = 0; i < l.prop_size; ++i) {
+            const RewardReach rr = m.reward_reach(l.prop[i], t, blind);
+            ext = upper ? (rr.hi > ext ? rr.hi : ext) : (rr.lo < ext ? rr.lo : ext);
+          }
         }
         sum += power * ext;
       }

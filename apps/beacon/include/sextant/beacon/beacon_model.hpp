@@ -108,6 +108,11 @@ class BeaconModel {
   // is repeated (a box around x + steps * a). Loose by design: it only has to
   // hold for every draw.
   sparse::RewardReach reward_reach(const State& x, int steps, int blind_action) const;
+  // The greatest hi and the least lo of reward_reach over n states, the same
+  // values at less cost (the focused planner asks for these extremes over a
+  // node's particles for every action and step).
+  double reward_reach_greatest_hi(const State* xs, std::size_t n, int steps) const;
+  double reward_reach_least_lo(const State* xs, std::size_t n, int steps, int blind_action) const;
 
   // The nearest beacon's index (0 when there are none) and its distance.
   int nearest_beacon(const State& x, double& distance) const;
@@ -115,9 +120,14 @@ class BeaconModel {
   bool in_obstacle(const State& x) const;
 
  private:
+  double reach_hi(double goal_distance, int steps) const;
+  double reach_lo(const State& x, int steps, int blind_action) const;
+
   const BeaconParams* params_;
   double motion_sigma_;
   double max_abs_reward_;
+  double longest_move_ = 0.0;  // the longest action's length
+  double reach_bonus_ = 0.0;   // the sum of the negative penalties (bonuses), as a positive number
 };
 
 }  // namespace sextant::beacon

@@ -137,8 +137,6 @@ inline nlohmann::json FocusedSeries::json(const std::string& name) const {
     }
     raw.push_back(record);
   }
-  std::vector<double> sorted = focused;
-  std::sort(sorted.begin(), sorted.end());
   const double mf = median(full), mo = median(focused);
   const int n = static_cast<int>(sessions.size());
   nlohmann::json row{{"name", name},
@@ -146,8 +144,7 @@ inline nlohmann::json FocusedSeries::json(const std::string& name) const {
                      {"threads", threads},
                      {"sessions", n},
                      {"median_focused_s", mo},
-                     {"p90_focused_s",
-                      sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)]},
+                     {"p90_focused_s", p90_of(focused)},
                      {"median_full_s", mf},
                      {"ratio_full_over_focused", mo > 0 && !full.empty() ? mf / mo : 0.0},
                      {"certified", certified},

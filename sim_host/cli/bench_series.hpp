@@ -44,8 +44,6 @@ struct Series {
     const double mf = median(full), ma = median(adaptive);
     int under_50ms = 0;
     for (double t : adaptive) under_50ms += t < 0.05 ? 1 : 0;
-    std::vector<double> sorted = adaptive;
-    std::sort(sorted.begin(), sorted.end());
     nlohmann::json raw = nlohmann::json::array();
     for (const BenchSession& s : sessions) {
       raw.push_back({{"seed", s.seed},
@@ -61,7 +59,7 @@ struct Series {
             {"sessions", n},
             {"median_full_s", mf},
             {"median_adaptive_s", ma},
-            {"p90_adaptive_s", sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, sorted.size() * 9 / 10)]},
+            {"p90_adaptive_s", p90_of(adaptive)},
             {"adaptive_under_50ms", under_50ms},
             {"ratio", ma > 0 ? mf / ma : 0.0},
             {"same_action", agree},

@@ -33,6 +33,15 @@ inline double quantile(std::vector<double> v, double q) {
   return v[rank == 0 ? 0 : std::min(rank, v.size()) - 1];
 }
 
+// The sparse benchmarks' p90: the element at index min(n - 1, 9 n / 10) of v
+// sorted (0 when empty). One above quantile(v, 0.9)'s rank when 10 divides n;
+// kept so that the rows' p90 keep their meaning from run to run.
+inline double p90_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, v.size() * 9 / 10)];
+}
+
 // The CPU's model name from /proc/cpuinfo ("unknown" elsewhere): the
 // machine a benchmark reports it ran on.
 inline std::string cpu_model() {

@@ -147,6 +147,8 @@ nlohmann::json result_json_for(const std::string& planner, const sparse::SparseR
     j["regret_bound"] = std::isfinite(r.regret_bound) ? nlohmann::json(r.regret_bound) : nlohmann::json(nullptr);
     if (planner == "focused") {
       j["bounds"] = "on the full planner's Q on the same samples";
+      j["estimate"] = numbers(r.q, r.num_actions);
+      j["estimate_kind"] = "an estimate of the full planner's Q (blind rollouts where not expanded), not a bound";
     } else {
       j["lb_rule"] = params.lb_rule == sparse::LbRule::paper ? "paper (not certified)" : to_string(params.lb_rule);
       j["strategy"] = to_string(params.strategy);
@@ -191,6 +193,8 @@ std::string result_text_for(const std::string& planner, const sparse::SparseResu
   if (planner == "focused") {
     s << "  bounds on the full planner's Q on the same samples (" << r.iterations << " trials):";
     for (int a = 0; a < r.num_actions; ++a) s << " a" << a << " [" << r.lb[a] << ", " << r.ub[a] << "]";
+    s << "\n  estimates (not bounds; an uncertified session chooses by them):";
+    for (int a = 0; a < r.num_actions; ++a) s << " a" << a << " " << r.q[a];
     s << "\n";
   }
   s << "action " << r.action << "; outcome: " << sparse::to_string(r.outcome);

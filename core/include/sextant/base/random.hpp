@@ -24,6 +24,7 @@ enum class Purpose : std::uint32_t {
   problem = 6,  // generating random problems
   world = 7,    // the simulated world (ground truth, sensor noise, faults)
   filter = 8,   // the robot's particle filter
+  rollout = 9,  // the focused planner's blind rollouts (its deadline estimate)
 };
 
 namespace philox {

@@ -28,6 +28,16 @@
 // bound and whether it is certified: a deadline never leaves the robot
 // without an action.
 //
+// Which action, when no action is certified: the leader's lower bound is
+// sample-exact but, at a node not yet expanded, as loose as the worst
+// particle, so a few trials into a session it favours whichever action was
+// expanded first. Every node therefore also carries an estimate of the full
+// planner's value (a blind policy's return at the nodes not expanded, the same
+// r + gamma * mean backup above them, the exact value where bounds meet),
+// and an uncertified session returns the action of the best estimate among
+// those no other action's lower bound rules out. The estimate is reported as
+// such and never enters the certificate.
+//
 // With workers (sparse/workers.hpp) an expansion's C children, or its C exact
 // leaves, are the tasks of one batch: the pool nodes are allocated first, in
 // the serial order, each task builds and bounds its own node (or writes its
@@ -138,6 +148,8 @@ class FocusedSparsePlanner {
     double lb[kA] = {};
     double ub[kA] = {};
     double vlb = 0.0, vub = 0.0;  // max_a lb, max_a ub: the interval on V_hat(u)
+    double est[kA] = {};          // the estimate of Q_hat(u, a) (not a bound)
+    double vest = 0.0;            // max_a est
     std::uint32_t first_child[kA] = {};
     Prop state[kA] = {};
     ActionMask open = 0;  // bit a: (u, a) has something left to expand under a non-empty interval
@@ -334,10 +346,11 @@ class FocusedSparsePlanner {
       n.state[a] = Prop::cheap;
       if (k == depth_ - 1 && e.use_leaf_expectation()) {
         // The full planner's value itself costs no more than a bound here.
-        n.lb[a] = n.ub[a] = n.r[a] + e.discount() * e.propagated_expected_reward(k);
+        n.lb[a] = n.ub[a] = n.est[a] = n.r[a] + e.discount() * e.propagated_expected_reward(k);
         n.state[a] = Prop::expanded;
       } else {
         cheap_bound(e, k, n.r[a], n.lb[a], n.ub[a]);
+        n.est[a] = within(estimate(e, k, n.key, a, n.r[a]), n.lb[a], n.ub[a]);
       }
     }
     recompute_posterior(n);
@@ -354,7 +367,7 @@ class FocusedSparsePlanner {
       } else {
         for (int j = 0; j < engine_.params().obs_samples; ++j) sum += engine_.original_leaf(k, a, j, n.key).max;
       }
-      n.lb[a] = n.ub[a] = n.r[a] + engine_.discount() * (sum * engine_.inv_c());
+      n.lb[a] = n.ub[a] = n.est[a] = n.r[a] + engine_.discount() * (sum * engine_.inv_c());
       n.state[a] = Prop::expanded;
       ++stats_.expanded_nodes;
       ++stats_.exact_leaf_nodes;
@@ -449,9 +462,18 @@ class FocusedSparsePlanner {
       lo = least;
     } else {
       const int steps = depth_ - 1 - k;  // reward steps below the child (0 at the leaves)
-      for (int b = 0; b < num_actions_; ++b) {
-        double least = std::numeric_limits<double>::infinity();
+      // A state-only reward is every blind action's: its extremes are found once.
+      const double* shared = e.state_only() ? e.propagated_state_rewards(k) : nullptr;
+      double shared_least = std::numeric_limits<double>::infinity();
+      if (shared != nullptr) {
         for (std::size_t i = 0; i < n; ++i) {
+          hi = shared[i] > hi ? shared[i] : hi;
+          shared_least = shared[i] < shared_least ? shared[i] : shared_least;
+        }
+      }
+      for (int b = 0; b < num_actions_; ++b) {
+        double least = shared_least;
+        for (std::size_t i = 0; shared == nullptr && i < n; ++i) {
           const double v = m.reward(l.prop[i], b);
           hi = v > hi ? v : hi;
           least = v < least ? v : least;
@@ -482,6 +504,24 @@ class FocusedSparsePlanner {
     if (std::isfinite(ub)) ub += 1e-9 * scale;
     if (std::isfinite(lb)) lb -= 1e-9 * scale;
   }
+
+  // The estimate of Q_hat(u, a) at an unexpanded (u, a), u = node `key` at
+  // level k propagated by a: the rewards the tree counts below its children,
+  // by the best blind policy (SparseEngine::best_blind_return), and at the
+  // deepest level the leaf itself under the propagated particles' prior
+  // weights, which a leaf's max makes no more, in expectation, than the mean
+  // of the leaves below. Both err low against expanded nodes, the side a
+  // cautious choice forgives.
+  double estimate(Engine& e, int k, std::uint64_t key, int a, double r) const {
+    const int steps = depth_ - 1 - k;
+    const double v = steps == 0 ? e.predictive_leaf(k).max
+                                : e.best_blind_return(k, steps, child_key(key, static_cast<std::uint32_t>(a), 0));
+    return r + e.discount() * v;
+  }
+
+  // An estimate is of a value known to lie in [lb, ub]: clamped there, it is
+  // the value itself once the interval closes.
+  static double within(double v, double lb, double ub) { return v < lb ? lb : (v > ub ? ub : v); }
 
   // The leaf's options beyond its last action (model/knowledge.hpp), for the
   // children of (k, .) at the deepest level. A frontier policy's option is a
@@ -597,17 +637,19 @@ class FocusedSparsePlanner {
   void recompute_prop(int k, Handle h, int a) {
     Node& n = pool_[h];
     if (n.state[a] != Prop::expanded || k == depth_ - 1) return;
-    double su = 0.0, sl = 0.0;
+    double su = 0.0, sl = 0.0, se = 0.0;
     bool any_open = false;
     const int c = engine_.params().obs_samples;
     for (int j = 0; j < c; ++j) {
       const Node& child = pool_[Handle{n.first_child[a] + static_cast<std::uint32_t>(j)}];
       su += child.vub;
       sl += child.vlb;
+      se += child.vest;
       any_open = any_open || selectable(child);
     }
     n.ub[a] = n.r[a] + engine_.discount() * (su * engine_.inv_c());
     n.lb[a] = n.r[a] + engine_.discount() * (sl * engine_.inv_c());
+    n.est[a] = within(n.r[a] + engine_.discount() * (se * engine_.inv_c()), n.lb[a], n.ub[a]);
     n.state[a] = Prop::expanded;
     if (any_open) {
       n.open = static_cast<ActionMask>(n.open | (1u << a));
@@ -619,25 +661,43 @@ class FocusedSparsePlanner {
   void recompute_posterior(Node& n) const {
     n.vub = -std::numeric_limits<double>::infinity();
     n.vlb = -std::numeric_limits<double>::infinity();
+    n.vest = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < num_actions_; ++a) {
       n.vub = n.ub[a] > n.vub ? n.ub[a] : n.vub;
       n.vlb = n.lb[a] > n.vlb ? n.lb[a] : n.vlb;
+      n.vest = n.est[a] > n.vest ? n.est[a] : n.vest;
       if (n.state[a] == Prop::cheap) n.open = static_cast<ActionMask>(n.open | (1u << a));
       if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && same_value(n.ub[a], n.lb[a])))
         n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }
   }
 
+  // The action a session returns: the leader when certified; otherwise the
+  // best estimate among the actions whose upper bound reaches every lower
+  // bound (an action another provably beats is never chosen), the first of
+  // equal estimates.
+  int choice() const {
+    const int l = leader();
+    if (certified()) return l;
+    const Node& n = pool_[root_];
+    int best = l;
+    for (int a = 0; a < num_actions_; ++a) {
+      if (a == l || beats(l, a)) continue;
+      if (n.est[a] > n.est[best] || (same_value(n.est[a], n.est[best]) && a < best)) best = a;
+    }
+    return best;
+  }
+
   void fill(Result& result, const Model& model, const SparseParams& params) const {
     const Node& n = pool_[root_];
-    const int l = leader();
+    const int l = choice();
     result.action = l;
     result.certified = certified();
     double rival = -std::numeric_limits<double>::infinity();
     for (int a = 0; a < num_actions_; ++a) {
       result.ub[a] = n.ub[a];
       result.lb[a] = n.lb[a];
-      result.q[a] = std::isfinite(n.ub[a]) && std::isfinite(n.lb[a]) ? 0.5 * (n.ub[a] + n.lb[a]) : n.lb[a];
+      result.q[a] = n.est[a];
       if (a != l && n.ub[a] > rival) rival = n.ub[a];
     }
     result.regret_bound = num_actions_ > 1 ? rival - n.lb[l] : 0.0;

@@ -258,6 +258,14 @@ class SparseEngine {
     add_terminal_values(l.prop.data(), l.prop_size, l.prop_reward.data());
   }
 
+  // R(prop_i) of a state-only reward, in a scratch row that the next engine
+  // call may overwrite (no terminal value: for levels above the deepest).
+  const double* propagated_state_rewards(int k) {
+    const Level& l = levels_[k];
+    model::state_rewards(*model_, l.prop.data(), l.prop_size, scratch_rewards_.data());
+    return scratch_rewards_.data();
+  }
+
   // The weighted mean reward of the propagated particles: r(b^-) (leaf_expectation).
   double propagated_expected_reward(int k) const {
     const Level& l = levels_[k];
@@ -268,6 +276,80 @@ class SparseEngine {
     }
     for (std::size_t i = 0; i < l.prop_size; ++i) s += l.post.weight(i) * l.prop_reward[i];
     return s;
+  }
+
+  // A leaf's value under level k's propagated particles with their prior
+  // weights alone, as if no observation had been made: what the leaves below
+  // (k, .) average to when the leaf is linear in its weights, and in
+  // expectation at most their mean when it takes a max (the focused planner's
+  // deadline estimate). Needs propagate_all(k, .),
+  // and cache_prop_rewards(k) for a state-only reward.
+  LeafValue predictive_leaf(int k) {
+    const Level& l = levels_[k];
+    if (state_only_) {
+      const double v = propagated_expected_reward(k);  // the leaf is its weighted mean reward
+      return {v, v};
+    }
+    std::array<double, kN>& lw = scratch_log_weights_;
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < l.prop_size; ++m) {
+      lw[m] = l.delta ? 0.0 : l.post.log_weight(m);
+      if (lw[m] > top) top = lw[m];
+    }
+    return leaf_from_log_weights(k, top, !std::isfinite(top), nullptr);
+  }
+
+  // The best blind return from level k's propagated particles: the max over
+  // actions b of the weighted mean of sum_{t=0..steps} gamma^t R(x^t, b),
+  // x^0 the propagated particle and x^{t+1} = apply(x^t, b, noise), the
+  // noise of step t drawn from RandomStream(seed, child_key(key, t, 0),
+  // Purpose::rollout) for every b alike (common random numbers); a terminal
+  // value adds gamma^(steps+1) h(x^steps). The focused planner's deadline
+  // estimate of a node it has not expanded (docs/algorithm.md section 10):
+  // a blind policy ignores the observations, so its value from the node's
+  // children equals its value from their common prior, with no observation
+  // weight to compute. Needs propagate_all(k, .).
+  double best_blind_return(int k, int steps, std::uint64_t key) {
+    const Level& l = levels_[k];
+    const std::size_t n = l.prop_size;
+    State* xs = scratch_states_.data();
+    double* values = scratch_rewards_.data();
+    const auto weight = [&](std::size_t i) { return l.delta ? 1.0 / static_cast<double>(n) : l.post.weight(i); };
+    const auto mean = [&](int b) {
+      if (state_only_) {
+        model::state_rewards(*model_, xs, n, values);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) values[i] = model_->reward(xs[i], b);
+      }
+      double sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) sum += weight(i) * values[i];
+      return sum;
+    };
+    for (std::size_t i = 0; i < n; ++i) xs[i] = l.prop[i];
+    const double first = state_only_ ? mean(0) : 0.0;  // R(x^0) is every b's when state-only
+    double best = -std::numeric_limits<double>::infinity();
+    for (int b = 0; b < num_actions_; ++b) {
+      for (std::size_t i = 0; i < n; ++i) xs[i] = l.prop[i];
+      double total = 0.0, power = 1.0;
+      for (int t = 0;; ++t) {
+        total += power * (t == 0 && state_only_ ? first : mean(b));
+        if (t == steps) break;
+        Noise* noise = scratch_noise_[static_cast<std::size_t>(t)].data();
+        if (b == 0) {
+          const RandomStream stream(params_.seed, child_key(key, static_cast<std::uint32_t>(t), 0), Purpose::rollout);
+          model::transition_noises(*model_, stream, n, noise);
+        }
+        for (std::size_t i = 0; i < n; ++i) xs[i] = model_->apply(xs[i], b, noise[i]);
+        power *= discount_;
+      }
+      if constexpr (model::HasTerminalValue<Model>) {
+        double h = 0.0;
+        for (std::size_t i = 0; i < n; ++i) h += weight(i) * model_->terminal_value(xs[i]);
+        total += power * discount_ * h;
+      }
+      best = total > best ? total : best;
+    }
+    return best;
   }
 
   // Child j of the original propagated node (k, a): needs propagate_all(k, a).
@@ -520,6 +602,14 @@ class SparseEngine {
     }
     failed = !std::isfinite(top);
     if (failed) ++weight_failures_;
+    return leaf_from_log_weights(k, top, failed, per_action);
+  }
+
+  // The leaf value of level k's propagated particles under the log weights in
+  // scratch_log_weights_ (largest `top`; `failed`: none finite, equal weights).
+  LeafValue leaf_from_log_weights(int k, double top, bool failed, double* per_action) {
+    Level& l = levels_[k];
+    std::array<double, kN>& lw = scratch_log_weights_;
     if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
     // sum of w L_q(x), for each frontier policy q (none without them)
     std::array<double, model::HasFrontierPolicies<Model> ? model::kMaxFrontierPolicies : 0> policy{};
@@ -583,6 +673,8 @@ class SparseEngine {
   std::array<double, kN> scratch_log_weights_{};
   std::array<double, kNoise> scratch_rewards_{};
   std::array<State, kNoise> scratch_states_{};
+  // best_blind_return's draws, one row per step below a propagated node
+  std::array<std::array<Noise, kN>, Profile::kMaxDepth> scratch_noise_{};
   const Model* model_ = nullptr;
   const Deadline* deadline_ = nullptr;
   SparseParams params_{};

@@ -96,7 +96,9 @@ struct SparseResult {
   int action = 0;
   bool certified = false;
   double regret_bound = 0.0;  // max_{a != action} ub(a) - lb(action); < 0 when certified
-  double q[MaxActions] = {};  // full planner: the estimates; adaptive: midpoint of the final bounds
+  // full planner: its estimates; adaptive: midpoint of the final bounds;
+  // focused: its estimate of the full planner's value (not a bound)
+  double q[MaxActions] = {};
   double ub[MaxActions] = {};
   double lb[MaxActions] = {};
   bool bounds_valid = true;  // false when the deadline hit before the first evaluation finished

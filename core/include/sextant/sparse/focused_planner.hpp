@@ -24,9 +24,11 @@
 // up. It stops when the leader's lb reaches every other action's ub (the
 // full planner's argmax takes the first of equal values: lb = ub certifies
 // against a later action only), when nothing is left to expand (the pool is
-// full) or when the deadline passes. Any stop returns the leader, its regret
-// bound and whether it is certified: a deadline never leaves the robot
-// without an action.
+// full) or when the deadline passes (read before every trial, and between
+// the children of a serial expansion; with workers a batch of children is
+// the unit). Any stop returns an action (the leader when certified; below
+// otherwise), its regret bound and whether it is certified: a deadline never
+// leaves the robot without an action.
 //
 // Which action, when no action is certified: the leader's lower bound is
 // sample-exact but, at a node not yet expanded, as loose as the worst
@@ -84,7 +86,8 @@ class FocusedSparsePlanner {
   using Workers = SparseWorkers<Engine, double, static_cast<std::size_t>(Profile::kMaxObsSamples)>;
 
   // One planning session from `root`; no heap. The deadline is read before
-  // every trial and must be a named object (a temporary does not bind).
+  // every trial and between the children of a serial expansion, and must be
+  // a named object (a temporary does not bind).
   // With `workers` (attached to an executor) each expansion runs on its
   // workers; the result is the same.
   template <std::size_t M>
@@ -379,7 +382,7 @@ class FocusedSparsePlanner {
       return;
     }
     if (workers_ != nullptr) {
-      children_in_parallel(k, h, a);
+      if (!children_in_parallel(k, h, a)) return;
       n.state[a] = Prop::expanded;
       ++stats_.expanded_nodes;
       return;
@@ -392,9 +395,25 @@ class FocusedSparsePlanner {
       pool_[child].key = key;
       enter_child(k, a, j, n.key, key);
       open(k + 1, child);
+      if (j + 1 < c && engine_.deadline_expired()) {
+        abandon(k, n, a, j + 1);
+        return;
+      }
     }
     n.state[a] = Prop::expanded;
     ++stats_.expanded_nodes;
+  }
+
+  // The deadline passed while (u, a)'s children were being opened (an
+  // expansion near the root opens C posteriors, a millisecond or more): the
+  // `opened` children are given back and (u, a) keeps its cheap bound, so
+  // the session ends with the bounds and estimates it had before (serially,
+  // on time). The session ends here, so no later allocation needs the
+  // released slots.
+  void abandon(int k, Node& n, int a, int opened) {
+    for (int j = opened - 1; j >= 0; --j) pool_.release(Handle{n.first_child[a] + static_cast<std::uint32_t>(j)});
+    stats_.opened_posteriors -= static_cast<std::uint64_t>(opened);
+    for (int m = k + 1; m <= depth_; ++m) level_valid_[m] = false;
   }
 
   // --- an expansion's children as the tasks of one batch ------------------
@@ -414,8 +433,11 @@ class FocusedSparsePlanner {
   // level k. The last child's task leaves its level k + 1 in the planner's
   // engine, which then holds what the serial loop leaves there (the same
   // posterior, propagated by the same action), so the next trial starts from
-  // the same levels.
-  void children_in_parallel(int k, Handle h, int a) {
+  // the same levels. Then the deadline is read as the serial loop reads it
+  // between children, and the batch is given back as the serial loop gives
+  // back its part: false when the deadline passed (the same result, and the
+  // same reads of the deadline, on any number of workers).
+  bool children_in_parallel(int k, Handle h, int a) {
     Node& n = pool_[h];
     const int c = engine_.params().obs_samples;
     for (int j = 0; j < c; ++j) {
@@ -441,6 +463,13 @@ class FocusedSparsePlanner {
     level_key_[k + 1] = pool_[Handle{first + static_cast<std::uint32_t>(c - 1)}].key;
     prop_action_[k + 1] = num_actions_ - 1;
     for (int m = k + 2; m <= depth_; ++m) level_valid_[m] = false;
+    for (int j = 0; j + 1 < c; ++j) {
+      if (engine_.deadline_expired()) {
+        abandon(k, n, a, c);
+        return false;
+      }
+    }
+    return true;
   }
 
   // [lb, ub] on the full planner's Q_hat(u, a) from (u, a)'s propagated

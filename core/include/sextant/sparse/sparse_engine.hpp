@@ -526,6 +526,8 @@ class SparseEngine {
   double discount() const { return discount_; }
   double inv_c() const { return inv_c_; }
   bool aborted() const { return aborted_; }
+  // The session's deadline, read now (during a session only).
+  bool deadline_expired() const { return deadline_->expired(); }
   std::uint64_t weight_failures() const { return weight_failures_; }
 
  private:

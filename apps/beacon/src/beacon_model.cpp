@@ -55,6 +55,7 @@ BeaconModel::BeaconModel(const BeaconParams& params)
   for (const Obstacle& o : params.obstacles) penalties += std::fabs(o.penalty);
   max_abs_reward_ = params.reward_scale / params.goal_epsilon + penalties;
   for (const Point2& m : params.actions) longest_move_ = std::fmax(longest_move_, std::hypot(m.x, m.y));
+  for (std::size_t j = 0; j < kMaxObstacles; ++j) all_obstacles_[j] = static_cast<std::uint8_t>(j);
   for (const Obstacle& o : params.obstacles) reach_bonus_ += std::fmax(0.0, -o.penalty);
 }
 
@@ -181,6 +182,22 @@ double BeaconModel::reach_hi(double goal_distance, int steps) const {
   return p.reward_scale / (near + p.goal_epsilon) + reach_bonus_;
 }
 
+namespace {
+
+// hypot(dx, dy) <= limit, the same answer, without the hypot wherever the
+// squares settle it: their sum is within a few ulps of hypot's square, far
+// inside the 1e-10 either side that decides here.
+bool within(double dx, double dy, double limit) {
+  // hypot(dx, dy) >= max(dx, dy): a box this far off cannot meet the disc.
+  if (dx > limit || dy > limit) return false;
+  const double squares = dx * dx + dy * dy, limit2 = limit * limit;
+  if (squares <= limit2 * (1.0 - 1e-10)) return true;
+  if (squares >= limit2 * (1.0 + 1e-10)) return false;
+  return std::hypot(dx, dy) <= limit;
+}
+
+}  // namespace
+
 // reward_reach's lo: the box around x + steps * a: the goal term at its
 // farthest corner, minus every penalty whose disc meets the box.
 double BeaconModel::reach_lo(const State& x, int steps, int blind_action) const {
@@ -190,17 +207,22 @@ double BeaconModel::reach_lo(const State& x, int steps, int blind_action) const 
   const Point2& a = p.actions[static_cast<std::size_t>(blind_action)];
   const double cx = x.x + t * a.x, cy = x.y + t * a.y;
   const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
-  double lo = p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon);
-  for (const Obstacle& o : p.obstacles) {
+  return minus_penalties(p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon), cx, cy, spread, all_obstacles_.data(),
+                         p.obstacles.size());
+}
+
+// v minus the penalty of every obstacle of `which` (indices, in the
+// obstacles' order) whose disc meets the box of half-width `spread` around
+// (cx, cy).
+double BeaconModel::minus_penalties(double v, double cx, double cy, double spread, const std::uint8_t* which,
+                                    std::size_t count) const {
+  for (std::size_t k = 0; k < count; ++k) {
+    const Obstacle& o = params_->obstacles[which[k]];
     const double dx = std::fmax(0.0, std::fabs(o.center.x - cx) - spread);
     const double dy = std::fmax(0.0, std::fabs(o.center.y - cy) - spread);
-    const double limit = o.radius * (1.0 + 1e-9);
-    // hypot(dx, dy) >= max(dx, dy): a box this far off cannot meet the disc,
-    // and the hypot need not be computed.
-    if (dx > limit || dy > limit) continue;
-    if (std::hypot(dx, dy) <= limit) lo -= std::fmax(0.0, o.penalty);
+    if (within(dx, dy, o.radius * (1.0 + 1e-9))) v -= std::fmax(0.0, o.penalty);
   }
-  return lo;
+  return v;
 }
 
 sparse::RewardReach BeaconModel::reward_reach(const State& x, int steps, int blind_action) const {
@@ -211,17 +233,58 @@ sparse::RewardReach BeaconModel::reward_reach(const State& x, int steps, int bli
 double BeaconModel::reward_reach_greatest_hi(const State* xs, std::size_t n, int steps) const {
   const BeaconParams& p = *params_;
   if (n == 0) return -std::numeric_limits<double>::infinity();
+  // The least hypot is one of a state whose squared distance is within
+  // rounding of the least squared distance: only those take a hypot.
+  const auto squared = [&](const State& x) {
+    const double dx = x.x - p.goal.x, dy = x.y - p.goal.y;
+    return dx * dx + dy * dy;
+  };
+  double least_squared = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) least_squared = std::fmin(least_squared, squared(xs[i]));
+  const double candidate = least_squared * (1.0 + 1e-10);
   double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) nearest = std::fmin(nearest, std::hypot(xs[i].x - p.goal.x, xs[i].y - p.goal.y));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (squared(xs[i]) <= candidate) nearest = std::fmin(nearest, std::hypot(xs[i].x - p.goal.x, xs[i].y - p.goal.y));
+  }
   // hi is non-increasing in the distance: its greatest value over the states
   // is its value at the least distance.
   return reach_hi(nearest, steps);
 }
 
 double BeaconModel::reward_reach_least_lo(const State* xs, std::size_t n, int steps, int blind_action) const {
+  const BeaconParams& p = *params_;
+  const double t = static_cast<double>(steps);
+  const double spread = t * motion_sigma_ * sparse::kNormalDrawBound;
+  const Point2& a = p.actions[static_cast<std::size_t>(blind_action)];
+  // The obstacles whose disc meets the union of the states' boxes, with room
+  // to spare for rounding; the others meet no state's box and subtract
+  // nothing, so each state's lo is the same without them.
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double cx = xs[i].x + t * a.x, cy = xs[i].y + t * a.y;
+    x0 = std::fmin(x0, cx), x1 = std::fmax(x1, cx), y0 = std::fmin(y0, cy), y1 = std::fmax(y1, cy);
+  }
+  std::array<std::uint8_t, kMaxObstacles> near{};
+  std::size_t near_count = 0;
+  for (std::size_t j = 0; j < p.obstacles.size(); ++j) {
+    const Obstacle& o = p.obstacles[j];
+    const double dx = std::fmax(0.0, std::fmax(x0 - spread - o.center.x, o.center.x - (x1 + spread)));
+    const double dy = std::fmax(0.0, std::fmax(y0 - spread - o.center.y, o.center.y - (y1 + spread)));
+    if (within(dx, dy, o.radius * (1.0 + 1e-6))) near[near_count++] = static_cast<std::uint8_t>(j);
+  }
   double lo = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    const double v = reach_lo(xs[i], steps, blind_action);
+    const double cx = xs[i].x + t * a.x, cy = xs[i].y + t * a.y;
+    const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
+    // A floor under this state's lo without its hypot: the root of the
+    // squares, enlarged past their rounding, is at least the hypot, and the
+    // goal term and the subtractions are monotone. A state whose floor is not
+    // below the least so far cannot lower it.
+    const double far = std::sqrt(fx * fx + fy * fy) * (1.0 + 1e-12);
+    if (minus_penalties(p.reward_scale / (far + p.goal_epsilon), cx, cy, spread, near.data(), near_count) >= lo)
+      continue;
+    const double v = minus_penalties(p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon), cx, cy, spread,
+                                     near.data(), near_count);
     lo = v < lo ? v : lo;
   }
   return lo;

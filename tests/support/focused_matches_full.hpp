@@ -39,21 +39,17 @@ void check_against_full(Focused& focused, Full& full, const Model& model, const 
   tally.certified += r.certified ? 1 : 0;
   tally.deadline += r.outcome == Outcome::deadline ? 1 : 0;
   for (int a = 0; a < r.num_actions; ++a) {
-    INFO("seed " << p.seed << " d=" << p.depth << " action " << a << ": lb " << r.lb[a] << " q " << f.q[a] << " ub "
-                 << r.ub[a]);
+    INFO("seed " << p.seed << " d=" << p.depth << " action " << a << " (chosen " << r.action << "): lb " << r.lb[a]
+                 << " q " << f.q[a] << " estimate " << r.q[a] << " ub " << r.ub[a]);
     CHECK(r.lb[a] <= f.q[a]);
     CHECK(f.q[a] <= r.ub[a]);
-  }
-  if (r.certified) CHECK(r.action == f.action);
-  for (int a = 0; a < r.num_actions; ++a) {
-    INFO("seed " << p.seed << " d=" << p.depth << " action " << a << " (chosen " << r.action << "): lb " << r.lb[a]
-                 << " estimate " << r.q[a] << " ub " << r.ub[a]);
     // An uncertified choice, by the estimate, is never an action another provably beats.
     CHECK_FALSE(r.lb[a] > r.ub[r.action]);
     // The estimate lies within the bounds, and is the value where they meet.
     CHECK(r.lb[a] <= r.q[a]);
     CHECK(r.q[a] <= r.ub[a]);
   }
+  if (r.certified) CHECK(r.action == f.action);
   // A session that was not cut short ends certified: nothing else stops it
   // while the pool has room.
   if (r.outcome != Outcome::deadline && r.outcome != Outcome::pool_exhausted) CHECK(r.certified);

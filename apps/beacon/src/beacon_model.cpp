@@ -1,5 +1,6 @@
 #include "sextant/beacon/beacon_model.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -55,7 +56,6 @@ BeaconModel::BeaconModel(const BeaconParams& params)
   for (const Obstacle& o : params.obstacles) penalties += std::fabs(o.penalty);
   max_abs_reward_ = params.reward_scale / params.goal_epsilon + penalties;
   for (const Point2& m : params.actions) longest_move_ = std::fmax(longest_move_, std::hypot(m.x, m.y));
-  for (std::size_t j = 0; j < kMaxObstacles; ++j) all_obstacles_[j] = static_cast<std::uint8_t>(j);
   for (const Obstacle& o : params.obstacles) reach_bonus_ += std::fmax(0.0, -o.penalty);
 }
 
@@ -174,12 +174,11 @@ bool BeaconModel::in_obstacle(const State& x) const {
 // negative penalty (a bonus) may apply anywhere. Non-increasing in the
 // distance, every operation being monotone.
 double BeaconModel::reach_hi(double goal_distance, int steps) const {
-  const BeaconParams& p = *params_;
   const double t = static_cast<double>(steps);
   const double spread = t * motion_sigma_ * sparse::kNormalDrawBound;  // per axis
   const double reach = t * longest_move_ + spread * std::sqrt(2.0);
   const double near = std::fmax(0.0, goal_distance - reach);
-  return p.reward_scale / (near + p.goal_epsilon) + reach_bonus_;
+  return goal_term(near) + reach_bonus_;
 }
 
 namespace {
@@ -207,17 +206,24 @@ double BeaconModel::reach_lo(const State& x, int steps, int blind_action) const 
   const Point2& a = p.actions[static_cast<std::size_t>(blind_action)];
   const double cx = x.x + t * a.x, cy = x.y + t * a.y;
   const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
-  return minus_penalties(p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon), cx, cy, spread, all_obstacles_.data(),
-                         p.obstacles.size());
+  return minus_penalties(goal_term(std::hypot(fx, fy)), cx, cy, spread);
 }
 
-// v minus the penalty of every obstacle of `which` (indices, in the
-// obstacles' order) whose disc meets the box of half-width `spread` around
-// (cx, cy).
+// The reward's goal term at `distance` from the goal.
+double BeaconModel::goal_term(double distance) const {
+  return params_->reward_scale / (distance + params_->goal_epsilon);
+}
+
+// v minus the penalty of every obstacle whose disc meets the box of
+// half-width `spread` around (cx, cy), in the obstacles' order: of the
+// `count` obstacles listed in `which` (indices, ascending), or of them all
+// when `which` is null.
 double BeaconModel::minus_penalties(double v, double cx, double cy, double spread, const std::uint8_t* which,
                                     std::size_t count) const {
-  for (std::size_t k = 0; k < count; ++k) {
-    const Obstacle& o = params_->obstacles[which[k]];
+  const auto& obstacles = params_->obstacles;
+  const std::size_t m = which != nullptr ? count : obstacles.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Obstacle& o = obstacles[which != nullptr ? which[k] : k];
     const double dx = std::fmax(0.0, std::fabs(o.center.x - cx) - spread);
     const double dy = std::fmax(0.0, std::fabs(o.center.y - cy) - spread);
     if (within(dx, dy, o.radius * (1.0 + 1e-9))) v -= std::fmax(0.0, o.penalty);
@@ -281,10 +287,8 @@ double BeaconModel::reward_reach_least_lo(const State* xs, std::size_t n, int st
     // goal term and the subtractions are monotone. A state whose floor is not
     // below the least so far cannot lower it.
     const double far = std::sqrt(fx * fx + fy * fy) * (1.0 + 1e-12);
-    if (minus_penalties(p.reward_scale / (far + p.goal_epsilon), cx, cy, spread, near.data(), near_count) >= lo)
-      continue;
-    const double v = minus_penalties(p.reward_scale / (std::hypot(fx, fy) + p.goal_epsilon), cx, cy, spread,
-                                     near.data(), near_count);
+    if (minus_penalties(goal_term(far), cx, cy, spread, near.data(), near_count) >= lo) continue;
+    const double v = minus_penalties(goal_term(std::hypot(fx, fy)), cx, cy, spread, near.data(), near_count);
     lo = v < lo ? v : lo;
   }
   return lo;

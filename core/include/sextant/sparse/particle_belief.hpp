@@ -68,7 +68,6 @@ class ParticleBelief {
   // Normalised weight; valid after normalise() (or assign*/resample).
   double weight(std::size_t i) const { return weights_[i]; }
   std::span<const State> states() const { return {states_.data(), size_}; }
-  std::span<const double> weights() const { return {weights_.data(), size_}; }
 
   // Makes the weights sum to one. ok, or numerical_failure after resetting to
   // equal weights when no weight is positive and finite.

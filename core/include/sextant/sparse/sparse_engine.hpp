@@ -282,8 +282,8 @@ class SparseEngine {
   // weights alone, as if no observation had been made: what the leaves below
   // (k, .) average to when the leaf is linear in its weights, and in
   // expectation at most their mean when it takes a max (the focused planner's
-  // deadline estimate). Needs propagate_all(k, .),
-  // and cache_prop_rewards(k) for a state-only reward.
+  // deadline estimate). Needs propagate_all(k, .), and cache_prop_rewards(k)
+  // for a state-only reward.
   LeafValue predictive_leaf(int k) {
     const Level& l = levels_[k];
     if (state_only_) {

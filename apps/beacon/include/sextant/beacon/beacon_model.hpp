@@ -4,7 +4,6 @@
 // for being near the goal and penalised inside obstacles, and observes its
 // position relative to the nearest beacon with noise whose variance follows a
 // chosen law. Satisfies model::GenerativeModel with State = Observation = Point2.
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -123,15 +122,15 @@ class BeaconModel {
  private:
   double reach_hi(double goal_distance, int steps) const;
   double reach_lo(const State& x, int steps, int blind_action) const;
-  double minus_penalties(double v, double cx, double cy, double spread, const std::uint8_t* which,
-                         std::size_t count) const;
+  double goal_term(double distance) const;
+  double minus_penalties(double v, double cx, double cy, double spread, const std::uint8_t* which = nullptr,
+                         std::size_t count = 0) const;
 
   const BeaconParams* params_;
   double motion_sigma_;
   double max_abs_reward_;
-  double longest_move_ = 0.0;                                // the longest action's length
-  std::array<std::uint8_t, kMaxObstacles> all_obstacles_{};  // 0, 1, ...: reach_lo's list
-  double reach_bonus_ = 0.0;  // the sum of the negative penalties (bonuses), as a positive number
+  double longest_move_ = 0.0;  // the longest action's length
+  double reach_bonus_ = 0.0;   // the sum of the negative penalties (bonuses), as a positive number
 };
 
 }  // namespace sextant::beacon

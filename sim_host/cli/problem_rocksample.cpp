@@ -138,7 +138,7 @@ SuiteProblem<Model> suite_problem(const Model& model) {
 
 // The baselines and the tree planners with always-east's leaf value (d = 2,
 // C = 4, the setting of docs/rocksample.md's first table), then the tree
-// planners with the tours at the leaves (rows "...+t"), at d = 1, C = 1000
+// planners with the tours at the leaves (rows "...+t"), at d = 1, C = 4000
 // and N = 256 (the exact belief): with the tours a deeper tree gains nothing,
 // and many observation samples make a check's value exact enough to rank it
 // against a move (the leaf memo computes at most two leaves per check,
@@ -152,7 +152,7 @@ std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
   tours.planner_suffix = "+t";
   tours.only_planners = {"adaptive", "full", "focused"};
   tours.depth = 1;
-  tours.obs_samples = 1000;
+  tours.obs_samples = 4000;
   tours.particles = static_cast<int>(1u << rocksample::RockSample78Tours::kRocks);
   const std::vector<SuiteRow> more = run_suite_problem<rocksample::RockSample78Tours, RockSampleProfile>(tours, o);
   rows.insert(rows.end(), more.begin(), more.end());

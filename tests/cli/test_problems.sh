@@ -23,7 +23,7 @@ json_get '[p["commands"] for p in d["problems"] if p["name"] == "beacon"][0] == 
 # that names the flag and the profile, on every command that plans.
 json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "tiger"][0] == ("default", 100, 100)' \
   | grep -q True || fail "tiger's capacity"
-json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "rocksample-tours"][0] == ("rocksample", 1000, 2048)' \
+json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "rocksample-tours"][0] == ("rocksample", 4000, 2048)' \
   | grep -q True || fail "rocksample-tours' capacity"
 expect_exit 2 plan --problem tiger --planner full --obs-samples 101
 expect_contains "$SCRATCH/err" "--obs-samples: at most 100"
@@ -32,8 +32,8 @@ expect_exit 2 run --problem lightdark --planner full --particles 101
 expect_contains "$SCRATCH/err" "--particles: at most 100"
 expect_exit 2 run --planner full --particles 101 --steps 1
 expect_contains "$SCRATCH/err" "--particles: at most 100"
-expect_exit 2 plan --problem rocksample-tours --planner full --obs-samples 1001
-expect_contains "$SCRATCH/err" "--obs-samples: at most 1000"
+expect_exit 2 plan --problem rocksample-tours --planner full --obs-samples 4001
+expect_contains "$SCRATCH/err" "--obs-samples: at most 4000"
 expect_contains "$SCRATCH/err" "'rocksample'"
 expect_exit 2 bench suite --problems tiger --obs-samples 101
 expect_contains "$SCRATCH/err" "at most 100 for problem tiger"
@@ -50,9 +50,9 @@ expect_contains "$SCRATCH/err" "--particles: at most 100 for problem tabular"
 expect_exit 2 plan --problem laser-tag --planner full --particles 1001
 expect_contains "$SCRATCH/err" "--particles: at most 1000 for problem laser-tag"
 expect_exit 0 run --problem rocksample-tours --profile mcu --particles 5000 --steps 1
-# RockSample's profile takes C = 1000 on the exact belief (N = 256).
-expect_exit 0 plan --problem rocksample-tours --planner full --depth 1 --obs-samples 1000 --particles 256 --json
-[[ "$(json_get 'd["heap_allocations"]')" == 0 ]] || fail "rocksample-tours at C = 1000: planning allocated"
+# RockSample's profile takes the suite's C = 4000 on the exact belief (N = 256).
+expect_exit 0 plan --problem rocksample-tours --planner full --depth 1 --obs-samples 4000 --particles 256 --json
+[[ "$(json_get 'd["heap_allocations"]')" == 0 ]] || fail "rocksample-tours at C = 4000: planning allocated"
 
 # Beacon is the default: the same session with or without --problem beacon.
 for planner in full adaptive; do

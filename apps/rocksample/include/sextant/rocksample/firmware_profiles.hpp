@@ -20,10 +20,13 @@
 
 namespace sextant::rocksample {
 
-// RockSample(7, 8) with the tours, on the standard map: what an image holds
-// must be default-constructible.
-struct RockSample78ToursOnMap : RockSample78Tours {
-  RockSample78ToursOnMap() : RockSample78Tours(kMap78) {}
+// RockSample(7, 8) with the west-to-east tours (tour_family.hpp), on the
+// standard map: what an image holds must be default-constructible. The tours
+// in any order take 2^(K + 1) = 512 times the terms per leaf; the image keeps
+// the family whose sessions are measured within the M7's instruction budget
+// (docs/targets.md).
+struct RockSample78ToursOnMap : RockSample78WestToEastTours {
+  RockSample78ToursOnMap() : RockSample78WestToEastTours(kMap78) {}
 };
 
 inline constexpr std::uint32_t kConfigurations78 = 1u << RockSample78Tours::kRocks;

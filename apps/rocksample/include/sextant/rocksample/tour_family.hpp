@@ -3,8 +3,7 @@
 // frontier_family_value): the tree may end, at its deepest level, by handing
 // over to the best of a family of fixed policies that visit rocks and exit.
 //
-// The family. A member is a tour: a first rock i_1, then rocks i_2, ..., i_m
-// later than the one before in the west-to-east order of the map (x, then y),
+// The family. A member is a tour: rocks i_1, ..., i_m, each at most once,
 // then the exit. It walks the Manhattan way to each rock (inside the grid, so
 // no move meets a wall), checks the rock there, samples it on "good" and
 // checks it once more on "bad" (a step that does nothing, so that the tour's
@@ -16,13 +15,24 @@
 // belief's probability p_j that rock i_j is good: linear in the belief, as a
 // frontier option must be. The empty tour is "always east".
 //
-// The best member. With G(j) the best continuation from rock j's cell just
-// after its two steps,
-//     G(j) = max( 10 gamma^(n-1-x_j),  max_{i after j} gamma^d(j,i) (10 gamma p_i + gamma^2 G(i)) ),
-// computed from the east end of the order back, and the value from the
-// robot's cell c
-//     F(b) = max( 10 gamma^(n-1-x_c),  max_i gamma^d(c,i) (10 gamma p_i + gamma^2 G(i)) ),
-// k^2 / 2 terms for k rocks: the maximum over every member exactly.
+// Two families (TourOrder):
+//   - any: the rocks in any order. With G(S, j) the best continuation from
+//     rock j's cell just after its two steps, S the rocks visited so far,
+//         G(S, j) = max( 10 gamma^(n-1-x_j),
+//                        max_{i not in S} gamma^d(j,i) (10 gamma p_i + gamma^2 G(S + i, i)) ),
+//     computed from the full set down (S + i is a larger bit mask than S),
+//     and from the robot's cell c
+//         F(b) = max( 10 gamma^(n-1-x_c),  max_i gamma^d(c,i) (10 gamma p_i + gamma^2 G({i}, i)) ):
+//     the best of every member exactly, in K^2 2^K terms and a table of
+//     K 2^K doubles on the stack (16 KiB for RockSample(7, 8), 176 KiB for
+//     (11, 11)).
+//   - west_to_east: each rock after the one before in the map's west-to-east
+//     order (x, then y), G indexed by the last rock alone: K^2 / 2 terms and
+//     no table. The Cortex-M7 image flies this one, whose sessions fit the
+//     instruction budget at C = 1000 (docs/rocksample.md, "On the boards").
+// A rock visited twice would be checked bad the second time, so a member that
+// revisits earns no more than one that does not: "each at most once" loses
+// nothing.
 //
 // Every member's rewards are 0 or +10, so 0 is the family's floor. The tours
 // start from the robot's cell, which every particle of a RockSample belief
@@ -39,7 +49,9 @@
 
 namespace sextant::rocksample {
 
-template <int K>
+enum class TourOrder { any, west_to_east };
+
+template <int K, TourOrder Order = TourOrder::any>
 class RockSampleWithTours : public RockSampleModel<K> {
   using Base = RockSampleModel<K>;
 
@@ -62,14 +74,56 @@ class RockSampleWithTours : public RockSampleModel<K> {
     }
   }
 
-  // The rocks in the family's order: a tour visits them in increasing
-  // position of this order after its first rock.
+  // The rocks in the map's west-to-east order: a west_to_east tour visits
+  // them in increasing position of this order.
   int rock_in_order(int position) const { return order_[static_cast<std::size_t>(position)]; }
 
   // F: the best member's value from cell (x, y), with p[i] the probability
   // that rock i is good; 0 once exited.
   double best_tour_value(const State& cell, const double* p) const {
     if (this->terminal(cell)) return 0.0;
+    if constexpr (Order == TourOrder::any) {
+      return best_tour_any_order(cell, p);
+    } else {
+      return best_tour_west_to_east(cell, p);
+    }
+  }
+
+  // The best member's first steps from cell c: always-east, or the first
+  // rock i, then the best continuation then[i] from it.
+  double best_start(const State& cell, const double* p, const double* then) const {
+    const Cell c{cell.x, cell.y};
+    double best = exit_value(c.x);
+    for (int i = 0; i < K; ++i) {
+      const double v = visit_value(manhattan(c, rock_cell(i)), p[i], then[i]);
+      best = v > best ? v : best;
+    }
+    return best;
+  }
+
+  double best_tour_any_order(const State& cell, const double* p) const {
+    constexpr std::size_t kSets = std::size_t{1} << K;
+    std::array<std::array<double, K>, kSets> after;  // G(S, j), j in S; every entry written before it is read
+    for (std::size_t set = kSets - 1; set >= 1; --set) {
+      for (int j = 0; j < K; ++j) {
+        if (((set >> j) & 1u) == 0) continue;
+        const Cell cj = rock_cell(j);
+        double best = exit_value(cj.x);
+        for (int i = 0; i < K; ++i) {
+          if ((set >> i) & 1u) continue;
+          const double v =
+              visit_value(manhattan(cj, rock_cell(i)), p[i], after[set | (std::size_t{1} << i)][static_cast<std::size_t>(i)]);
+          best = v > best ? v : best;
+        }
+        after[set][static_cast<std::size_t>(j)] = best;
+      }
+    }
+    std::array<double, K> first{};  // G({i}, i)
+    for (int i = 0; i < K; ++i) first[static_cast<std::size_t>(i)] = after[std::size_t{1} << i][static_cast<std::size_t>(i)];
+    return best_start(cell, p, first.data());
+  }
+
+  double best_tour_west_to_east(const State& cell, const double* p) const {
     std::array<double, K> after{};  // G(j), by rock
     for (int pos = K - 1; pos >= 0; --pos) {
       const int j = order_[static_cast<std::size_t>(pos)];
@@ -82,13 +136,7 @@ class RockSampleWithTours : public RockSampleModel<K> {
       }
       after[static_cast<std::size_t>(j)] = best;
     }
-    const Cell c{cell.x, cell.y};  // the robot's cell
-    double best = exit_value(c.x);
-    for (int i = 0; i < K; ++i) {
-      const double v = visit_value(manhattan(c, rock_cell(i)), p[i], after[static_cast<std::size_t>(i)]);
-      best = v > best ? v : best;
-    }
-    return best;
+    return best_start(cell, p, after.data());
   }
 
   // The best member: a tour now, or one check from the robot's cell and then
@@ -186,8 +234,10 @@ class RockSampleWithTours : public RockSampleModel<K> {
 
 using RockSample78Tours = RockSampleWithTours<8>;
 using RockSample1111Tours = RockSampleWithTours<11>;
+using RockSample78WestToEastTours = RockSampleWithTours<8, TourOrder::west_to_east>;
 
 static_assert(model::HasFrontierFamily<RockSample78Tours>);
 static_assert(model::HasLeafPolicies<RockSample78Tours>);
+static_assert(model::HasFrontierFamily<RockSample78WestToEastTours>);
 
 }  // namespace sextant::rocksample

@@ -60,7 +60,8 @@ nlohmann::json row_json(const SuiteRow& r) {
                       {"obs_samples", r.obs_samples},
                       {"particles", r.particles},
                       {"max_iterations", r.max_iterations},
-                      {"max_steps", r.max_steps}};
+                      {"max_steps", r.max_steps},
+                      {"returns", r.returns}};
   j["success_rate"] = r.success_rate ? nlohmann::json(*r.success_rate) : nlohmann::json(nullptr);
   j["success_ci95"] = r.success_ci95 ? nlohmann::json(*r.success_ci95) : nlohmann::json(nullptr);
   j["collisions"] = r.collisions ? nlohmann::json(*r.collisions) : nlohmann::json(nullptr);

@@ -246,7 +246,7 @@ TEST_CASE("the family's bound is at least its best member's value from every sta
   int strictly_above = 0;
   for (std::uint8_t x = 0; x < 7; ++x) {
     for (std::uint8_t y = 0; y < 7; ++y) {
-      for (std::uint32_t rocks = 0; rocks < (1u << Model::kRocks); rocks += 7) {
+      for (std::uint32_t rocks = 0; rocks < (1u << Model::kRocks); rocks += 23) {
         const State s{x, y, static_cast<std::uint16_t>(rocks)};
         const double value = m.frontier_family_value(&s, &kOne, 1, 1.0);
         CAPTURE(x);

@@ -4,7 +4,10 @@
 # same seed and others for another seed; --out writes the charts.
 source "$(dirname "$0")/lib.sh"
 
-tiny=(--episodes 3 --depth 2 --obs-samples 4 --particles 10 --max-iterations 20 --max-steps 8)
+# Depth 1: a depth-2 tree has 13 C times RockSample's leaves, each valuing the
+# tours in any order (a programme over the visited sets); the suite's contract
+# does not depend on the depth, and the planners' own tests cover deeper trees.
+tiny=(--episodes 3 --depth 1 --obs-samples 4 --particles 10 --max-iterations 20 --max-steps 8)
 
 # Validation: each bad value is a usage error naming what is wrong.
 expect_exit 2 bench suite --problems nosuch
@@ -62,10 +65,12 @@ assert [(r["problem"], r["planner"]) for r in rows] == [("tiger", q) for q in pl
     ("laser-tag", q) for q in planners], rows
 keys = {"problem", "planner", "episodes", "mean_return", "ci95", "success_rate", "success_ci95", "collisions", "mean_steps",
         "median_step_s", "p99_step_s", "memory_bytes", "depth", "obs_samples", "particles", "max_iterations",
-        "max_steps"}
+        "max_steps", "returns"}
 for r in rows:
     assert set(r) == keys, set(r) ^ keys
     assert r["episodes"] == 3 and r["ci95"] >= 0 and r["memory_bytes"] > 0
+    # Each episode's return, in episode order: their mean is the row's.
+    assert len(r["returns"]) == 3 and abs(sum(r["returns"]) / 3 - r["mean_return"]) < 1e-9, r
     assert 0 <= r["median_step_s"] <= r["p99_step_s"]
     if r["success_rate"] is None:
         assert r["success_ci95"] is None
@@ -99,6 +104,28 @@ import json, sys
 a = json.load(open(sys.argv[1]))["rows"]; b = json.load(open(sys.argv[2]))["rows"]
 assert [r["mean_return"] for r in a] == [r["mean_return"] for r in b]
 PY
+# toolchain/paired_returns.py pairs two rows' episodes: a row against itself
+# differs by nothing; against another planner by the mean of the differences;
+# a row the file lacks is an error that names it.
+paired="$SEXTANT_SOURCE_DIR/toolchain/paired_returns.py"
+python3 "$paired" "$SCRATCH/first.json" "$SCRATCH/out" --problem tiger --planner full > "$SCRATCH/paired" \
+  || fail "paired_returns.py on two runs of one seed"
+grep -q "B - A: +0.000 +- 0.000 (95%, 3 paired episodes, 3 with equal returns)" "$SCRATCH/paired" \
+  || fail "paired_returns.py: the same row should differ by nothing: $(cat "$SCRATCH/paired")"
+python3 "$paired" "$SCRATCH/first.json" "$SCRATCH/first.json" --problem tiger --planner random --planner-b full \
+  > "$SCRATCH/paired" || fail "paired_returns.py on two planners"
+python3 - "$SCRATCH/first.json" "$SCRATCH/paired" <<'PY' || fail "paired_returns.py: another mean difference"
+import json, re, sys
+rows = {r["planner"]: r for r in json.load(open(sys.argv[1]))["rows"] if r["problem"] == "tiger"}
+diff = sum(b - a for a, b in zip(rows["random"]["returns"], rows["full"]["returns"])) / 3
+m = re.search(r"B - A: ([-+][0-9.]+)", open(sys.argv[2]).read())
+assert m and abs(float(m.group(1)) - diff) < 5e-4, (m, diff)
+PY
+if python3 "$paired" "$SCRATCH/first.json" "$SCRATCH/first.json" --problem tiger --planner nosuch 2> "$SCRATCH/err"; then
+  fail "paired_returns.py accepted a planner the file lacks"
+fi
+expect_contains "$SCRATCH/err" "nosuch"
+
 # Another seed gives other worlds.
 expect_exit 0 bench suite "${tiny[@]}" --seed 6 --json --problems tiger --planners random
 python3 - "$SCRATCH/first.json" "$SCRATCH/out" <<'PY' || fail "--seed 6 gave the worlds of --seed 5"

@@ -24,12 +24,13 @@
 //     and from the robot's cell c
 //         F(b) = max( 10 gamma^(n-1-x_c),  max_i gamma^d(c,i) (10 gamma p_i + gamma^2 G({i}, i)) ):
 //     the best of every member exactly, in K^2 2^K terms and a table of
-//     K 2^K doubles on the stack (16 KiB for RockSample(7, 8), 176 KiB for
-//     (11, 11)).
+//     K 2^K doubles on the stack (16 KiB for RockSample(7, 8)).
 //   - west_to_east: each rock after the one before in the map's west-to-east
 //     order (x, then y), G indexed by the last rock alone: K^2 / 2 terms and
-//     no table. The Cortex-M7 image flies this one, whose sessions fit the
-//     instruction budget at C = 1000 (docs/rocksample.md, "On the boards").
+//     no table. RockSample(11, 11) and the Cortex-M7 image of (7, 8) use
+//     this one: with 11 rocks the other takes 0.3 s per step, and the
+//     image's sessions are measured within the instruction budget at
+//     C = 1000 (docs/rocksample.md).
 // A rock visited twice would be checked bad the second time, so a member that
 // revisits earns no more than one that does not: "each at most once" loses
 // nothing.
@@ -111,15 +112,16 @@ class RockSampleWithTours : public RockSampleModel<K> {
         double best = exit_value(cj.x);
         for (int i = 0; i < K; ++i) {
           if ((set >> i) & 1u) continue;
-          const double v =
-              visit_value(manhattan(cj, rock_cell(i)), p[i], after[set | (std::size_t{1} << i)][static_cast<std::size_t>(i)]);
+          const double v = visit_value(manhattan(cj, rock_cell(i)), p[i],
+                                       after[set | (std::size_t{1} << i)][static_cast<std::size_t>(i)]);
           best = v > best ? v : best;
         }
         after[set][static_cast<std::size_t>(j)] = best;
       }
     }
     std::array<double, K> first{};  // G({i}, i)
-    for (int i = 0; i < K; ++i) first[static_cast<std::size_t>(i)] = after[std::size_t{1} << i][static_cast<std::size_t>(i)];
+    for (int i = 0; i < K; ++i)
+      first[static_cast<std::size_t>(i)] = after[std::size_t{1} << i][static_cast<std::size_t>(i)];
     return best_start(cell, p, first.data());
   }
 
@@ -233,7 +235,10 @@ class RockSampleWithTours : public RockSampleModel<K> {
 };
 
 using RockSample78Tours = RockSampleWithTours<8>;
-using RockSample1111Tours = RockSampleWithTours<11>;
+// RockSample(11, 11) keeps the west-to-east tours: in any order its table
+// is 176 KiB and a leaf takes about 8 ms (2^12 times the terms), 0.3 s per
+// step of the depth-1 tree at C = 4000 with 2048 particles.
+using RockSample1111Tours = RockSampleWithTours<11, TourOrder::west_to_east>;
 using RockSample78WestToEastTours = RockSampleWithTours<8, TourOrder::west_to_east>;
 
 static_assert(model::HasFrontierFamily<RockSample78Tours>);

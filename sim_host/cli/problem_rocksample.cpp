@@ -21,6 +21,7 @@ namespace sextant::cli {
 namespace {
 
 using rocksample::RockSampleProfile;
+using rocksample::RockSampleToursProfile;
 
 void refuse_inputs(const ProblemInput& input, const char* name) {
   if (!input.pomdp.empty() || !input.scenario.empty()) {
@@ -29,14 +30,14 @@ void refuse_inputs(const ProblemInput& input, const char* name) {
   }
 }
 
-template <typename Model>
+template <typename Model, typename Profile = RockSampleProfile>
 int plan_on(const Model& model, const ProblemInput& input, const char* name, const SparseCliOptions& o) {
   refuse_inputs(input, name);
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
-  static_assert(kConfigs <= RockSampleProfile::kMaxParticles);
-  static sparse::ParticleBelief<rocksample::State, RockSampleProfile::kMaxParticles> root;
+  static_assert(kConfigs <= Profile::kMaxParticles);
+  static sparse::ParticleBelief<rocksample::State, Profile::kMaxParticles> root;
   (void)root.assign_drawn(kConfigs, [&](std::size_t i) { return model.start(static_cast<std::uint16_t>(i)); });
-  return plan_session<Model, RockSampleProfile>(model, root, o);
+  return plan_session<Model, Profile>(model, root, o);
 }
 
 // The true rocks of a mission: a pure function of the seed, so that every
@@ -50,15 +51,15 @@ rocksample::State true_start(const Model& model, std::uint64_t seed) {
   return model.start(static_cast<std::uint16_t>(truth_stream.below(0, kConfigs)));
 }
 
-template <typename Model>
+template <typename Model, typename Profile = RockSampleProfile>
 int run_on(const Model& model, const ProblemInput& input, const char* name, const SparseCliOptions& o, int steps) {
   refuse_inputs(input, name);
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
   const rocksample::State truth = true_start(model, o.seed);
   // Particle i of b0 is configuration i: the filter starts exact.
   const auto configuration = [&model](const RandomStream&, std::uint32_t i) { return model.configuration(i); };
-  return run_model_mission<Model, decltype(configuration), RockSampleProfile>(name, model, configuration, truth, o,
-                                                                              steps, static_cast<int>(kConfigs));
+  return run_model_mission<Model, decltype(configuration), Profile>(name, model, configuration, truth, o, steps,
+                                                                    static_cast<int>(kConfigs));
 }
 
 // The leaf value h: the hindsight value (admissible) or always-east's (a
@@ -154,19 +155,19 @@ std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
   tours.depth = 1;
   tours.obs_samples = 4000;
   tours.particles = static_cast<int>(1u << rocksample::RockSample78Tours::kRocks);
-  const std::vector<SuiteRow> more = run_suite_problem<rocksample::RockSample78Tours, RockSampleProfile>(tours, o);
+  const std::vector<SuiteRow> more = run_suite_problem<rocksample::RockSample78Tours, RockSampleToursProfile>(tours, o);
   rows.insert(rows.end(), more.begin(), more.end());
   return rows;
 }
 
 int plan_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on(tours78(), input, "rocksample-tours", o);
+  return plan_on<rocksample::RockSample78Tours, RockSampleToursProfile>(tours78(), input, "rocksample-tours", o);
 }
 int plan_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on(tours1111(), input, "rocksample11-tours", o);
+  return plan_on<rocksample::RockSample1111Tours, RockSampleToursProfile>(tours1111(), input, "rocksample11-tours", o);
 }
 int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on(tours78(), input, "rocksample-tours", o, steps);
+  return run_on<rocksample::RockSample78Tours, RockSampleToursProfile>(tours78(), input, "rocksample-tours", o, steps);
 }
 // `run --problem rocksample-tours --profile mcu`: what the rocksample image
 // runs (rocksample::McuFirmware), in process, on the same true rocks.
@@ -186,7 +187,8 @@ int pil_rocksample_tours(const ProblemInput& input, const PilOptions& o) {
                                                     o);
 }
 int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on(tours1111(), input, "rocksample11-tours", o, steps);
+  return run_on<rocksample::RockSample1111Tours, RockSampleToursProfile>(tours1111(), input, "rocksample11-tours", o,
+                                                                         steps);
 }
 
 }  // namespace sextant::cli

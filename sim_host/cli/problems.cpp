@@ -11,6 +11,7 @@ namespace sextant::cli {
 
 namespace {
 constexpr ProfileCapacity kRockSample = capacity_of<rocksample::RockSampleProfile>();
+constexpr ProfileCapacity kRockSampleTours = capacity_of<rocksample::RockSampleToursProfile>();
 }  // namespace
 
 std::span<const Problem> problems() {
@@ -40,9 +41,9 @@ std::span<const Problem> problems() {
       {"rocksample-tours",
        "RockSample(7, 8) whose leaves may hand over to the best tour that checks rocks at their cells and exits",
        "none (the standard map)", false, plan_rocksample_tours, run_rocksample_tours, nullptr, pil_rocksample_tours,
-       run_rocksample_tours_mcu, kRockSample},
+       run_rocksample_tours_mcu, kRockSampleTours},
       {"rocksample11-tours", "RockSample(11, 11) with the tours at the leaves", "none (the standard map)", false,
-       plan_rocksample11_tours, run_rocksample11_tours, nullptr, nullptr, nullptr, kRockSample},
+       plan_rocksample11_tours, run_rocksample11_tours, nullptr, nullptr, nullptr, kRockSampleTours},
       {"precise-beacon",
        "precise beacon navigation (apps/precise_beacon): read a short-range beacon, then pass a narrow gap",
        "none (the layout is fixed)", false, plan_precise_beacon, run_precise_beacon, suite_precise_beacon,

@@ -23,7 +23,7 @@ json_get '[p["commands"] for p in d["problems"] if p["name"] == "beacon"][0] == 
 # that names the flag and the profile, on every command that plans.
 json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "tiger"][0] == ("default", 100, 100)' \
   | grep -q True || fail "tiger's capacity"
-json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "rocksample-tours"][0] == ("rocksample", 4000, 2048)' \
+json_get '[(p["profile"], p["max_obs_samples"], p["max_particles"]) for p in d["problems"] if p["name"] == "rocksample-tours"][0] == ("rocksample-tours", 4000, 2048)' \
   | grep -q True || fail "rocksample-tours' capacity"
 expect_exit 2 plan --problem tiger --planner full --obs-samples 101
 expect_contains "$SCRATCH/err" "--obs-samples: at most 100"
@@ -34,7 +34,7 @@ expect_exit 2 run --planner full --particles 101 --steps 1
 expect_contains "$SCRATCH/err" "--particles: at most 100"
 expect_exit 2 plan --problem rocksample-tours --planner full --obs-samples 4001
 expect_contains "$SCRATCH/err" "--obs-samples: at most 4000"
-expect_contains "$SCRATCH/err" "'rocksample'"
+expect_contains "$SCRATCH/err" "'rocksample-tours'"
 expect_exit 2 bench suite --problems tiger --obs-samples 101
 expect_contains "$SCRATCH/err" "at most 100 for problem tiger"
 expect_exit 2 plan --problem tiger --planner full --particles 70000

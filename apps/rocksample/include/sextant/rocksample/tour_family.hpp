@@ -28,9 +28,9 @@
 //   - west_to_east: each rock after the one before in the map's west-to-east
 //     order (x, then y), G indexed by the last rock alone: K^2 / 2 terms and
 //     no table. RockSample(11, 11) and the Cortex-M7 image of (7, 8) use
-//     this one: with 11 rocks the other takes 0.3 s per step, and the
-//     image's sessions are measured within the instruction budget at
-//     C = 1000 (docs/rocksample.md).
+//     this one: with 11 rocks the other's table is 176 KiB and its leaf 2^12
+//     times the terms, and the image's sessions are measured within the
+//     instruction budget at C = 1000 (docs/targets.md).
 // A rock visited twice would be checked bad the second time, so a member that
 // revisits earns no more than one that does not: "each at most once" loses
 // nothing.
@@ -73,6 +73,13 @@ class RockSampleWithTours : public RockSampleModel<K> {
       p = g;
       g *= kDiscount;
     }
+    for (int j = 0; j < K; ++j) {
+      exit_from_[static_cast<std::size_t>(j)] = exit_value(rock_cell(j).x);
+      for (int i = 0; i < K; ++i) {
+        walk_[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] =
+            gamma_to(manhattan(rock_cell(j), rock_cell(i)));
+      }
+    }
   }
 
   // The rocks in the map's west-to-east order: a west_to_east tour visits
@@ -105,23 +112,38 @@ class RockSampleWithTours : public RockSampleModel<K> {
   double best_tour_any_order(const State& cell, const double* p) const {
     constexpr std::size_t kSets = std::size_t{1} << K;
     std::array<std::array<double, K>, kSets> after;  // G(S, j), j in S; every entry written before it is read
+    std::array<double, K> sample{};                  // 10 gamma p_i: a visit's sample, seen from its arrival
+    for (int i = 0; i < K; ++i) sample[static_cast<std::size_t>(i)] = kDiscount * kGoodSample * p[i];
     for (std::size_t set = kSets - 1; set >= 1; --set) {
+      // Each rock i not yet visited, seen from its arrival: its sample and
+      // then the best continuation with i added (the inner terms of G, read
+      // once per set rather than once per last rock).
+      std::array<double, K> arrival{};
+      std::array<int, K> next{};
+      int open = 0;
+      for (int i = 0; i < K; ++i) {
+        if ((set >> i) & 1u) continue;
+        const std::size_t ui = static_cast<std::size_t>(i);
+        arrival[static_cast<std::size_t>(open)] =
+            sample[ui] + kDiscount * kDiscount * after[set | (std::size_t{1} << i)][ui];
+        next[static_cast<std::size_t>(open++)] = i;
+      }
       for (int j = 0; j < K; ++j) {
         if (((set >> j) & 1u) == 0) continue;
-        const Cell cj = rock_cell(j);
-        double best = exit_value(cj.x);
-        for (int i = 0; i < K; ++i) {
-          if ((set >> i) & 1u) continue;
-          const double v = visit_value(manhattan(cj, rock_cell(i)), p[i],
-                                       after[set | (std::size_t{1} << i)][static_cast<std::size_t>(i)]);
+        const std::size_t uj = static_cast<std::size_t>(j);
+        double best = exit_from_[uj];
+        for (int q = 0; q < open; ++q) {
+          const std::size_t uq = static_cast<std::size_t>(q);
+          const double v = walk_[uj][static_cast<std::size_t>(next[uq])] * arrival[uq];
           best = v > best ? v : best;
         }
-        after[set][static_cast<std::size_t>(j)] = best;
+        after[set][uj] = best;
       }
     }
     std::array<double, K> first{};  // G({i}, i)
-    for (int i = 0; i < K; ++i)
+    for (int i = 0; i < K; ++i) {
       first[static_cast<std::size_t>(i)] = after[std::size_t{1} << i][static_cast<std::size_t>(i)];
+    }
     return best_start(cell, p, first.data());
   }
 
@@ -232,12 +254,15 @@ class RockSampleWithTours : public RockSampleModel<K> {
   std::array<int, K> order_{};
   // Exponents reach 2 (n - 1) <= 30 cells between two cells of the grid.
   std::array<double, 4 * Base::kMaxSize> gamma_pow_{};
+  // gamma^d(j, i), the walk from rock j to rock i, and the exit's value from
+  // rock j's column: the constants of the any-order programme's inner loop.
+  std::array<std::array<double, K>, K> walk_{};
+  std::array<double, K> exit_from_{};
 };
 
 using RockSample78Tours = RockSampleWithTours<8>;
 // RockSample(11, 11) keeps the west-to-east tours: in any order its table
-// is 176 KiB and a leaf takes about 8 ms (2^12 times the terms), 0.3 s per
-// step of the depth-1 tree at C = 4000 with 2048 particles.
+// would be 176 KiB and each of a leaf's 23 programmes 2^12 times the terms.
 using RockSample1111Tours = RockSampleWithTours<11, TourOrder::west_to_east>;
 using RockSample78WestToEastTours = RockSampleWithTours<8, TourOrder::west_to_east>;
 

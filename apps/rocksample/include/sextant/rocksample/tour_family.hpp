@@ -112,8 +112,6 @@ class RockSampleWithTours : public RockSampleModel<K> {
   double best_tour_any_order(const State& cell, const double* p) const {
     constexpr std::size_t kSets = std::size_t{1} << K;
     std::array<std::array<double, K>, kSets> after;  // G(S, j), j in S; every entry written before it is read
-    std::array<double, K> sample{};                  // 10 gamma p_i: a visit's sample, seen from its arrival
-    for (int i = 0; i < K; ++i) sample[static_cast<std::size_t>(i)] = kDiscount * kGoodSample * p[i];
     for (std::size_t set = kSets - 1; set >= 1; --set) {
       // Each rock i not yet visited, seen from its arrival: its sample and
       // then the best continuation with i added (the inner terms of G, read
@@ -124,8 +122,7 @@ class RockSampleWithTours : public RockSampleModel<K> {
       for (int i = 0; i < K; ++i) {
         if ((set >> i) & 1u) continue;
         const std::size_t ui = static_cast<std::size_t>(i);
-        arrival[static_cast<std::size_t>(open)] =
-            sample[ui] + kDiscount * kDiscount * after[set | (std::size_t{1} << i)][ui];
+        arrival[static_cast<std::size_t>(open)] = arrival_value(p[i], after[set | (std::size_t{1} << i)][ui]);
         next[static_cast<std::size_t>(open++)] = i;
       }
       for (int j = 0; j < K; ++j) {
@@ -247,8 +244,10 @@ class RockSampleWithTours : public RockSampleModel<K> {
   double exit_value(int x) const { return gamma_to(this->size() - 1 - x) * kExitReward; }
   // Walk d cells to a rock, check it, sample it if good (at time d + 1),
   // then continue from there at time d + 2 with value `then`.
-  double visit_value(int d, double p_good, double then) const {
-    return gamma_to(d) * (kDiscount * kGoodSample * p_good + kDiscount * kDiscount * then);
+  double visit_value(int d, double p_good, double then) const { return gamma_to(d) * arrival_value(p_good, then); }
+  // The same visit seen from its arrival at the rock: both families' terms.
+  static double arrival_value(double p_good, double then) {
+    return kDiscount * kGoodSample * p_good + kDiscount * kDiscount * then;
   }
 
   std::array<int, K> order_{};

@@ -30,7 +30,7 @@ void refuse_inputs(const ProblemInput& input, const char* name) {
   }
 }
 
-template <typename Model, typename Profile = RockSampleProfile>
+template <typename Profile = RockSampleProfile, typename Model>
 int plan_on(const Model& model, const ProblemInput& input, const char* name, const SparseCliOptions& o) {
   refuse_inputs(input, name);
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
@@ -51,7 +51,7 @@ rocksample::State true_start(const Model& model, std::uint64_t seed) {
   return model.start(static_cast<std::uint16_t>(truth_stream.below(0, kConfigs)));
 }
 
-template <typename Model, typename Profile = RockSampleProfile>
+template <typename Profile = RockSampleProfile, typename Model>
 int run_on(const Model& model, const ProblemInput& input, const char* name, const SparseCliOptions& o, int steps) {
   refuse_inputs(input, name);
   constexpr std::uint32_t kConfigs = 1u << Model::kRocks;
@@ -161,13 +161,13 @@ std::vector<SuiteRow> suite_rocksample(const SuiteOptions& o) {
 }
 
 int plan_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on<rocksample::RockSample78Tours, RockSampleToursProfile>(tours78(), input, "rocksample-tours", o);
+  return plan_on<RockSampleToursProfile>(tours78(), input, "rocksample-tours", o);
 }
 int plan_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o) {
-  return plan_on<rocksample::RockSample1111Tours, RockSampleToursProfile>(tours1111(), input, "rocksample11-tours", o);
+  return plan_on<RockSampleToursProfile>(tours1111(), input, "rocksample11-tours", o);
 }
 int run_rocksample_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on<rocksample::RockSample78Tours, RockSampleToursProfile>(tours78(), input, "rocksample-tours", o, steps);
+  return run_on<RockSampleToursProfile>(tours78(), input, "rocksample-tours", o, steps);
 }
 // `run --problem rocksample-tours --profile mcu`: what the rocksample image
 // runs (rocksample::McuFirmware), in process, on the same true rocks.
@@ -187,8 +187,7 @@ int pil_rocksample_tours(const ProblemInput& input, const PilOptions& o) {
                                                     o);
 }
 int run_rocksample11_tours(const ProblemInput& input, const SparseCliOptions& o, int steps) {
-  return run_on<rocksample::RockSample1111Tours, RockSampleToursProfile>(tours1111(), input, "rocksample11-tours", o,
-                                                                         steps);
+  return run_on<RockSampleToursProfile>(tours1111(), input, "rocksample11-tours", o, steps);
 }
 
 }  // namespace sextant::cli

@@ -32,14 +32,10 @@ struct RockSampleProfile {
 };
 static_assert(sparse::fits_sparse_engine<RockSampleProfile>());
 
-struct RockSampleToursProfile {
-  static constexpr int kMaxDepth = RockSampleProfile::kMaxDepth;
-  static constexpr int kMaxActions = RockSampleProfile::kMaxActions;
+// RockSampleProfile's capacities but for C and the pool.
+struct RockSampleToursProfile : RockSampleProfile {
   static constexpr int kMaxObsSamples = 4000;
-  static constexpr std::size_t kMaxParticles = RockSampleProfile::kMaxParticles;
-  static constexpr int kMaxStoredDepth = RockSampleProfile::kMaxStoredDepth;
   static constexpr std::size_t kMaxPoolNodes = 70000;  // the adaptive planner's depth-1 tree at C = 4000
-  static constexpr int kMaxIterations = RockSampleProfile::kMaxIterations;
   static constexpr const char* kName = "rocksample-tours";
 };
 static_assert(sparse::fits_sparse_engine<RockSampleToursProfile>());

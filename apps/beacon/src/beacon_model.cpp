@@ -195,6 +195,17 @@ bool within(double dx, double dy, double limit) {
   return std::hypot(dx, dy) <= limit;
 }
 
+// The box of half-width `spread` around x + t a, the blind action a's
+// centre after t steps: its centre and its farthest corner's offsets from
+// the goal.
+struct BlindBox {
+  double cx, cy, fx, fy;
+};
+BlindBox blind_box(const Point2& x, double t, const Point2& a, double spread, const Point2& goal) {
+  const double cx = x.x + t * a.x, cy = x.y + t * a.y;
+  return {cx, cy, std::fabs(goal.x - cx) + spread, std::fabs(goal.y - cy) + spread};
+}
+
 }  // namespace
 
 // reward_reach's lo: the box around x + steps * a: the goal term at its
@@ -203,10 +214,8 @@ double BeaconModel::reach_lo(const State& x, int steps, int blind_action) const 
   const BeaconParams& p = *params_;
   const double t = static_cast<double>(steps);
   const double spread = t * motion_sigma_ * sparse::kNormalDrawBound;  // per axis
-  const Point2& a = p.actions[static_cast<std::size_t>(blind_action)];
-  const double cx = x.x + t * a.x, cy = x.y + t * a.y;
-  const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
-  return minus_penalties(goal_term(std::hypot(fx, fy)), cx, cy, spread);
+  const BlindBox b = blind_box(x, t, p.actions[static_cast<std::size_t>(blind_action)], spread, p.goal);
+  return minus_penalties(goal_term(std::hypot(b.fx, b.fy)), b.cx, b.cy, spread);
 }
 
 // The reward's goal term at `distance` from the goal.
@@ -267,8 +276,8 @@ double BeaconModel::reward_reach_least_lo(const State* xs, std::size_t n, int st
   // nothing, so each state's lo is the same without them.
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double cx = xs[i].x + t * a.x, cy = xs[i].y + t * a.y;
-    x0 = std::fmin(x0, cx), x1 = std::fmax(x1, cx), y0 = std::fmin(y0, cy), y1 = std::fmax(y1, cy);
+    const BlindBox b = blind_box(xs[i], t, a, spread, p.goal);
+    x0 = std::fmin(x0, b.cx), x1 = std::fmax(x1, b.cx), y0 = std::fmin(y0, b.cy), y1 = std::fmax(y1, b.cy);
   }
   std::array<std::uint8_t, kMaxObstacles> near{};
   std::size_t near_count = 0;
@@ -280,15 +289,14 @@ double BeaconModel::reward_reach_least_lo(const State* xs, std::size_t n, int st
   }
   double lo = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    const double cx = xs[i].x + t * a.x, cy = xs[i].y + t * a.y;
-    const double fx = std::fabs(p.goal.x - cx) + spread, fy = std::fabs(p.goal.y - cy) + spread;
+    const BlindBox b = blind_box(xs[i], t, a, spread, p.goal);
     // A floor under this state's lo without its hypot: the root of the
     // squares, enlarged past their rounding, is at least the hypot, and the
     // goal term and the subtractions are monotone. A state whose floor is not
     // below the least so far cannot lower it.
-    const double far = std::sqrt(fx * fx + fy * fy) * (1.0 + 1e-12);
-    if (minus_penalties(goal_term(far), cx, cy, spread, near.data(), near_count) >= lo) continue;
-    const double v = minus_penalties(goal_term(std::hypot(fx, fy)), cx, cy, spread, near.data(), near_count);
+    const double far = std::sqrt(b.fx * b.fx + b.fy * b.fy) * (1.0 + 1e-12);
+    if (minus_penalties(goal_term(far), b.cx, b.cy, spread, near.data(), near_count) >= lo) continue;
+    const double v = minus_penalties(goal_term(std::hypot(b.fx, b.fy)), b.cx, b.cy, spread, near.data(), near_count);
     lo = v < lo ? v : lo;
   }
   return lo;

@@ -183,6 +183,13 @@ double BeaconModel::reach_hi(double goal_distance, int steps) const {
 
 namespace {
 
+// std::fmin, std::fmax and fmax(0, x) for the reach bounds' loops, inlined:
+// the same values (a NaN operand is ignored as they ignore it, and the sign
+// of a zero never reaches a result), without a libm call per comparison.
+double lesser(double acc, double v) { return v < acc ? v : acc; }
+double greater(double acc, double v) { return v > acc ? v : acc; }
+double at_least_zero(double v) { return v > 0.0 ? v : 0.0; }
+
 // hypot(dx, dy) <= limit, the same answer, without the hypot wherever the
 // squares settle it: their sum is within a few ulps of hypot's square, far
 // inside the 1e-10 either side that decides here.
@@ -233,9 +240,9 @@ double BeaconModel::minus_penalties(double v, double cx, double cy, double sprea
   const std::size_t m = which != nullptr ? count : obstacles.size();
   for (std::size_t k = 0; k < m; ++k) {
     const Obstacle& o = obstacles[which != nullptr ? which[k] : k];
-    const double dx = std::fmax(0.0, std::fabs(o.center.x - cx) - spread);
-    const double dy = std::fmax(0.0, std::fabs(o.center.y - cy) - spread);
-    if (within(dx, dy, o.radius * (1.0 + 1e-9))) v -= std::fmax(0.0, o.penalty);
+    const double dx = at_least_zero(std::fabs(o.center.x - cx) - spread);
+    const double dy = at_least_zero(std::fabs(o.center.y - cy) - spread);
+    if (within(dx, dy, o.radius * (1.0 + 1e-9))) v -= at_least_zero(o.penalty);
   }
   return v;
 }
@@ -255,11 +262,11 @@ double BeaconModel::reward_reach_greatest_hi(const State* xs, std::size_t n, int
     return dx * dx + dy * dy;
   };
   double least_squared = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) least_squared = std::fmin(least_squared, squared(xs[i]));
+  for (std::size_t i = 0; i < n; ++i) least_squared = lesser(least_squared, squared(xs[i]));
   const double candidate = least_squared * (1.0 + 1e-10);
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    if (squared(xs[i]) <= candidate) nearest = std::fmin(nearest, std::hypot(xs[i].x - p.goal.x, xs[i].y - p.goal.y));
+    if (squared(xs[i]) <= candidate) nearest = lesser(nearest, std::hypot(xs[i].x - p.goal.x, xs[i].y - p.goal.y));
   }
   // hi is non-increasing in the distance: its greatest value over the states
   // is its value at the least distance.
@@ -277,14 +284,14 @@ double BeaconModel::reward_reach_least_lo(const State* xs, std::size_t n, int st
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (std::size_t i = 0; i < n; ++i) {
     const BlindBox b = blind_box(xs[i], t, a, spread, p.goal);
-    x0 = std::fmin(x0, b.cx), x1 = std::fmax(x1, b.cx), y0 = std::fmin(y0, b.cy), y1 = std::fmax(y1, b.cy);
+    x0 = lesser(x0, b.cx), x1 = greater(x1, b.cx), y0 = lesser(y0, b.cy), y1 = greater(y1, b.cy);
   }
   std::array<std::uint8_t, kMaxObstacles> near{};
   std::size_t near_count = 0;
   for (std::size_t j = 0; j < p.obstacles.size(); ++j) {
     const Obstacle& o = p.obstacles[j];
-    const double dx = std::fmax(0.0, std::fmax(x0 - spread - o.center.x, o.center.x - (x1 + spread)));
-    const double dy = std::fmax(0.0, std::fmax(y0 - spread - o.center.y, o.center.y - (y1 + spread)));
+    const double dx = at_least_zero(greater(x0 - spread - o.center.x, o.center.x - (x1 + spread)));
+    const double dy = at_least_zero(greater(y0 - spread - o.center.y, o.center.y - (y1 + spread)));
     if (within(dx, dy, o.radius * (1.0 + 1e-6))) near[near_count++] = static_cast<std::uint8_t>(j);
   }
   double lo = std::numeric_limits<double>::infinity();

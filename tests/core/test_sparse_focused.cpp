@@ -6,10 +6,13 @@
 // and the MCU profile.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 
 #include "focused_matches_full.hpp"
 #include "on_mcu.hpp"
+#include "sextant/base/random.hpp"
 #include "sextant/base/ziggurat.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
@@ -44,6 +47,40 @@ TEST_CASE("kNormalDrawBound bounds the ziggurat sampler's largest draw") {
   MESSAGE("largest draw " << ziggurat::kTailStart + t);
   CHECK(ziggurat::kTailStart + t < kNormalDrawBound);
   CHECK(ziggurat::kTailStart + t > kNormalDrawBound - 0.01);  // and the bound is not loose
+}
+
+// The lower bound's max over blind actions skips the actions whose cheap
+// ceiling cannot beat the best so far: the same maximum as computing every
+// value, over random values under ceilings from tight to loose (NaN and
+// infinite ones included), and fewer values computed when the ceilings are
+// tight.
+TEST_CASE("greatest_under_ceilings is the maximum of every value, computing fewer") {
+  const RandomStream draws(11, 5, Purpose::generic);
+  int computed = 0, offered = 0;
+  for (std::uint32_t trial = 0; trial < 2000; ++trial) {
+    const int count = static_cast<int>(trial % 17);  // 0 .. 16 choices
+    double value[16], ceiling[16];
+    double expected = -std::numeric_limits<double>::infinity();
+    for (int b = 0; b < count; ++b) {
+      const auto k = 64 * trial + 4 * static_cast<std::uint32_t>(b);
+      value[b] = draws.uniform(k) < 0.05 ? -std::numeric_limits<double>::infinity() : 10.0 * draws.uniform(k + 1) - 5.0;
+      // Ceilings from exact (trial % 3 == 0) to loose; some NaN or +infinity.
+      const double slack = (trial % 3) * draws.uniform(k + 2);
+      const double u = draws.uniform(k + 3);
+      ceiling[b] = u < 0.03 ? std::nan("") : (u < 0.06 ? std::numeric_limits<double>::infinity() : value[b] + slack);
+      expected = value[b] > expected ? value[b] : expected;
+    }
+    int calls = 0;
+    const double got = greatest_under_ceilings(count, ceiling, [&](int b) {
+      ++calls;
+      return value[b];
+    });
+    CHECK(got == expected);
+    computed += calls;
+    offered += count;
+  }
+  MESSAGE(computed << " of " << offered << " values computed");
+  CHECK(computed < offered * 2 / 3);  // the ceilings do spare work
 }
 
 TEST_CASE("focused bounds bracket the full planner's Q on the same samples (beacon)" *

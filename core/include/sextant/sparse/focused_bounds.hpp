@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "sextant/base/panic.hpp"
 #include "sextant/model/generative_model.hpp"
 #include "sextant/model/knowledge.hpp"
 
@@ -53,6 +54,33 @@ concept HasRewardReachExtremes = HasRewardReach<M> &&
   { m.reward_reach_greatest_hi(xs, n, steps) } -> std::convertible_to<double>;
   { m.reward_reach_least_lo(xs, n, steps, action) } -> std::convertible_to<double>;
 };
+
+// The greatest of value(b) over b < count, where value(b) <= ceiling[b]:
+// the b are taken in decreasing order of their ceilings (the first of equal
+// ones first), and once no ceiling left exceeds the greatest value so far
+// the rest are never computed. The same maximum as computing them all, for
+// values that are dear to compute under ceilings that are cheap. A NaN
+// ceiling bounds nothing: its value is computed. -infinity when count is 0.
+// At most kMaxChoices values.
+inline constexpr int kMaxChoices = 64;
+template <typename Value>
+double greatest_under_ceilings(int count, const double* ceiling, Value&& value) {
+  SEXTANT_CHECK(count <= kMaxChoices);
+  const auto top = [&](int c) { return std::isnan(ceiling[c]) ? std::numeric_limits<double>::infinity() : ceiling[c]; };
+  double best = -std::numeric_limits<double>::infinity();
+  bool done[kMaxChoices] = {};
+  for (int left = count; left > 0; --left) {
+    int b = -1;
+    for (int c = 0; c < count; ++c) {
+      if (!done[c] && (b < 0 || top(c) > top(b))) b = c;
+    }
+    if (!(top(b) > best)) break;  // value(b) <= ceiling[b] <= best, and so for every b left
+    done[b] = true;
+    const double v = value(b);
+    best = v > best ? v : best;
+  }
+  return best;
+}
 
 // The largest |z| of any standard normal the ziggurat sampler returns
 // (base/ziggurat.hpp, behind RandomStream::normal_pair and the batch draws):

@@ -144,6 +144,7 @@ class FocusedSparsePlanner {
 
  private:
   enum class Prop : std::uint8_t { cheap, expanded, stuck };
+  static constexpr std::size_t kAllParticles = static_cast<std::size_t>(-1);  // future(): no witness
 
   struct Node {
     std::uint64_t key = 0;
@@ -493,23 +494,30 @@ class FocusedSparsePlanner {
       const int steps = depth_ - 1 - k;  // reward steps below the child (0 at the leaves)
       // A state-only reward is every blind action's: its extremes are found once.
       const double* shared = e.state_only() ? e.propagated_state_rewards(k) : nullptr;
+      // The least next reward under each blind action, and a witness: the
+      // particle of the first least reward, the likeliest to be least further
+      // down too.
       double shared_least = std::numeric_limits<double>::infinity();
+      std::size_t witness = 0;
       if (shared != nullptr) {
         for (std::size_t i = 0; i < n; ++i) {
           hi = shared[i] > hi ? shared[i] : hi;
-          shared_least = shared[i] < shared_least ? shared[i] : shared_least;
+          if (shared[i] < shared_least) shared_least = shared[i], witness = i;
         }
       }
+      double least[kA] = {};
       for (int b = 0; b < num_actions_; ++b) {
-        double least = shared_least;
+        least[b] = shared_least;
         for (std::size_t i = 0; shared == nullptr && i < n; ++i) {
           const double v = m.reward(l.prop[i], b);
           hi = v > hi ? v : hi;
-          least = v < least ? v : least;
+          if (v < least[b]) {
+            least[b] = v;
+            if (b == 0) witness = i;
+          }
         }
-        const double fut_lo = future(e, k, b, steps, false);
-        lo = least + fut_lo > lo ? least + fut_lo : lo;
       }
+      lo = best_blind_floor(e, k, steps, least, witness);
       hi += future(e, k, 0, steps, true);
       if constexpr (model::HasTerminalValue<Model>) {
         if (steps == 0) {
@@ -532,6 +540,29 @@ class FocusedSparsePlanner {
     lb = r + g * lo;
     if (std::isfinite(ub)) ub += 1e-9 * scale;
     if (std::isfinite(lb)) lb -= 1e-9 * scale;
+  }
+
+  // max over blind actions b of least[b] + future(e, k, b, steps, false):
+  // the lower bound's part below the next reward. A blind action's future
+  // from the witness particle alone is at least its future from them all (a
+  // least over fewer states, summed by the same monotone operations), so the
+  // actions are taken in decreasing order of that cheap ceiling, and those
+  // whose ceiling cannot beat the best value so far are skipped: the same
+  // maximum, with most of the reach bounds over all particles left out.
+  double best_blind_floor(Engine& e, int k, int steps, const double* least, std::size_t witness) const {
+    double lo = -std::numeric_limits<double>::infinity();
+    const std::size_t n = e.level(k).prop_size;
+    if (steps == 0 || n <= 1 || !HasRewardReach<Model>) {
+      for (int b = 0; b < num_actions_; ++b) {
+        const double v = least[b] + future(e, k, b, steps, false);
+        lo = v > lo ? v : lo;
+      }
+      return lo;
+    }
+    double ceiling[kA];
+    for (int b = 0; b < num_actions_; ++b) ceiling[b] = least[b] + future(e, k, b, steps, false, witness);
+    return greatest_under_ceilings(num_actions_, ceiling,
+                                   [&](int b) { return least[b] + future(e, k, b, steps, false); });
   }
 
   // The estimate of Q_hat(u, a) at an unexpanded (u, a), u = node `key` at
@@ -609,8 +640,8 @@ class FocusedSparsePlanner {
   // terminal_value_range (without that hook h is unbounded, and so is this);
   // leaf options make it unbounded above (no hook bounds a policy's value
   // from a state reached later; below, the leaf is at least its last
-  // action's part).
-  double future(Engine& e, int k, int blind, int steps, bool upper) const {
+  // action's part). With a `witness`, from that particle of level k alone.
+  double future(Engine& e, int k, int blind, int steps, bool upper, std::size_t witness = kAllParticles) const {
     if (steps == 0) return 0.0;
     if constexpr (model::HasTerminalValue<Model> && !model::HasTerminalValueRange<Model>) {
       return upper ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
@@ -618,7 +649,7 @@ class FocusedSparsePlanner {
     if constexpr (model::HasLeafPolicies<Model>) {
       if (upper) return std::numeric_limits<double>::infinity();
     }
-    return rewards_below(e, k, blind, steps, upper) + terminal_below(steps, upper);
+    return rewards_below(e, k, blind, steps, upper, witness) + terminal_below(steps, upper);
   }
 
   // gamma^(steps+1) times the end of the terminal value's range that bounds
@@ -633,22 +664,23 @@ class FocusedSparsePlanner {
   }
 
   // The rewards' part of future().
-  double rewards_below(Engine& e, int k, int blind, int steps, bool upper) const {
+  double rewards_below(Engine& e, int k, int blind, int steps, bool upper, std::size_t witness) const {
     if constexpr (HasRewardReach<Model>) {
       const auto& l = e.level(k);
       const Model& m = e.model();
+      const State* xs = witness == kAllParticles ? l.prop.data() : l.prop.data() + witness;
+      const std::size_t n = witness == kAllParticles ? l.prop_size : 1;
       double sum = 0.0, power = 1.0;
       for (int t = 1; t <= steps; ++t) {
         power *= e.discount();
         double ext = upper ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
         if constexpr (HasRewardReachExtremes<Model>) {
-          if (l.prop_size > 0) {
-            ext = upper ? m.reward_reach_greatest_hi(l.prop.data(), l.prop_size, t)
-                        : m.reward_reach_least_lo(l.prop.data(), l.prop_size, t, blind);
+          if (n > 0) {
+            ext = upper ? m.reward_reach_greatest_hi(xs, n, t) : m.reward_reach_least_lo(xs, n, t, blind);
           }
         } else {
-          for (std::size_t i = 0; i < l.prop_size; ++i) {
-            const RewardReach rr = m.reward_reach(l.prop[i], t, blind);
+          for (std::size_t i = 0; i < n; ++i) {
+            const RewardReach rr = m.reward_reach(xs[i], t, blind);
             ext = upper ? (rr.hi > ext ? rr.hi : ext) : (rr.lo < ext ? rr.lo : ext);
           }
         }
@@ -656,7 +688,7 @@ class FocusedSparsePlanner {
       }
       return sum;
     } else {
-      (void)e, (void)k, (void)blind;
+      (void)e, (void)k, (void)blind, (void)witness;
       return upper ? generic_future_[steps] : -generic_future_[steps];
     }
   }

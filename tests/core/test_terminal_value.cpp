@@ -3,10 +3,13 @@
 // shifts every root value by gamma^(d+1) h; a state-dependent h keeps the
 // adaptive planner at tau_Z equal to the full planner number for number on
 // both the state-only and the action-dependent reward paths, and refining
-// from tau_O to tau_Z ends at the full planner's numbers.
+// from tau_O to tau_Z ends at the full planner's numbers. The predictive
+// leaf's pass also gathers the extremes of R and h the focused planner's
+// cheap bound needs.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <memory>
 
 #include "same_value.hpp"
@@ -15,6 +18,7 @@
 #include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/full_planner.hpp"
 #include "sextant/sparse/profile_mcu.hpp"
+#include "sextant/sparse/sparse_engine.hpp"
 #include "sparse_params.hpp"
 
 using namespace sextant;
@@ -155,4 +159,50 @@ TEST_CASE("a terminal value that favours the goal changes the root's values") {
   const auto q1 = full->plan(towards_goal, f.root, p);
   // h is negative everywhere away from the goal: every value drops.
   for (int a = 0; a < q0.num_actions; ++a) CHECK(q1.q[a] < q0.q[a]);
+}
+
+// The focused planner's deepest nodes read their cheap bound's extremes off
+// the predictive leaf's pass (SparseEngine::predictive_leaf_and_extremes): the
+// same leaf as predictive_leaf, and the least and greatest R(x, b) and h(x)
+// over every propagated particle, as a pass of their own finds them.
+TEST_CASE("the predictive leaf's extremes are those of the rewards and the terminal value") {
+  Fixture f;
+  const WithTerminal m{&f.model, false, 0.0, true};
+  auto engine = std::make_unique<SparseEngine<WithTerminal, Profile>>();
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const NoDeadline none;
+    const SparseEngine<WithTerminal, Profile>::Session session(*engine);
+    REQUIRE(engine->begin(m, params(1, seed), none));
+    engine->set_root(f.root);
+    engine->prepare(0, kSparseRootKey);
+    for (int a = 0; a < m.num_actions(); ++a) {
+      CAPTURE(seed);
+      CAPTURE(a);
+      engine->propagate_all(0, a);
+      PropagatedExtremes<Profile::kMaxActions> x;
+      const LeafValue fused = engine->predictive_leaf_and_extremes(0, x);
+      const LeafValue alone = engine->predictive_leaf(0);
+      CHECK(same(fused.max, alone.max));
+      CHECK(same(fused.min, alone.min));
+      const auto& level = engine->level(0);
+      REQUIRE(level.prop_size > 1);
+      double greatest = -1e300, h_least = 1e300, h_greatest = -1e300;
+      for (int b = 0; b < m.num_actions(); ++b) {
+        double least = 1e300;
+        for (std::size_t i = 0; i < level.prop_size; ++i) {
+          least = std::fmin(least, m.reward(level.prop[i], b));
+          greatest = std::fmax(greatest, m.reward(level.prop[i], b));
+        }
+        CHECK(x.least[b] == least);
+      }
+      for (std::size_t i = 0; i < level.prop_size; ++i) {
+        h_least = std::fmin(h_least, m.terminal_value(level.prop[i]));
+        h_greatest = std::fmax(h_greatest, m.terminal_value(level.prop[i]));
+      }
+      CHECK(x.greatest == greatest);
+      CHECK(x.h_least == h_least);
+      CHECK(x.h_greatest == h_greatest);
+      CHECK(h_least < h_greatest);  // the particles differ: the check is not of one value
+    }
+  }
 }

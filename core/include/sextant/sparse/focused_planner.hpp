@@ -144,6 +144,7 @@ class FocusedSparsePlanner {
 
  private:
   enum class Prop : std::uint8_t { cheap, expanded, stuck };
+  using Extremes = PropagatedExtremes<kA>;
   static constexpr std::size_t kAllParticles = static_cast<std::size_t>(-1);  // future(): no witness
 
   struct Node {
@@ -352,6 +353,12 @@ class FocusedSparsePlanner {
         // The full planner's value itself costs no more than a bound here.
         n.lb[a] = n.ub[a] = n.est[a] = n.r[a] + e.discount() * e.propagated_expected_reward(k);
         n.state[a] = Prop::expanded;
+      } else if (k == depth_ - 1 && !e.state_only()) {
+        // The estimate's leaf reads every R(x, b) and h(x) the bound needs: one pass.
+        Extremes extremes;
+        const double leaf = e.predictive_leaf_and_extremes(k, extremes).max;
+        cheap_bound(e, k, n.r[a], n.lb[a], n.ub[a], &extremes);
+        n.est[a] = within(n.r[a] + e.discount() * leaf, n.lb[a], n.ub[a]);
       } else {
         cheap_bound(e, k, n.r[a], n.lb[a], n.ub[a]);
         n.est[a] = within(estimate(e, k, n.key, a, n.r[a]), n.lb[a], n.ub[a]);
@@ -475,7 +482,9 @@ class FocusedSparsePlanner {
 
   // [lb, ub] on the full planner's Q_hat(u, a) from (u, a)'s propagated
   // particles (level k, propagated by a): focused_bounds.hpp.
-  void cheap_bound(Engine& e, int k, double r, double& lb, double& ub) const {
+  // `known`: the propagated particles' reward and terminal extremes, already
+  // gathered (the deepest level, rewards that depend on the action).
+  void cheap_bound(Engine& e, int k, double r, double& lb, double& ub, const Extremes* known = nullptr) const {
     const auto& l = e.level(k);
     const Model& m = e.model();
     const std::size_t n = l.prop_size;
@@ -506,9 +515,10 @@ class FocusedSparsePlanner {
         }
       }
       double least[kA] = {};
+      if (known != nullptr) hi = known->greatest;
       for (int b = 0; b < num_actions_; ++b) {
-        least[b] = shared_least;
-        for (std::size_t i = 0; shared == nullptr && i < n; ++i) {
+        least[b] = known != nullptr ? known->least[b] : shared_least;
+        for (std::size_t i = 0; shared == nullptr && known == nullptr && i < n; ++i) {
           const double v = m.reward(l.prop[i], b);
           hi = v > hi ? v : hi;
           if (v < least[b]) {
@@ -522,7 +532,8 @@ class FocusedSparsePlanner {
       if constexpr (model::HasTerminalValue<Model>) {
         if (steps == 0) {
           double hmax = -std::numeric_limits<double>::infinity(), hmin = std::numeric_limits<double>::infinity();
-          for (std::size_t i = 0; i < n; ++i) {
+          if (known != nullptr) hmax = known->h_greatest, hmin = known->h_least;
+          for (std::size_t i = 0; known == nullptr && i < n; ++i) {
             const double h = m.terminal_value(l.prop[i]);
             hmax = h > hmax ? h : hmax;
             hmin = h < hmin ? h : hmin;

@@ -80,6 +80,18 @@ struct LeafValue {
   double min = 0.0;
 };
 
+// The extremes over a level's propagated particles of R(x, b), for each
+// action b, and of the terminal value h(x) (infinite without one): what the
+// focused planner's cheap bound at the deepest level needs, gathered by the
+// predictive leaf's own pass over the same values.
+template <int kActions>
+struct PropagatedExtremes {
+  double least[kActions] = {};
+  double greatest = -std::numeric_limits<double>::infinity();  // over every b
+  double h_least = std::numeric_limits<double>::infinity();
+  double h_greatest = -std::numeric_limits<double>::infinity();
+};
+
 template <model::GenerativeModel Model, typename Profile>
 class SparseEngine {
   static_assert(fits_sparse_engine<Profile>());
@@ -284,7 +296,16 @@ class SparseEngine {
   // expectation at most their mean when it takes a max (the focused planner's
   // deadline estimate). Needs propagate_all(k, .), and cache_prop_rewards(k)
   // for a state-only reward.
-  LeafValue predictive_leaf(int k) {
+  // predictive_leaf(k) with the extremes of the values it averages, over
+  // every propagated particle, for rewards that depend on the action. Not
+  // inlined: its caller (the focused planner's open) inlines much already,
+  // and in a function of its own the model's reward is inlined instead.
+  [[gnu::noinline]] LeafValue predictive_leaf_and_extremes(int k, PropagatedExtremes<kA>& extremes) {
+    return predictive_leaf<true>(k, &extremes);
+  }
+
+  template <bool kGather = false>
+  LeafValue predictive_leaf(int k, PropagatedExtremes<kA>* extremes = nullptr) {
     const Level& l = levels_[k];
     if (state_only_) {
       const double v = propagated_expected_reward(k);  // the leaf is its weighted mean reward
@@ -296,7 +317,7 @@ class SparseEngine {
       lw[m] = l.delta ? 0.0 : l.post.log_weight(m);
       if (lw[m] > top) top = lw[m];
     }
-    return leaf_from_log_weights(k, top, !std::isfinite(top), nullptr);
+    return leaf_from_log_weights<kGather>(k, top, !std::isfinite(top), nullptr, extremes);
   }
 
   // The best blind return from level k's propagated particles: the max over
@@ -609,8 +630,14 @@ class SparseEngine {
 
   // The leaf value of level k's propagated particles under the log weights in
   // scratch_log_weights_ (largest `top`; `failed`: none finite, equal weights).
-  LeafValue leaf_from_log_weights(int k, double top, bool failed, double* per_action) {
+  // kGather: also the extremes into *extremes (predictive_leaf_and_extremes).
+  template <bool kGather = false>
+  LeafValue leaf_from_log_weights(int k, double top, bool failed, double* per_action,
+                                  PropagatedExtremes<kA>* extremes = nullptr) {
     Level& l = levels_[k];
+    if constexpr (kGather) {
+      for (int b = 0; b < num_actions_; ++b) extremes->least[b] = std::numeric_limits<double>::infinity();
+    }
     std::array<double, kN>& lw = scratch_log_weights_;
     if constexpr (model::HasFrontierPolicies<Model>) cache_policy_values(k);
     // sum of w L_q(x), for each frontier policy q (none without them)
@@ -625,8 +652,24 @@ class SparseEngine {
       if (state_only_) {
         r[0] += w * l.prop_reward[m];
       } else {
-        for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
-        if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
+        if constexpr (!kGather) {
+          for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
+          if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
+        } else {
+          PropagatedExtremes<kA>& x = *extremes;
+          for (int b = 0; b < computed; ++b) {
+            const double v = model_->reward(l.prop[m], b);
+            r[b] += w * v;
+            x.greatest = v > x.greatest ? v : x.greatest;
+            x.least[b] = v < x.least[b] ? v : x.least[b];
+          }
+          if constexpr (model::HasTerminalValue<Model>) {
+            const double h = model_->terminal_value(l.prop[m]);
+            terminal += w * h;
+            x.h_greatest = h > x.h_greatest ? h : x.h_greatest;
+            x.h_least = h < x.h_least ? h : x.h_least;
+          }
+        }
         if constexpr (model::HasFrontierPolicies<Model>) {
           const double* values = policies_.row(m);
           for (int q = 0; q < policies_.count; ++q) policy[static_cast<std::size_t>(q)] += w * values[q];

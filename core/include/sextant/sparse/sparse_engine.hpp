@@ -84,9 +84,9 @@ struct LeafValue {
 // action b, and of the terminal value h(x) (infinite without one): what the
 // focused planner's cheap bound at the deepest level needs, gathered by the
 // predictive leaf's own pass over the same values.
-template <int kActions>
+template <int Actions>
 struct PropagatedExtremes {
-  double least[kActions] = {};
+  double least[Actions] = {};
   double greatest = -std::numeric_limits<double>::infinity();  // over every b
   double h_least = std::numeric_limits<double>::infinity();
   double h_greatest = -std::numeric_limits<double>::infinity();
@@ -304,7 +304,7 @@ class SparseEngine {
     return predictive_leaf<true>(k, &extremes);
   }
 
-  template <bool kGather = false>
+  template <bool Gather = false>
   LeafValue predictive_leaf(int k, PropagatedExtremes<kA>* extremes = nullptr) {
     const Level& l = levels_[k];
     if (state_only_) {
@@ -317,7 +317,7 @@ class SparseEngine {
       lw[m] = l.delta ? 0.0 : l.post.log_weight(m);
       if (lw[m] > top) top = lw[m];
     }
-    return leaf_from_log_weights<kGather>(k, top, !std::isfinite(top), nullptr, extremes);
+    return leaf_from_log_weights<Gather>(k, top, !std::isfinite(top), nullptr, extremes);
   }
 
   // The best blind return from level k's propagated particles: the max over
@@ -630,12 +630,12 @@ class SparseEngine {
 
   // The leaf value of level k's propagated particles under the log weights in
   // scratch_log_weights_ (largest `top`; `failed`: none finite, equal weights).
-  // kGather: also the extremes into *extremes (predictive_leaf_and_extremes).
-  template <bool kGather = false>
+  // Gather: also the extremes into *extremes (predictive_leaf_and_extremes).
+  template <bool Gather = false>
   LeafValue leaf_from_log_weights(int k, double top, bool failed, double* per_action,
                                   PropagatedExtremes<kA>* extremes = nullptr) {
     Level& l = levels_[k];
-    if constexpr (kGather) {
+    if constexpr (Gather) {
       for (int b = 0; b < num_actions_; ++b) extremes->least[b] = std::numeric_limits<double>::infinity();
     }
     std::array<double, kN>& lw = scratch_log_weights_;
@@ -652,7 +652,7 @@ class SparseEngine {
       if (state_only_) {
         r[0] += w * l.prop_reward[m];
       } else {
-        if constexpr (!kGather) {
+        if constexpr (!Gather) {
           for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
           if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
         } else {

@@ -652,22 +652,20 @@ class SparseEngine {
       if (state_only_) {
         r[0] += w * l.prop_reward[m];
       } else {
-        if constexpr (!Gather) {
-          for (int b = 0; b < computed; ++b) r[b] += w * model_->reward(l.prop[m], b);
-          if constexpr (model::HasTerminalValue<Model>) terminal += w * model_->terminal_value(l.prop[m]);
-        } else {
-          PropagatedExtremes<kA>& x = *extremes;
-          for (int b = 0; b < computed; ++b) {
-            const double v = model_->reward(l.prop[m], b);
-            r[b] += w * v;
-            x.greatest = v > x.greatest ? v : x.greatest;
-            x.least[b] = v < x.least[b] ? v : x.least[b];
+        for (int b = 0; b < computed; ++b) {
+          const double v = model_->reward(l.prop[m], b);
+          r[b] += w * v;
+          if constexpr (Gather) {
+            extremes->greatest = v > extremes->greatest ? v : extremes->greatest;
+            extremes->least[b] = v < extremes->least[b] ? v : extremes->least[b];
           }
-          if constexpr (model::HasTerminalValue<Model>) {
-            const double h = model_->terminal_value(l.prop[m]);
-            terminal += w * h;
-            x.h_greatest = h > x.h_greatest ? h : x.h_greatest;
-            x.h_least = h < x.h_least ? h : x.h_least;
+        }
+        if constexpr (model::HasTerminalValue<Model>) {
+          const double h = model_->terminal_value(l.prop[m]);
+          terminal += w * h;
+          if constexpr (Gather) {
+            extremes->h_greatest = h > extremes->h_greatest ? h : extremes->h_greatest;
+            extremes->h_least = h < extremes->h_least ? h : extremes->h_least;
           }
         }
         if constexpr (model::HasFrontierPolicies<Model>) {

@@ -564,6 +564,8 @@ class FocusedSparsePlanner {
     double lo = -std::numeric_limits<double>::infinity();
     const std::size_t n = e.level(k).prop_size;
     if (steps == 0 || n <= 1 || !HasRewardReach<Model>) {
+      // Every value is cheap here: a plain max, without the ordering's |A|^2
+      // comparisons (5% of RockSample's focused step when they ran here too).
       for (int b = 0; b < num_actions_; ++b) {
         const double v = least[b] + future(e, k, b, steps, false);
         lo = v > lo ? v : lo;

@@ -1,17 +1,24 @@
-// The batch kernels of the deepest level (noise draws, rewards, sums) against
-// their one-at-a-time definitions, bit for bit. On an x86-64 host with
+// The batch kernels of the deepest level (noise draws, rewards, sums, the
+// likelihood terms) against their one-at-a-time definitions, bit for bit. On an x86-64 host with
 // AVX-512 this compares the vector clones (base/vector_clones.hpp) with the
 // scalar code of this file; on the cross targets, their only build.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "sextant/base/random.hpp"
 #include "sextant/beacon/beacon_model.hpp"
+#include "sextant/beacon/scenario.hpp"
+#include "sextant/sparse/adaptive_planner.hpp"
 #include "sextant/sparse/draws.hpp"
+#include "sextant/sparse/focused_planner.hpp"
+#include "sextant/sparse/full_planner.hpp"
+#include "sextant/sparse/profile_mcu.hpp"
 #include "sextant/sparse/sparse_engine.hpp"
+#include "sparse_params.hpp"
 
 using sextant::Purpose;
 using sextant::RandomStream;
@@ -136,4 +143,55 @@ TEST_CASE("batch Philox blocks equal the one-at-a-time blocks") {
       for (std::size_t i = 0; i < count; ++i) REQUIRE(batch[i] == stream.block(static_cast<std::uint32_t>(i)));
     }
   }
+}
+
+namespace {
+
+// The beacon model without its likelihood terms: the planners fall back to
+// log_observation for every particle and observation.
+struct BeaconWithoutTerms : sextant::beacon::BeaconModel {
+  using BeaconModel::BeaconModel;
+  LikelihoodTerms likelihood_terms(const State&, int) const = delete;
+};
+static_assert(sextant::model::HasLikelihoodTerms<sextant::beacon::BeaconModel>);
+static_assert(!sextant::model::HasLikelihoodTerms<BeaconWithoutTerms>);
+
+template <template <class, class> class Planner>
+void check_same_plans_with_and_without_terms() {
+  using sextant::sparse::McuProfile;
+  const sextant::beacon::Scenario mission = sextant::beacon::default_scenario();
+  const sextant::beacon::BeaconModel with(mission.model);
+  const BeaconWithoutTerms without(mission.model);
+  sextant::sparse::ParticleBelief<sextant::beacon::Point2, McuProfile::kMaxParticles> root;
+  REQUIRE(sextant::beacon::sample_initial_belief(mission, 12, 5, root) == sextant::Status::ok);
+  const auto a = std::make_unique<Planner<sextant::beacon::BeaconModel, McuProfile>>();
+  const auto b = std::make_unique<Planner<BeaconWithoutTerms, McuProfile>>();
+  int certified = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (const bool leaf_expectation : {false, true}) {
+      const sextant::sparse::SparseParams p = sextant::test::sparse_params(3, 6, 12, seed, leaf_expectation);
+      const auto x = a->plan(with, root, p);
+      const auto y = b->plan(without, root, p);
+      REQUIRE(x.status == y.status);
+      CHECK(x.action == y.action);
+      CHECK(x.iterations == y.iterations);
+      certified += x.certified ? 1 : 0;
+      for (int k = 0; k < x.num_actions; ++k) {
+        CAPTURE(seed);
+        CAPTURE(k);
+        CHECK(same_bits(x.q[k], y.q[k]));
+        CHECK(same_bits(x.ub[k], y.ub[k]));
+        CHECK(same_bits(x.lb[k], y.lb[k]));
+      }
+    }
+  }
+  MESSAGE(certified << " of 12 sessions certified");
+}
+
+}  // namespace
+
+TEST_CASE("the likelihood terms change no number of any planner") {
+  SUBCASE("full") { check_same_plans_with_and_without_terms<sextant::sparse::FullSparsePlanner>(); }
+  SUBCASE("adaptive") { check_same_plans_with_and_without_terms<sextant::sparse::AdaptiveSparsePlanner>(); }
+  SUBCASE("focused") { check_same_plans_with_and_without_terms<sextant::sparse::FocusedSparsePlanner>(); }
 }

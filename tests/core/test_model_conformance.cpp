@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <span>
+#include <string>
 
 #include "alloc_guard.hpp"
 #include "sextant/beacon/scenario.hpp"
@@ -138,6 +139,18 @@ struct SuccessorRewardsOffByUlp : beacon::BeaconModel {
   void successor_rewards(const State& x, int a, const Noise* noise, std::size_t n, double* out) const {
     BeaconModel::successor_rewards(x, a, noise, n, out);
     out[0] = ulp_up(out[0]);
+  }
+};
+
+// The split likelihood drops the variance's log for readings far from the
+// beacon's offset: right for the reading sampled in x', wrong for the same
+// reading weighed in another state.
+struct LikelihoodTermsOffForMisfits : beacon::BeaconModel {
+  using BeaconModel::BeaconModel;
+  double log_observation_with(const Observation& z, const LikelihoodTerms& t) const {
+    const double ex = z.x - t.offset.x, ey = z.y - t.offset.y;
+    if (ex * ex + ey * ey > 10.0 * t.two_var) return -(ex * ex + ey * ey) / t.two_var;
+    return BeaconModel::log_observation_with(z, t);
   }
 };
 
@@ -325,6 +338,13 @@ TEST_CASE("broken models fail, each for its own reason") {
     show(r);
     CHECK(r.failed == Conformance::successor_rewards);
     CHECK(r.index == 0);
+  }
+  SUBCASE("likelihood terms that disagree with log_observation off the sampled state") {
+    const Beacon b;
+    const ConformanceReport r = model::check_conformance(LikelihoodTermsOffForMisfits(b.mission.model), b.samples());
+    show(r);
+    CHECK(r.failed == Conformance::likelihood_terms);
+    CHECK(std::string(r.message).find("likelihood_terms(x, a)") != std::string::npos);
   }
   SUBCASE("noise that ignores the seed") {
     const ConformanceReport r = check_tabular(tabular_tiger<IgnoresSeed>());

@@ -152,13 +152,16 @@ BeaconModel::Observation BeaconModel::sample_observation(const State& x, int, co
   return {x.x - b.x + sigma * n.first, x.y - b.y + sigma * n.second};
 }
 
-double BeaconModel::log_observation(const Observation& z, const State& x, int) const {
+BeaconModel::LikelihoodTerms BeaconModel::likelihood_terms(const State& x, int) const {
   double d = 0.0;
   const Point2& b = params_->beacons[static_cast<std::size_t>(nearest_beacon(x, d))];
   const double var = observation_variance(d);
-  const double ex = z.x - (x.x - b.x), ey = z.y - (x.y - b.y);
   constexpr double kTwoPi = 6.283185307179586476925286766559;
-  return -(ex * ex + ey * ey) / (2.0 * var) - std::log(kTwoPi * var);
+  return {{x.x - b.x, x.y - b.y}, 2.0 * var, std::log(kTwoPi * var)};
+}
+
+double BeaconModel::log_observation(const Observation& z, const State& x, int a) const {
+  return log_observation_with(z, likelihood_terms(x, a));
 }
 
 bool BeaconModel::in_obstacle(const State& x) const {

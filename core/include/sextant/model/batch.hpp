@@ -12,6 +12,16 @@
 //       out[i] = draw_noise(s, i).
 //   void successor_rewards(const State& x, int a, const Noise* noise, std::size_t n, double* out) const;
 //       out[i] = reward(apply(x, a, noise[i]), 0), for a state-only reward.
+//
+// And one hook that splits the likelihood, for models whose log O(z | x', a)
+// spends most of its work on x' alone (a nearest beacon, a variance, its log):
+//   struct LikelihoodTerms;  // a PlainValue: what log_observation needs of x' and a
+//   LikelihoodTerms likelihood_terms(const State& x, int a) const;
+//   double log_observation_with(const Observation& z, const LikelihoodTerms& t) const;
+//       log_observation_with(z, likelihood_terms(x, a)) == log_observation(z, x, a).
+// The C children and leaves of a propagated node weigh the same N particles
+// under C observations, so the engine computes the terms once per particle
+// and node instead of once per particle and observation.
 #include <cstddef>
 #include <cstdint>
 
@@ -33,6 +43,14 @@ template <typename M>
 concept HasSuccessorRewards = requires(const M& m, const typename M::State& x, int a, const typename M::Noise* noise,
                                        std::size_t n, double* out) {
   m.successor_rewards(x, a, noise, n, out);
+};
+
+template <typename M>
+concept HasLikelihoodTerms = requires(const M& m, const typename M::State& x, const typename M::Observation& z, int a,
+                                      const typename M::LikelihoodTerms& t) {
+  requires PlainValue<typename M::LikelihoodTerms>;
+  { m.likelihood_terms(x, a) } -> std::same_as<typename M::LikelihoodTerms>;
+  { m.log_observation_with(z, t) } -> std::convertible_to<double>;
 };
 
 // R(x_i, .) for n states of a model whose reward is state-only.

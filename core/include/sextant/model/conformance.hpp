@@ -27,7 +27,8 @@
 //   observation_likelihood  z sampled in x (and in x') has a finite
 //                 log_observation(z, x, a) there;
 // then the optional batch hooks, where the model has them, against the
-// scalar calls, bit for bit, on n = min(draws, Batch) draws;
+// scalar calls, bit for bit, on n = min(draws, Batch) draws (the likelihood
+// terms at x' = step(x, a, s, i) and at x, for z sampled in x');
 //   seeded        the noise, and the observations of each sampled state and
 //                 action: if at least kVaryThreshold draws differ from the
 //                 draw before them in their stream, some draw must differ
@@ -53,6 +54,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <span>
 
 #include "sextant/base/random.hpp"
@@ -277,12 +279,36 @@ class ConformanceRun {
         }
       }
     }
-    if constexpr (HasBatchRewards<M> || HasSuccessorRewards<M>) {
+    if constexpr (HasBatchRewards<M> || HasSuccessorRewards<M> || HasLikelihoodTerms<M>) {
       for (int si = 0; si < num_states_; ++si) {
         const State x = make_state_(si);
         for (int k = 0; k < num_actions_to_check(); ++k) {
           for (const std::uint64_t seed : seeds_) {
             if (!batch_rewards_at(si, x, action(k), seed, n)) return false;
+            if (!likelihood_terms_at(si, x, action(k), seed, n)) return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  // The split likelihood against log_observation, for observations sampled
+  // in the successors of x under a: at the successor and at x itself (a
+  // reading that does not fit the state it is weighed in).
+  bool likelihood_terms_at(int si, const State& x, int a, std::uint64_t seed, std::uint32_t n) {
+    if constexpr (HasLikelihoodTerms<M>) {
+      const RandomStream t = transition(seed), obs = observation(seed);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const State next = m_.step(x, a, t, i);
+        const Observation z = m_.sample_observation(next, a, obs, i);
+        for (const State* at : {&next, &x}) {
+          const double split = static_cast<double>(m_.log_observation_with(z, m_.likelihood_terms(*at, a)));
+          if (!check(same_bits(split, static_cast<double>(m_.log_observation(z, *at, a))))) {
+            return fail_at(Conformance::likelihood_terms,
+                           at == &next ? "log_observation_with(z, likelihood_terms(x', a)) != log_observation(z, x', a)"
+                                       : "log_observation_with(z, likelihood_terms(x, a)) != log_observation(z, x, a)",
+                           si, a, seed, i);
           }
         }
       }

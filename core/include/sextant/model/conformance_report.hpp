@@ -22,6 +22,7 @@ enum class Conformance : std::uint8_t {
   batch_noises,            // draw_noises(s, n, out)[i] == draw_noise(s, i)
   batch_rewards,           // rewards(xs, n, out)[i] == reward(xs[i], 0)
   successor_rewards,       // successor_rewards(x, a, noise, n, out)[i] == reward(apply(x, a, noise[i]), 0)
+  likelihood_terms,        // log_observation_with(z, likelihood_terms(x, a)) == log_observation(z, x, a)
   seeded,                  // draws that vary with the index also vary with the seed, and the reverse
   upper_bound,             // where the model has it: U(x, k) >= R(x, a) + gamma U(x', k - 1), every a and draw
   lower_bound,             // where the model has it: L(x, k) <= R(x, a0) + gamma L(x', k - 1), a0 blind
@@ -41,6 +42,7 @@ constexpr const char* to_string(Conformance c) {
     case Conformance::batch_noises: return "batch_noises";
     case Conformance::batch_rewards: return "batch_rewards";
     case Conformance::successor_rewards: return "successor_rewards";
+    case Conformance::likelihood_terms: return "likelihood_terms";
     case Conformance::seeded: return "seeded";
     case Conformance::upper_bound: return "upper_bound";
     case Conformance::lower_bound: return "lower_bound";

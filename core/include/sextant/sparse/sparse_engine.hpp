@@ -73,6 +73,17 @@ struct FrontierPolicyCache<N, true> {
   }
 };
 
+// The likelihood terms (model/batch.hpp) of one level's propagated
+// particles: computed on the first observation weighed after propagate_all,
+// reused by the other C - 1 children and leaves of the node.
+template <typename Model, std::size_t N, bool Enabled>
+struct LikelihoodTermCache {};
+template <typename Model, std::size_t N>
+struct LikelihoodTermCache<Model, N, true> {
+  std::array<typename Model::LikelihoodTerms, N> terms{};
+  bool ready = false;  // terms holds the current propagated particles'
+};
+
 // Max and min of max_a r(b, a) / min_a r(b, a) at a leaf (depth d); with
 // frontier policies (model/knowledge.hpp), over the actions and the policies.
 struct LeafValue {
@@ -123,6 +134,8 @@ class SparseEngine {
     std::array<double, kN> prop_reward{};  // R(prop_i) when the reward is state-only
     std::size_t prop_size = 0;
     LeafMemo<Observation, LeafValue> leaves;  // original_leaf's values for prop, by observation
+    // Takes no room for a model without the hook.
+    [[no_unique_address]] LikelihoodTermCache<Model, kN, model::HasLikelihoodTerms<Model>> likelihood;
   };
 
   // Held by a plan call for its whole length: the engine reads the caller's
@@ -249,6 +262,7 @@ class SparseEngine {
   void propagate_all(int k, int a) {
     Level& l = levels_[k];
     l.leaves.clear();
+    if constexpr (model::HasLikelihoodTerms<Model>) l.likelihood.ready = false;
     if constexpr (model::HasFrontierPolicies<Model>) {
       if (k == policies_.level) policies_.level = -1;
     }
@@ -384,10 +398,11 @@ class SparseEngine {
         model_->sample_observation(l.prop[i], a, RandomStream(params_.seed, key, Purpose::observation), 0);
     c.delta = false;
     c.post.set_size(l.prop_size);
+    double* lw = scratch_log_weights_.data();
+    posterior_log_weights(k, a, z, lw);
     for (std::size_t m = 0; m < l.prop_size; ++m) {
-      const double prior = l.delta ? 0.0 : l.post.log_weight(m);
       c.post.state(m) = l.prop[m];
-      c.post.set_log_weight(m, prior + model_->log_observation(z, l.prop[m], a));
+      c.post.set_log_weight(m, lw[m]);
     }
     if (c.post.normalise() != Status::ok) ++weight_failures_;
     c.post.resample_if_degenerate(RandomStream(params_.seed, key, Purpose::resample), 0);
@@ -612,17 +627,32 @@ class SparseEngine {
     return model_->apply(l.post.state(i), a, l.noise[i]);
   }
 
+  // out[m] = the prior log weight of level k's propagated particle m plus
+  // log O(z | prop_m, a) (level k propagated by a), through the model's
+  // likelihood terms where it has them.
+  void posterior_log_weights(int k, int a, const Observation& z, double* out) {
+    Level& l = levels_[k];
+    const auto prior = [&](std::size_t m) { return l.delta ? 0.0 : l.post.log_weight(m); };
+    if constexpr (model::HasLikelihoodTerms<Model>) {
+      auto& terms = l.likelihood.terms;
+      if (!l.likelihood.ready) {
+        for (std::size_t m = 0; m < l.prop_size; ++m) terms[m] = model_->likelihood_terms(l.prop[m], a);
+        l.likelihood.ready = true;
+      }
+      for (std::size_t m = 0; m < l.prop_size; ++m) out[m] = prior(m) + model_->log_observation_with(z, terms[m]);
+    } else {
+      for (std::size_t m = 0; m < l.prop_size; ++m) out[m] = prior(m) + model_->log_observation(z, l.prop[m], a);
+    }
+  }
+
   // original_leaf's value for observation z (level k propagated by a);
   // `failed`: every likelihood was zero (counted in weight_failures()).
   LeafValue leaf_of(int k, int a, const Observation& z, double* per_action, bool& failed) {
-    Level& l = levels_[k];
+    const Level& l = levels_[k];
     std::array<double, kN>& lw = scratch_log_weights_;
+    posterior_log_weights(k, a, z, lw.data());
     double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t m = 0; m < l.prop_size; ++m) {
-      const double prior = l.delta ? 0.0 : l.post.log_weight(m);
-      lw[m] = prior + model_->log_observation(z, l.prop[m], a);
-      if (lw[m] > top) top = lw[m];
-    }
+    for (std::size_t m = 0; m < l.prop_size; ++m) top = lw[m] > top ? lw[m] : top;
     failed = !std::isfinite(top);
     if (failed) ++weight_failures_;
     return leaf_from_log_weights(k, top, failed, per_action);

@@ -86,6 +86,20 @@ class BeaconModel {
   // z = x' - x_b + sqrt(var(d)) * (n1, n2) for the nearest beacon b.
   Observation sample_observation(const State& x, int a, const RandomStream& stream, std::uint32_t index) const;
   double log_observation(const Observation& z, const State& x, int a) const;
+  // log_observation split in two (model/batch.hpp): the nearest beacon, the
+  // variance and its log depend on x' alone, so the planners compute them
+  // once per propagated particle and weigh each of a node's C observations
+  // with the rest, a few operations.
+  struct LikelihoodTerms {
+    Point2 offset;        // x' - x_b, the reading's mean
+    double two_var = 1;   // 2 var(d)
+    double log_norm = 0;  // log(2 pi var(d))
+  };
+  LikelihoodTerms likelihood_terms(const State& x, int a) const;
+  double log_observation_with(const Observation& z, const LikelihoodTerms& t) const {
+    const double ex = z.x - t.offset.x, ey = z.y - t.offset.y;
+    return -(ex * ex + ey * ey) / t.two_var - t.log_norm;
+  }
   // scale / (||x - goal|| + epsilon) minus the penalty of every obstacle containing x.
   double reward(const State& x, int) const {
     double r = 0.0;

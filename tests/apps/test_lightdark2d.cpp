@@ -232,6 +232,8 @@ TEST_CASE("LightDark2D and its variants pass the conformance kit") {
                           at(4.0, 5.0, kCollided),
                           at(2.0, 8.0, kEnded)};
   const std::span<const State> span(states);
+  // So the kit also checks the split likelihood against log_observation.
+  static_assert(model::HasLikelihoodTerms<LightDark2D> && model::HasLikelihoodTerms<LightDark2DWithTerminalValue>);
   const model::ConformanceReport plain = model::check_conformance(LightDark2D{}, span);
   INFO(plain.message);
   CHECK(plain.ok());

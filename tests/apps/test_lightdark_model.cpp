@@ -118,6 +118,8 @@ TEST_CASE("LightDark1D's terminal value is the known-position value 10 * 0.9^ste
 }
 
 TEST_CASE("LightDark1D passes the conformance kit, with and without the terminal value") {
+  // So the kit also checks the split likelihood against log_observation.
+  static_assert(model::HasLikelihoodTerms<LightDark1D> && model::HasLikelihoodTerms<LightDark1DWithTerminalValue>);
   const LightDarkState states[] = {at(-4.0), at(-1.0), at(-0.5), at(0.0), at(0.999),  at(1.0),
                                    at(2.0),  at(4.99), at(5.0),  at(9.0), at(0.3, 1), at(6.0, 1)};
   const model::ConformanceReport r = model::check_conformance(LightDark1D{}, std::span<const LightDarkState>(states));

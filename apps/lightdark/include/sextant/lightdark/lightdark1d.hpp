@@ -94,11 +94,25 @@ class LightDark1D {
     return x_next.y + light_sigma(x_next.y) * stream.normal(index);
   }
 
-  double log_observation(Observation z, const State& x_next, int /*a*/) const {
-    if (!std::isfinite(z)) return -std::numeric_limits<double>::infinity();
+  double log_observation(Observation z, const State& x_next, int a) const {
+    return log_observation_with(z, likelihood_terms(x_next, a));
+  }
+  // log_observation split in two (model/batch.hpp): sigma(y') and its log
+  // depend on x' alone, so the planners compute them once per propagated
+  // particle, not once per particle and reading.
+  struct LikelihoodTerms {
+    double y = 0.0;
+    double sigma = 1.0;
+    double log_sigma = 0.0;
+  };
+  LikelihoodTerms likelihood_terms(const State& x_next, int /*a*/) const {
     const double s = light_sigma(x_next.y);
-    const double u = (z - x_next.y) / s;
-    return -0.5 * u * u - std::log(s) - kLogSqrt2Pi;
+    return {x_next.y, s, std::log(s)};
+  }
+  double log_observation_with(Observation z, const LikelihoodTerms& t) const {
+    if (!std::isfinite(z)) return -std::numeric_limits<double>::infinity();
+    const double u = (z - t.y) / t.sigma;
+    return -0.5 * u * u - t.log_sigma - kLogSqrt2Pi;
   }
 
   constexpr double reward(const State& x, int a) const {

@@ -231,12 +231,29 @@ class LightDark2D {
 
   // log O(z | x'): the 2-D Gaussian's log density, plus kLogStatusMismatch
   // when the status differs; -infinity for a reading that is not finite.
-  double log_observation(const Observation& z, const State& x_next, int /*a*/) const {
-    if (!std::isfinite(z.x) || !std::isfinite(z.y)) return -std::numeric_limits<double>::infinity();
+  double log_observation(const Observation& z, const State& x_next, int a) const {
+    return log_observation_with(z, likelihood_terms(x_next, a));
+  }
+  // log_observation split in two (model/batch.hpp): sigma(x') and its log
+  // depend on x' alone, so the planners compute them once per propagated
+  // particle, not once per particle and reading.
+  struct LikelihoodTerms {
+    double x = 0.0;
+    double y = 0.0;
+    double sigma = 1.0;
+    double two_log_sigma = 0.0;
+    std::int32_t status = kActive;
+    std::int32_t reserved = 0;
+  };
+  LikelihoodTerms likelihood_terms(const State& x_next, int /*a*/) const {
     const double s = light_sigma(x_next.x);
-    const double u = (z.x - x_next.x) / s, v = (z.y - x_next.y) / s;
-    const double status = z.status == x_next.status ? 0.0 : kLogStatusMismatch;
-    return status - 0.5 * (u * u + v * v) - 2.0 * std::log(s) - kLog2Pi;
+    return {x_next.x, x_next.y, s, 2.0 * std::log(s), x_next.status, 0};
+  }
+  double log_observation_with(const Observation& z, const LikelihoodTerms& t) const {
+    if (!std::isfinite(z.x) || !std::isfinite(z.y)) return -std::numeric_limits<double>::infinity();
+    const double u = (z.x - t.x) / t.sigma, v = (z.y - t.y) / t.sigma;
+    const double status = z.status == t.status ? 0.0 : kLogStatusMismatch;
+    return status - 0.5 * (u * u + v * v) - t.two_log_sigma - kLog2Pi;
   }
 
   constexpr double reward(const State& x, int /*a*/) const {

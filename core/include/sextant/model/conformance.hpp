@@ -284,8 +284,12 @@ class ConformanceRun {
         const State x = make_state_(si);
         for (int k = 0; k < num_actions_to_check(); ++k) {
           for (const std::uint64_t seed : seeds_) {
-            if (!batch_rewards_at(si, x, action(k), seed, n)) return false;
-            if (!likelihood_terms_at(si, x, action(k), seed, n)) return false;
+            if constexpr (HasBatchRewards<M> || HasSuccessorRewards<M>) {
+              if (!batch_rewards_at(si, x, action(k), seed, n)) return false;
+            }
+            if constexpr (HasLikelihoodTerms<M>) {
+              if (!likelihood_terms_at(si, x, action(k), seed, n)) return false;
+            }
           }
         }
       }
@@ -296,20 +300,19 @@ class ConformanceRun {
   // The split likelihood against log_observation, for observations sampled
   // in the successors of x under a: at the successor and at x itself (a
   // reading that does not fit the state it is weighed in).
-  bool likelihood_terms_at(int si, const State& x, int a, std::uint64_t seed, std::uint32_t n) {
-    if constexpr (HasLikelihoodTerms<M>) {
-      const RandomStream t = transition(seed), obs = observation(seed);
-      for (std::uint32_t i = 0; i < n; ++i) {
-        const State next = m_.step(x, a, t, i);
-        const Observation z = m_.sample_observation(next, a, obs, i);
-        for (const State* at : {&next, &x}) {
-          const double split = static_cast<double>(m_.log_observation_with(z, m_.likelihood_terms(*at, a)));
-          if (!check(same_bits(split, static_cast<double>(m_.log_observation(z, *at, a))))) {
-            return fail_at(Conformance::likelihood_terms,
-                           at == &next ? "log_observation_with(z, likelihood_terms(x', a)) != log_observation(z, x', a)"
-                                       : "log_observation_with(z, likelihood_terms(x, a)) != log_observation(z, x, a)",
-                           si, a, seed, i);
-          }
+  bool likelihood_terms_at(int si, const State& x, int a, std::uint64_t seed,
+                           std::uint32_t n) requires HasLikelihoodTerms<M> {
+    const RandomStream t = transition(seed), obs = observation(seed);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const State next = m_.step(x, a, t, i);
+      const Observation z = m_.sample_observation(next, a, obs, i);
+      for (const State* at : {&next, &x}) {
+        const double split = static_cast<double>(m_.log_observation_with(z, m_.likelihood_terms(*at, a)));
+        if (!check(same_bits(split, static_cast<double>(m_.log_observation(z, *at, a))))) {
+          return fail_at(Conformance::likelihood_terms,
+                         at == &next ? "log_observation_with(z, likelihood_terms(x', a)) != log_observation(z, x', a)"
+                                     : "log_observation_with(z, likelihood_terms(x, a)) != log_observation(z, x, a)",
+                         si, a, seed, i);
         }
       }
     }

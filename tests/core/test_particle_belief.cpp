@@ -3,7 +3,9 @@
 // weight vanishes.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "alloc_guard.hpp"
@@ -88,6 +90,73 @@ TEST_CASE("systematic resampling keeps the expected copy counts and allocates no
     CHECK(counts[2] + counts[3] == 1);
     CHECK(c.effective_sample_size() == doctest::Approx(4.0));
   }
+}
+
+namespace {
+
+// Systematic resampling as a walk, the way its definition reads: the
+// specification ParticleBelief::resample_systematic must reproduce slot for
+// slot. Position k = offset + k / n goes to the first particle whose
+// cumulative weight exceeds it (the last takes any beyond); extra copies,
+// particle by particle, fill the emptied slots in increasing order.
+template <std::size_t N>
+std::array<int, N> resampled_by_walk(const ParticleBelief<int, N>& b, const RandomStream& stream) {
+  const std::size_t n = b.size();
+  const double nd = static_cast<double>(n);
+  const double offset = stream.uniform(0) / nd;
+  std::array<int, N> count{};
+  std::size_t source = 0;
+  double cumulative = b.weight(0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double position = offset + static_cast<double>(k) / nd;
+    while (position >= cumulative && source + 1 < n) cumulative += b.weight(++source);
+    ++count[source];
+  }
+  std::array<int, N> out{};
+  for (std::size_t i = 0; i < n; ++i) out[i] = b.state(i);
+  std::size_t hole = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (; count[i] > 1; --count[i]) {
+      while (count[hole] > 0) ++hole;
+      out[hole] = b.state(i);
+      count[hole] = 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("systematic resampling puts every copy where the walk does, on random weightings") {
+  constexpr std::size_t kN = 64;
+  const double spreads[] = {0.01, 0.5, 2.0, 8.0, 40.0};
+  int resampled = 0;
+  for (std::uint32_t trial = 0; trial < 3000; ++trial) {
+    const RandomStream draws(77, trial, Purpose::generic);
+    const std::size_t n = 1 + static_cast<std::size_t>(draws.uniform(0) * kN) % kN;
+    const double spread = spreads[trial % 5];
+    ParticleBelief<int, kN> b;
+    b.set_size(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      b.state(i) = static_cast<int>(i);
+      const auto at = static_cast<std::uint32_t>(i);
+      double lw = spread * draws.normal(1 + at);
+      if (i > 0 && trial % 7 == 0 && draws.uniform(200 + at) < 0.3) lw = -std::numeric_limits<double>::infinity();
+      if (trial % 11 == 0) lw = 0.0;  // equal weights: positions meet cumulative weights exactly
+      b.set_log_weight(i, lw);
+    }
+    if (b.normalise() != Status::ok) continue;
+    const RandomStream stream(5, trial, Purpose::resample);
+    const std::array<int, kN> expected = resampled_by_walk(b, stream);
+    ParticleBelief<int, kN> c = b;
+    c.resample_systematic(stream, 0);
+    ++resampled;
+    bool same = true;
+    for (std::size_t i = 0; i < n; ++i) same = same && c.state(i) == expected[i];
+    CHECK_MESSAGE(same, "trial ", trial, " n ", n);
+    CHECK(c.effective_sample_size() == doctest::Approx(static_cast<double>(n)));
+  }
+  CHECK(resampled == 3000);
 }
 
 TEST_CASE("resampling happens only below N/2 effective particles") {

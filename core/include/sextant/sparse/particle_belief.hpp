@@ -105,28 +105,63 @@ class ParticleBelief {
   }
 
   // Systematic resampling (one uniform offset, n evenly spaced positions)
-  // using draw `index` of `stream`. In place, no scratch buffer: the copy
-  // counts are kept in the (soon to be reset) log-weight array, survivors stay
-  // in their slots and extra copies fill the slots of the discarded particles.
+  // using draw `index` of `stream`: position k = offset + k / n goes to the
+  // first particle whose cumulative weight exceeds it (the last particle
+  // takes any beyond), and the extra copies fill the slots of the discarded
+  // particles: the copies of particle i, in increasing i, into the empty
+  // slots in increasing order, while the survivors stay in their slots.
+  // No heap: three stack arrays of n entries.
+  //
+  // Written without data-dependent branches. The walk that advances the
+  // particle while the position passes its cumulative weight, and the search
+  // for the next empty slot, branch unpredictably at every step, and they
+  // were most of the time of building a posterior. tests/core/
+  // test_particle_belief.cpp checks the walk's result, slot for slot, on
+  // many random weightings.
   void resample_systematic(const RandomStream& stream, std::uint32_t index) {
-    const double n = static_cast<double>(size_);
-    const double offset = stream.uniform(index) / n;
-    std::size_t source = 0;
-    double cumulative = weights_[0];
-    for (std::size_t i = 0; i < size_; ++i) log_weights_[i] = 0.0;
-    for (std::size_t k = 0; k < size_; ++k) {
-      const double position = offset + static_cast<double>(k) / n;
-      while (position >= cumulative && source + 1 < size_) cumulative += weights_[++source];
-      log_weights_[source] += 1.0;
+    const std::size_t n = size_;
+    const double nd = static_cast<double>(n);
+    const double offset = stream.uniform(index) / nd;
+    std::array<double, N> position;
+    for (std::size_t k = 0; k < n; ++k) position[k] = offset + static_cast<double>(k) / nd;
+    // Positions and cumulative weights both increase, so position k goes to
+    // the particle numbered by how many cumulative weights (of all but the
+    // last particle) lie at or below it: the sum of passed[0..k], where
+    // passed[m] counts the cumulative weights with exactly m positions below.
+    std::array<std::uint32_t, N + 1> passed{};
+    double cumulative = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      cumulative = i == 0 ? weights_[0] : cumulative + weights_[i];
+      passed[positions_below(position, n, cumulative)] += 1;
     }
-    std::size_t hole = 0;
-    for (std::size_t i = 0; i < size_; ++i) {
-      while (log_weights_[i] > 1.5) {  // a count above one: copy into a discarded slot
-        while (log_weights_[hole] > 0.5) ++hole;
-        states_[hole] = states_[i];
-        log_weights_[hole] = 1.0;
-        log_weights_[i] -= 1.0;
-      }
+    std::array<std::uint32_t, N> source;
+    std::uint32_t s = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      s += passed[k];
+      source[k] = s;
+    }
+    // Copy counts, in the log-weight array (reset below).
+    for (std::size_t i = 0; i < n; ++i) log_weights_[i] = 0.0;
+    for (std::size_t k = 0; k < n; ++k) log_weights_[source[k]] += 1.0;
+    // The empty slots in increasing order, in `passed` (read above).
+    std::array<std::uint32_t, N + 1>& empty = passed;
+    std::size_t holes = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      empty[holes] = static_cast<std::uint32_t>(i);
+      holes += log_weights_[i] < 0.5 ? 1 : 0;  // counts are whole numbers
+    }
+    // A position after the first of its particle is an extra copy, and there
+    // are as many extra copies as empty slots. Every position writes: into
+    // the next empty slot (an extra fills it and moves on; any other write
+    // there is overwritten by the extra that fills it) or, once all are
+    // filled, into a spare. A particle with copies is never an empty slot,
+    // so no source is overwritten.
+    State spare{};
+    std::size_t filled = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+      State* target = filled < holes ? &states_[empty[filled]] : &spare;
+      *target = states_[source[k]];
+      filled += source[k] == source[k - 1] ? 1 : 0;
     }
     set_uniform_weights();
   }
@@ -140,6 +175,25 @@ class ParticleBelief {
   }
 
  private:
+  // How many of the n increasing positions lie below c (n for a NaN c, which
+  // the walk of resample_systematic never passes). The positions are 1/n
+  // apart, so (c - position[0]) n guesses the count; the two loops make it
+  // exact.
+  static std::size_t positions_below(const std::array<double, N>& position, std::size_t n, double c) {
+    if (std::isnan(c)) return n;
+    const double guess = (c - position[0]) * static_cast<double>(n);
+    std::size_t m = 0;
+    if (guess >= static_cast<double>(n)) {
+      m = n;
+    } else if (guess > 0.0) {
+      m = static_cast<std::size_t>(guess) + 1;
+      m = m > n ? n : m;
+    }
+    while (m > 0 && !(position[m - 1] < c)) --m;
+    while (m < n && position[m] < c) ++m;
+    return m;
+  }
+
   void set_uniform_weights() {
     const double lw = -std::log(static_cast<double>(size_));
     const double w = 1.0 / static_cast<double>(size_);

@@ -10,6 +10,7 @@ set(SEXTANT_CORE_SOURCES
   src/panic.cpp
   src/pomdp/tabular_generative.cpp
   src/sparse/draws.cpp
+  src/sparse/mean_bounds.cpp
   src/sparse/theorem3.cpp
   src/tabular_pomdp.cpp
 )

@@ -59,6 +59,7 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
       const sparse::FocusedStats& st = planner->stats();
       focused = {{"nodes_expanded", st.expanded_nodes},
                  {"exact_leaf_nodes", st.exact_leaf_nodes},
+                 {"bounded_leaf_nodes", st.bounded_leaf_nodes},
                  {"opened_posteriors", st.opened_posteriors},
                  {"trials", st.trials}};
     }

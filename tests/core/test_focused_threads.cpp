@@ -90,6 +90,7 @@ void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& m
   CHECK(stats.trials == serial_stats.trials);
   CHECK(stats.expanded_nodes == serial_stats.expanded_nodes);
   CHECK(stats.exact_leaf_nodes == serial_stats.exact_leaf_nodes);
+  CHECK(stats.bounded_leaf_nodes == serial_stats.bounded_leaf_nodes);
   CHECK(stats.opened_posteriors == serial_stats.opened_posteriors);
   CHECK(failures == serial_failures);
   ++tally.sessions;

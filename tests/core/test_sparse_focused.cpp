@@ -13,6 +13,7 @@
 #include "focused_matches_full.hpp"
 #include "on_mcu.hpp"
 #include "sextant/base/random.hpp"
+#include "sextant/base/same_value.hpp"
 #include "sextant/base/ziggurat.hpp"
 #include "sextant/beacon/scenario.hpp"
 #include "sextant/pomdp/sample_b0.hpp"
@@ -140,6 +141,68 @@ TEST_CASE("focused bounds bracket the full planner's Q on random tabular POMDPs 
   }
   MESSAGE("Tiger: " << tiger_tally.certified << " of " << tiger_tally.sessions << " sessions certified");
   CHECK(tiger_tally.certified > 0);
+}
+
+namespace {
+
+// Two actions that do the same thing, with a state-only reward and an exact
+// sensor: the noise is shared between actions and the reading does not use
+// its draw, so at depth 1 both actions' leaves are the same doubles and the
+// full planner's Q values tie exactly. The focused planner's first bounds on
+// a leaf (mean_bounds.hpp) are intervals a few ulps wide, which cannot show a
+// tie; it has to evaluate the leaves exactly to certify it.
+struct TwinMoves {
+  struct State {
+    double x = 0.0;
+  };
+  using Observation = double;
+  using Noise = double;
+  int num_actions() const { return 2; }
+  double discount() const { return 0.9; }
+  Noise draw_noise(const RandomStream& stream, std::uint32_t index) const { return stream.normal(index); }
+  State apply(const State& s, int, Noise n) const { return {s.x + 0.5 * n}; }
+  State step(const State& s, int a, const RandomStream& stream, std::uint32_t index) const {
+    return apply(s, a, draw_noise(stream, index));
+  }
+  Observation sample_observation(const State& s, int, const RandomStream&, std::uint32_t) const { return s.x; }
+  double log_observation(Observation z, const State& s, int) const {
+    return same_value(z, s.x) ? 0.0 : -std::numeric_limits<double>::infinity();
+  }
+  double reward(const State& s, int) const { return s.x * s.x < 100.0 ? s.x * s.x : 100.0; }
+  bool state_only_reward() const { return true; }
+  double max_abs_reward() const { return 100.0; }
+};
+
+}  // namespace
+
+TEST_CASE("leaf bounds too wide to show a tie are evaluated exactly" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile planners on the heap")) {
+  const TwinMoves model;
+  auto focused = std::make_unique<FocusedSparsePlanner<TwinMoves, DefaultProfile>>();
+  auto full = std::make_unique<FullSparsePlanner<TwinMoves, DefaultProfile>>();
+  ParticleBelief<TwinMoves::State, DefaultProfile::kMaxParticles> root;
+  const NoDeadline none;
+  Tally tally;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const RandomStream start(seed, 0, Purpose::generic);
+    REQUIRE(root.assign_drawn(16, [&](std::size_t i) {
+      return TwinMoves::State{2.0 * start.normal(static_cast<std::uint32_t>(i))};
+    }) == Status::ok);
+    for (int depth = 1; depth <= 3; ++depth) {
+      const SparseParams p = sparse_params(depth, 5, 16, seed, false);
+      check_against_full(*focused, *full, model, root, p, none, tally);
+      if (depth == 1) {
+        const auto r = focused->plan(model, root, p);
+        INFO("seed " << seed);
+        CHECK(r.outcome == Outcome::tie);
+        CHECK(r.action == 0);  // the full planner's argmax takes the first of equal values
+        CHECK(focused->stats().exact_leaf_nodes == 2);
+        CHECK(same_value(r.lb[0], r.ub[1]));
+      }
+      CHECK(focused->stats().bounded_leaf_nodes > 0);
+    }
+  }
+  CHECK(tally.certified == tally.sessions);
 }
 
 TEST_CASE("the MCU-profile focused planner plans the default mission without heap") {

@@ -46,6 +46,7 @@
 // leaf's value to its own slot), and the leaves are summed in child order, so
 // every number is the serial planner's.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -63,9 +64,10 @@ namespace sextant::sparse {
 // What a focused session did, beyond SparseResult.
 struct FocusedStats {
   std::uint64_t trials = 0;
-  std::uint64_t expanded_nodes = 0;     // propagated nodes expanded
-  std::uint64_t exact_leaf_nodes = 0;   // of those, at depth d - 1: their C leaves evaluated
-  std::uint64_t opened_posteriors = 0;  // posteriors built and bounded (the root included)
+  std::uint64_t expanded_nodes = 0;      // propagated nodes expanded
+  std::uint64_t exact_leaf_nodes = 0;    // at depth d - 1: their C leaves evaluated exactly
+  std::uint64_t bounded_leaf_nodes = 0;  // at depth d - 1: their C leaves bounded (mean_bounds.hpp)
+  std::uint64_t opened_posteriors = 0;   // posteriors built and bounded (the root included)
 };
 
 template <model::GenerativeModel Model, typename Profile>
@@ -83,7 +85,7 @@ class FocusedSparsePlanner {
 
   // The parallel workspace: one task per child of an expansion, its value
   // (an exact leaf's) in the task's slot.
-  using Workers = SparseWorkers<Engine, double, static_cast<std::size_t>(Profile::kMaxObsSamples)>;
+  using Workers = SparseWorkers<Engine, MeanBounds, static_cast<std::size_t>(Profile::kMaxObsSamples)>;
 
   // One planning session from `root`; no heap. The deadline is read before
   // every trial and between the children of a serial expansion, and must be
@@ -143,7 +145,9 @@ class FocusedSparsePlanner {
   std::uint64_t weight_failures() const { return engine_.weight_failures(); }
 
  private:
-  enum class Prop : std::uint8_t { cheap, expanded, stuck };
+  // bounded: a node at depth d - 1 whose leaves are bounded, not yet exact
+  // (expanding it again evaluates them exactly).
+  enum class Prop : std::uint8_t { cheap, bounded, expanded, stuck };
   using Extremes = PropagatedExtremes<kA>;
   static constexpr std::size_t kAllParticles = static_cast<std::size_t>(-1);  // future(): no witness
 
@@ -290,7 +294,7 @@ class FocusedSparsePlanner {
       path_node_[k] = u;
       path_action_[k] = a;
       Node& n = pool_[u];
-      if (n.state[a] == Prop::cheap) {
+      if (n.state[a] == Prop::cheap || n.state[a] == Prop::bounded) {
         expand(k, u, a);
         break;
       }
@@ -370,18 +374,7 @@ class FocusedSparsePlanner {
   void expand(int k, Handle h, int a) {
     Node& n = pool_[h];
     if (k == depth_ - 1) {
-      ensure_prop(k, a);
-      double sum = 0.0;
-      if (workers_ != nullptr) {
-        exact_leaves_in_parallel(k, a, n.key);
-        for (int j = 0; j < engine_.params().obs_samples; ++j) sum += workers_->value(static_cast<std::size_t>(j));
-      } else {
-        for (int j = 0; j < engine_.params().obs_samples; ++j) sum += engine_.original_leaf(k, a, j, n.key).max;
-      }
-      n.lb[a] = n.ub[a] = n.est[a] = n.r[a] + engine_.discount() * (sum * engine_.inv_c());
-      n.state[a] = Prop::expanded;
-      ++stats_.expanded_nodes;
-      ++stats_.exact_leaf_nodes;
+      expand_leaves(k, n, a);
       return;
     }
     const int c = engine_.params().obs_samples;
@@ -412,6 +405,55 @@ class FocusedSparsePlanner {
     ++stats_.expanded_nodes;
   }
 
+  // The C leaves of (k, a) at depth d - 1 (node n): first bounded, where the
+  // engine can (a certificate rarely needs more: the bounds are within about
+  // 1e-12 of the value), and evaluated exactly when a later trial comes back
+  // for them. Either way the same formula as the full planner's, term by term
+  // over the leaves' ends, so the interval holds its value. Exactly at once
+  // when the cheap bound is already narrow (the particles' rewards nearly
+  // equal): bounds could not narrow it much, and only the exact value shows
+  // a tie, which such nodes are the likeliest to end in.
+  void expand_leaves(int k, Node& n, int a) {
+    ensure_prop(k, a);
+    const bool narrow = n.ub[a] - n.lb[a] <= 1e-6 * (1.0 + std::fabs(n.lb[a]) + std::fabs(n.ub[a]));
+    const bool bounds = n.state[a] == Prop::cheap && engine_.leaf_bounds_available() && !narrow;
+    const int c = engine_.params().obs_samples;
+    double lo = 0.0, hi = 0.0;
+    if (workers_ != nullptr) {
+      leaves_in_parallel(k, a, n.key, bounds);
+      for (int j = 0; j < c; ++j) {
+        lo += workers_->value(static_cast<std::size_t>(j)).lo;
+        hi += workers_->value(static_cast<std::size_t>(j)).hi;
+      }
+    } else {
+      for (int j = 0; j < c; ++j) {
+        const MeanBounds leaf = leaf_value(engine_, k, a, j, n.key, bounds);
+        lo += leaf.lo;
+        hi += leaf.hi;
+      }
+    }
+    const double g = engine_.discount(), inv_c = engine_.inv_c();
+    if (n.state[a] == Prop::cheap) ++stats_.expanded_nodes;
+    if (bounds) {
+      n.lb[a] = n.r[a] + g * (lo * inv_c);
+      n.ub[a] = n.r[a] + g * (hi * inv_c);
+      n.est[a] = within(n.r[a] + g * ((0.5 * lo + 0.5 * hi) * inv_c), n.lb[a], n.ub[a]);
+      n.state[a] = Prop::bounded;
+      ++stats_.bounded_leaf_nodes;
+    } else {
+      n.lb[a] = n.ub[a] = n.est[a] = n.r[a] + g * (lo * inv_c);
+      n.state[a] = Prop::expanded;
+      ++stats_.exact_leaf_nodes;
+    }
+  }
+
+  // Leaf j of (k, a): bounded, or exact as an interval of one point.
+  static MeanBounds leaf_value(Engine& e, int k, int a, int j, std::uint64_t key_u, bool bounds) {
+    if (bounds) return e.original_leaf_bounds(k, a, j, key_u);
+    const double v = e.original_leaf(k, a, j, key_u).max;
+    return {v, v};
+  }
+
   // The deadline passed while (u, a)'s children were being opened (an
   // expansion near the root opens C posteriors, a millisecond or more): the
   // `opened` children are given back and (u, a) keeps its cheap bound, so
@@ -426,12 +468,12 @@ class FocusedSparsePlanner {
 
   // --- an expansion's children as the tasks of one batch ------------------
 
-  // The C exact leaves of (k, a), level k propagated by a: leaf j's value in
-  // slot j.
-  void exact_leaves_in_parallel(int k, int a, std::uint64_t key_u) {
+  // The C leaves of (k, a), level k propagated by a, bounded or exact: leaf
+  // j's in slot j.
+  void leaves_in_parallel(int k, int a, std::uint64_t key_u, bool bounds) {
     Workers& w = *workers_;
     auto task = [&](typename Workers::Slot& slot, std::size_t t) {
-      w.value(t) = slot.engine.original_leaf(k, a, static_cast<int>(t), key_u).max;
+      w.value(t) = leaf_value(slot.engine, k, a, static_cast<int>(t), key_u, bounds);
     };
     w.run(engine_, k, static_cast<std::size_t>(engine_.params().obs_samples), task);
   }
@@ -740,7 +782,8 @@ class FocusedSparsePlanner {
       n.vub = n.ub[a] > n.vub ? n.ub[a] : n.vub;
       n.vlb = n.lb[a] > n.vlb ? n.lb[a] : n.vlb;
       n.vest = n.est[a] > n.vest ? n.est[a] : n.vest;
-      if (n.state[a] == Prop::cheap) n.open = static_cast<ActionMask>(n.open | (1u << a));
+      if (n.state[a] == Prop::cheap || n.state[a] == Prop::bounded)
+        n.open = static_cast<ActionMask>(n.open | (1u << a));
       if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && same_value(n.ub[a], n.lb[a])))
         n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }

@@ -28,6 +28,7 @@
 #include "sextant/model/batch.hpp"
 #include "sextant/model/knowledge.hpp"
 #include "sextant/sparse/leaf_memo.hpp"
+#include "sextant/sparse/mean_bounds.hpp"
 #include "sextant/sparse/particle_belief.hpp"
 #include "sextant/sparse/profile_limits.hpp"
 #include "sextant/sparse/sparse_types.hpp"
@@ -133,7 +134,8 @@ class SparseEngine {
     std::array<State, kN> prop{};          // propagated states of the current action
     std::array<double, kN> prop_reward{};  // R(prop_i) when the reward is state-only
     std::size_t prop_size = 0;
-    LeafMemo<Observation, LeafValue> leaves;  // original_leaf's values for prop, by observation
+    LeafMemo<Observation, LeafValue> leaves;           // original_leaf's values for prop, by observation
+    LeafMemo<Observation, MeanBounds> bounded_leaves;  // original_leaf_bounds' intervals, likewise
     // Takes no room for a model without the hook.
     [[no_unique_address]] LikelihoodTermCache<Model, kN, model::HasLikelihoodTerms<Model>> likelihood;
   };
@@ -262,6 +264,7 @@ class SparseEngine {
   void propagate_all(int k, int a) {
     Level& l = levels_[k];
     l.leaves.clear();
+    l.bounded_leaves.clear();
     if constexpr (model::HasLikelihoodTerms<Model>) l.likelihood.ready = false;
     if constexpr (model::HasFrontierPolicies<Model>) {
       if (k == policies_.level) policies_.level = -1;
@@ -439,6 +442,45 @@ class SparseEngine {
     const LeafValue v = leaf_of(k, a, z, per_action, failed);
     if (memo) l.leaves.add(a, z, v, failed);
     return v;
+  }
+
+  // Whether original_leaf_bounds can bound a leaf without the library's exp:
+  // a state-only reward (every leaf one weighted mean of prop_reward) and no
+  // leaf options beyond it.
+  bool leaf_bounds_available() const {
+    return state_only_ && !model::HasFrontierPolicies<Model> && !model::HasFrontierFamily<Model>;
+  }
+
+  // An interval holding original_leaf(k, a, j, key_u).max (mean_bounds.hpp),
+  // where leaf_bounds_available(): the exact value where the leaf memo holds
+  // it or no weight is positive, else the weighted mean with an exp of known
+  // accuracy, several times cheaper, kept in a memo of its own (an interval
+  // must never be read as an exact value).
+  MeanBounds original_leaf_bounds(int k, int a, int j, std::uint64_t key_u) {
+    Level& l = levels_[k];
+    const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
+    const Observation z =
+        model_->sample_observation(l.prop[pick(k, j)], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+    bool failed_before = false;
+    if (const LeafValue* held = l.leaves.find(a, z, failed_before)) {
+      if (failed_before) ++weight_failures_;
+      return {held->max, held->max};
+    }
+    bool unused = false;
+    if (const MeanBounds* held = l.bounded_leaves.find(a, z, unused)) return *held;
+    double* lw = scratch_log_weights_.data();
+    posterior_log_weights(k, a, z, lw);
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < l.prop_size; ++m) top = lw[m] > top ? lw[m] : top;
+    if (!std::isfinite(top)) {
+      bool failed = false;
+      const LeafValue v = leaf_of(k, a, z, nullptr, failed);
+      l.leaves.add(a, z, v, failed);
+      return {v.max, v.max};
+    }
+    const MeanBounds b = posterior_mean_bounds(lw, top, l.prop_reward.data(), l.prop_size);
+    l.bounded_leaves.add(a, z, b, false);
+    return b;
   }
 
   // max_a / min_a R(x_j, a) of simplified child j at the deepest level.

@@ -9,7 +9,8 @@
 // A posterior, once opened, holds r(b_u, a) and an interval [lb, ub] on the
 // full planner's Q_hat(u, a) for every action. A propagated node it has not
 // expanded is valued by the cheap bounds of focused_bounds.hpp; expanding it
-// builds its C children (or, at depth d - 1, evaluates its C leaves exactly).
+// builds its C children (or, at depth d - 1, bounds its C leaves within about
+// 1e-12, mean_bounds.hpp, and evaluates them exactly if a trial comes back).
 // The intervals of an expanded node are the full planner's own formula,
 // r + gamma * ((sum_j V_j) * (1/C)), over its children's bounds in the same
 // order: IEEE arithmetic is monotone in each operand, so the computed bounds

@@ -85,7 +85,7 @@ class FocusedSparsePlanner {
   static constexpr const char* kName = "focused";  // reports name the planner by this
 
   // The parallel workspace: one task per child of an expansion, its value
-  // (an exact leaf's) in the task's slot.
+  // (a leaf's interval, one point when exact) in the task's slot.
   using Workers = SparseWorkers<Engine, MeanBounds, static_cast<std::size_t>(Profile::kMaxObsSamples)>;
 
   // One planning session from `root`; no heap. The deadline is read before

@@ -149,6 +149,7 @@ class FocusedSparsePlanner {
   // bounded: a node at depth d - 1 whose leaves are bounded, not yet exact
   // (expanding it again evaluates them exactly).
   enum class Prop : std::uint8_t { cheap, bounded, expanded, stuck };
+  static bool expandable(Prop p) { return p == Prop::cheap || p == Prop::bounded; }
   using Extremes = PropagatedExtremes<kA>;
   static constexpr std::size_t kAllParticles = static_cast<std::size_t>(-1);  // future(): no witness
 
@@ -295,7 +296,7 @@ class FocusedSparsePlanner {
       path_node_[k] = u;
       path_action_[k] = a;
       Node& n = pool_[u];
-      if (n.state[a] == Prop::cheap || n.state[a] == Prop::bounded) {
+      if (expandable(n.state[a])) {
         expand(k, u, a);
         break;
       }
@@ -783,8 +784,7 @@ class FocusedSparsePlanner {
       n.vub = n.ub[a] > n.vub ? n.ub[a] : n.vub;
       n.vlb = n.lb[a] > n.vlb ? n.lb[a] : n.vlb;
       n.vest = n.est[a] > n.vest ? n.est[a] : n.vest;
-      if (n.state[a] == Prop::cheap || n.state[a] == Prop::bounded)
-        n.open = static_cast<ActionMask>(n.open | (1u << a));
+      if (expandable(n.state[a])) n.open = static_cast<ActionMask>(n.open | (1u << a));
       if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && same_value(n.ub[a], n.lb[a])))
         n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }

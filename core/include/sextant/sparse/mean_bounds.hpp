@@ -14,12 +14,12 @@
 //     truncation below 1e-15 and rounding below 1e-14, relative, so below
 //     kExpRelativeError; 0 below -708, where exp itself is below 1e-307;
 //   - the library's exp is within a few ulps (kLibraryExpError);
-//   - each weighted mean moves by at most 4 delta max|v| when its weights
-//     move by a relative delta, and each sum of n terms rounds by at most
-//     n u of its terms' magnitudes.
-// So the planners' mean lies within (8 n u + 4 (kExpRelativeError +
+//   - a weighted mean moves by at most 2 delta max|v| when its weights move
+//     by a relative delta, and each computation's mean, with its two sums of
+//     n terms and a division, rounds by at most (2n + 1) u max|v|.
+// So the planners' mean lies within ((4n + 2) u + 2 (kExpRelativeError +
 // kLibraryExpError)) max|v| of this one, and the interval's half-width is
-// several times that. tests/core/test_mean_bounds.cpp checks exp_bounded
+// four times that (docs/algorithm.md section 10). tests/core/test_mean_bounds.cpp checks exp_bounded
 // against std::exp and the interval against the planners' mean.
 #include <cstddef>
 

@@ -396,9 +396,7 @@ class SparseEngine {
     Level& l = levels_[k];
     Level& c = levels_[k + 1];
     const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
-    const std::size_t i = pick(k, j);
-    const Observation z =
-        model_->sample_observation(l.prop[i], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+    const Observation z = child_observation(k, a, j, key);
     c.delta = false;
     c.post.set_size(l.prop_size);
     double* lw = scratch_log_weights_.data();
@@ -425,10 +423,8 @@ class SparseEngine {
   // `per_action` (optional): r(b_child, b) for every action b.
   LeafValue original_leaf(int k, int a, int j, std::uint64_t key_u, double* per_action = nullptr) {
     Level& l = levels_[k];
-    const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
-    const std::size_t i = pick(k, j);
     const Observation z =
-        model_->sample_observation(l.prop[i], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+        child_observation(k, a, j, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)));
     // Leaves with the same observation have the same value (leaf_memo.hpp).
     const bool memo = per_action == nullptr;
     if (memo) {
@@ -458,9 +454,8 @@ class SparseEngine {
   // must never be read as an exact value).
   MeanBounds original_leaf_bounds(int k, int a, int j, std::uint64_t key_u) {
     Level& l = levels_[k];
-    const std::uint64_t key = child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j));
     const Observation z =
-        model_->sample_observation(l.prop[pick(k, j)], a, RandomStream(params_.seed, key, Purpose::observation), 0);
+        child_observation(k, a, j, child_key(key_u, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(j)));
     bool failed_before = false;
     if (const LeafValue* held = l.leaves.find(a, z, failed_before)) {
       if (failed_before) ++weight_failures_;
@@ -468,17 +463,14 @@ class SparseEngine {
     }
     bool unused = false;
     if (const MeanBounds* held = l.bounded_leaves.find(a, z, unused)) return *held;
-    double* lw = scratch_log_weights_.data();
-    posterior_log_weights(k, a, z, lw);
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t m = 0; m < l.prop_size; ++m) top = lw[m] > top ? lw[m] : top;
-    if (!std::isfinite(top)) {
-      bool failed = false;
-      const LeafValue v = leaf_of(k, a, z, nullptr, failed);
-      l.leaves.add(a, z, v, failed);
+    const double top = leaf_log_weights(k, a, z);
+    if (!std::isfinite(top)) {  // every likelihood zero: the exact leaf's equal weights
+      ++weight_failures_;
+      const LeafValue v = leaf_from_log_weights(k, top, true, nullptr);
+      l.leaves.add(a, z, v, true);
       return {v.max, v.max};
     }
-    const MeanBounds b = posterior_mean_bounds(lw, top, l.prop_reward.data(), l.prop_size);
+    const MeanBounds b = posterior_mean_bounds(scratch_log_weights_.data(), top, l.prop_reward.data(), l.prop_size);
     l.bounded_leaves.add(a, z, b, false);
     return b;
   }
@@ -690,14 +682,28 @@ class SparseEngine {
   // original_leaf's value for observation z (level k propagated by a);
   // `failed`: every likelihood was zero (counted in weight_failures()).
   LeafValue leaf_of(int k, int a, const Observation& z, double* per_action, bool& failed) {
-    const Level& l = levels_[k];
-    std::array<double, kN>& lw = scratch_log_weights_;
-    posterior_log_weights(k, a, z, lw.data());
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t m = 0; m < l.prop_size; ++m) top = lw[m] > top ? lw[m] : top;
+    const double top = leaf_log_weights(k, a, z);
     failed = !std::isfinite(top);
     if (failed) ++weight_failures_;
     return leaf_from_log_weights(k, top, failed, per_action);
+  }
+
+  // A leaf's log weights for observation z into scratch_log_weights_ (level k
+  // propagated by a); returns the largest.
+  double leaf_log_weights(int k, int a, const Observation& z) {
+    const Level& l = levels_[k];
+    double* lw = scratch_log_weights_.data();
+    posterior_log_weights(k, a, z, lw);
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < l.prop_size; ++m) top = lw[m] > top ? lw[m] : top;
+    return top;
+  }
+
+  // The observation of child j of (k, a), whose key is `key`: drawn in the
+  // propagated particle it picks.
+  Observation child_observation(int k, int a, int j, std::uint64_t key) {
+    return model_->sample_observation(levels_[k].prop[pick(k, j)], a,
+                                      RandomStream(params_.seed, key, Purpose::observation), 0);
   }
 
   // The leaf value of level k's propagated particles under the log weights in

@@ -43,8 +43,9 @@ bool same_session(const SparseResult& a, const sparse::FocusedStats& sa, const S
   bool ok = a.status == b.status && a.outcome == b.outcome && a.action == b.action && a.certified == b.certified &&
             a.iterations == b.iterations && a.original_nodes == b.original_nodes && a.stored_nodes == b.stored_nodes &&
             same_value(a.regret_bound, b.regret_bound) && sa.trials == sb.trials &&
-            sa.expanded_nodes == sb.expanded_nodes && sa.exact_leaf_nodes == sb.exact_leaf_nodes &&
-            sa.bounded_leaf_nodes == sb.bounded_leaf_nodes && sa.opened_posteriors == sb.opened_posteriors;
+            sa.raising_trials == sb.raising_trials && sa.expanded_nodes == sb.expanded_nodes &&
+            sa.exact_leaf_nodes == sb.exact_leaf_nodes && sa.bounded_leaf_nodes == sb.bounded_leaf_nodes &&
+            sa.opened_posteriors == sb.opened_posteriors;
   for (int i = 0; i < a.num_actions; ++i) ok = ok && same_value(a.ub[i], b.ub[i]) && same_value(a.lb[i], b.lb[i]);
   return ok;
 }

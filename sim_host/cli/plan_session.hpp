@@ -61,7 +61,8 @@ int plan_session(const Model& model, const sparse::ParticleBelief<typename Model
                  {"exact_leaf_nodes", st.exact_leaf_nodes},
                  {"bounded_leaf_nodes", st.bounded_leaf_nodes},
                  {"opened_posteriors", st.opened_posteriors},
-                 {"trials", st.trials}};
+                 {"trials", st.trials},
+                 {"raising_trials", st.raising_trials}};
     }
     if constexpr (requires { planner->iterations(); }) {
       iterations.assign(planner->iterations().begin(), planner->iterations().end());

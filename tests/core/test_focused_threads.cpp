@@ -88,6 +88,7 @@ void check_session(Planner& planner, Parallel<Planner>& parallel, const Model& m
   const std::uint64_t serial_failures = planner.weight_failures();
   test::check_same_result(serial, result);
   CHECK(stats.trials == serial_stats.trials);
+  CHECK(stats.raising_trials == serial_stats.raising_trials);
   CHECK(stats.expanded_nodes == serial_stats.expanded_nodes);
   CHECK(stats.exact_leaf_nodes == serial_stats.exact_leaf_nodes);
   CHECK(stats.bounded_leaf_nodes == serial_stats.bounded_leaf_nodes);

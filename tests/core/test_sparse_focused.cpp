@@ -205,6 +205,34 @@ TEST_CASE("leaf bounds too wide to show a tie are evaluated exactly" *
   CHECK(tally.certified == tally.sessions);
 }
 
+// The certificate needs the leader's lower bound up and the rivals' upper
+// bounds down; the leader's trials raise it along the actions estimated best
+// (focused_planner.hpp, root_choice). Both kinds of trial must run, and the
+// sessions still end certified on the full planner's action.
+TEST_CASE("focused sessions raise the leader and lower its rivals, and still certify" *
+          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile planners on the heap")) {
+  const beacon::Scenario mission = beacon::default_scenario();
+  const BeaconModel model(mission.model);
+  auto focused = std::make_unique<FocusedSparsePlanner<BeaconModel, DefaultProfile>>();
+  auto full = std::make_unique<FullSparsePlanner<BeaconModel, DefaultProfile>>();
+  ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
+  const NoDeadline none;
+  Tally tally;
+  std::uint64_t raising = 0, trials = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    REQUIRE(beacon::sample_initial_belief(mission, 16, seed, root) == Status::ok);
+    check_against_full(*focused, *full, model, root, sparse_params(3, 8, 16, seed), none, tally);
+    const FocusedStats& st = focused->stats();
+    CHECK(st.raising_trials <= st.trials);
+    raising += st.raising_trials;
+    trials += st.trials;
+  }
+  MESSAGE(raising << " of " << trials << " trials raised the leader");
+  CHECK(tally.certified == tally.sessions);
+  CHECK(raising > 0);
+  CHECK(raising < trials);
+}
+
 TEST_CASE("the MCU-profile focused planner plans the default mission without heap") {
   static FocusedSparsePlanner<BeaconModel, McuProfile> focused;  // static: as on the board
   static FullSparsePlanner<BeaconModel, McuProfile> full;

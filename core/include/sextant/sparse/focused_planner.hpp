@@ -17,19 +17,18 @@
 // bracket the computed value, and once every child is exact they equal it bit
 // for bit.
 //
-// Each trial walks down from the root along the interval that decides it -
-// at the root the leader (highest lb) or its strongest rival (highest other
-// ub), whichever is wider; at a posterior the action with the highest ub; at
-// a propagated node the widest child - and expands the first unexpanded
-// propagated node it meets; the bounds are then recomputed on the way back
-// up. It stops when the leader's lb reaches every other action's ub (the
-// full planner's argmax takes the first of equal values: lb = ub certifies
-// against a later action only), when nothing is left to expand (the pool is
-// full) or when the deadline passes (read before every trial, and between
-// the children of a serial expansion; with workers a batch of children is
-// the unit). Any stop returns an action (the leader when certified; below
-// otherwise), its regret bound and whether it is certified: a deadline never
-// leaves the robot without an action.
+// Each trial walks down from the root along the bound that decides it and
+// expands the first unexpanded propagated node it meets; the bounds are then
+// recomputed on the way back up. It either raises the leader's lb (highest
+// lb; at a posterior only the action estimated best, at a propagated node the
+// child with the most room to rise: root_choice() says why) or lowers its
+// strongest rival's ub (highest other ub; at a posterior the action with the
+// highest ub, at a propagated node the widest child). It stops when the leader's lb reaches every other action's ub
+// (the full planner's argmax takes the first of equal values: lb = ub certifies against a later action only), when
+// nothing is left to expand (the pool is full) or when the deadline passes (read before every trial, and between the
+// children of a serial expansion; with workers a batch of children is the unit). Any stop returns an action (the leader
+// when certified; below otherwise), its regret bound and whether it is certified: a deadline never leaves the robot
+// without an action.
 //
 // Which action, when no action is certified: the leader's lower bound is
 // sample-exact but, at a node not yet expanded, as loose as the worst
@@ -65,6 +64,7 @@ namespace sextant::sparse {
 // What a focused session did, beyond SparseResult.
 struct FocusedStats {
   std::uint64_t trials = 0;
+  std::uint64_t raising_trials = 0;      // of them: raising the leader's lower bound (pursued actions only)
   std::uint64_t expanded_nodes = 0;      // propagated nodes expanded
   std::uint64_t exact_leaf_nodes = 0;    // at depth d - 1: their C leaves evaluated exactly
   std::uint64_t bounded_leaf_nodes = 0;  // at depth d - 1: their C leaves bounded (mean_bounds.hpp)
@@ -159,6 +159,7 @@ class FocusedSparsePlanner {
     double lb[kA] = {};
     double ub[kA] = {};
     double vlb = 0.0, vub = 0.0;  // max_a lb, max_a ub: the interval on V_hat(u)
+    double rise = 0.0;            // >= vlb: how high vlb can rise along the pursued actions (a heuristic)
     double est[kA] = {};          // the estimate of Q_hat(u, a) (not a bound)
     double vest = 0.0;            // max_a est
     std::uint32_t first_child[kA] = {};
@@ -239,7 +240,18 @@ class FocusedSparsePlanner {
     return false;
   }
 
-  int root_choice() const {
+  // Which root action the next trial works on, and on which side. Only the
+  // leader's lower bound and the other actions' upper bounds enter the
+  // certificate, and they shrink differently: an upper bound on a
+  // posterior's value (a max over actions) comes down only when every
+  // action's does, while a lower bound rises as soon as one action's does.
+  // So the leader is worked on from below (`raising`), along the actions its
+  // posteriors are estimated best at (pursued()), when the room that leaves
+  // it is at least the rival's gap; otherwise the rival, by widths. When the
+  // leader has no such room left (an estimate chose an action that is not
+  // the best), its trials go by widths too, so nothing that can still move
+  // is left alone.
+  int root_choice(bool& raising) const {
     const Node& n = pool_[root_];
     const int l = leader();
     int rival = -1;
@@ -248,12 +260,57 @@ class FocusedSparsePlanner {
     }
     const auto open = [&](int a) { return a >= 0 && ((n.open >> a) & 1u) != 0 && n.ub[a] > n.lb[a]; };
     const auto gap = [&](int a) { return n.ub[a] - n.lb[a]; };
-    if (open(l) && (!open(rival) || gap(l) >= gap(rival))) return l;
+    raising = false;
+    if (open(l)) {
+      const double room = raising_room(n, 0, l);
+      if (room > 0.0 && (!open(rival) || room >= gap(rival))) {
+        raising = true;
+        return l;
+      }
+    }
     if (open(rival)) return rival;
+    if (open(l)) return l;
     // Neither can move: any other action still in contention.
     int best = -1;
     for (int a = 0; a < num_actions_; ++a) {
       if (a != l && !beats(l, a) && open(a) && (best < 0 || n.ub[a] > n.ub[best])) best = a;
+    }
+    return best;
+  }
+
+  // The action whose lower bound a raising trial pursues at a posterior:
+  // the best estimate, the highest upper bound among equal ones. A
+  // heuristic: any choice leaves the bounds valid.
+  int pursued(const Node& n) const {
+    int best = 0;
+    for (int a = 1; a < num_actions_; ++a) {
+      if (n.est[a] > n.est[best] || (same_value(n.est[a], n.est[best]) && n.ub[a] > n.ub[best])) best = a;
+    }
+    return best;
+  }
+  // How far a posterior's lower bound can still rise along the pursued
+  // actions of its subtree: Node::rise - vlb (0: not at all).
+  static double raising_room(const Node& posterior) { return posterior.rise - posterior.vlb; }
+  // The ceiling of (u, a)'s lower bound along the pursued actions below it:
+  // the full planner's backup of its children's `rise`; an unexpanded node
+  // (or one at depth d - 1) can rise to its upper bound.
+  double rise_of(const Node& n, int k, int a) const {
+    if (n.state[a] != Prop::expanded || k == depth_ - 1) return n.ub[a];
+    const int c = engine_.params().obs_samples;
+    double sum = 0.0;
+    for (int j = 0; j < c; ++j) sum += pool_[Handle{n.first_child[a] + static_cast<std::uint32_t>(j)}].rise;
+    return n.r[a] + engine_.discount() * (sum * engine_.inv_c());
+  }
+  double raising_room(const Node& n, int k, int a) const { return rise_of(n, k, a) - n.lb[a]; }
+  // A raising trial's child of (u, a): the one with the most room; -1 when
+  // none has any.
+  int raising_child(const Node& n, int a) const {
+    int best = -1;
+    double most = 0.0;
+    const int c = engine_.params().obs_samples;
+    for (int j = 0; j < c; ++j) {
+      const double room = raising_room(pool_[Handle{n.first_child[a] + static_cast<std::uint32_t>(j)}]);
+      if (room > most) best = j, most = room;
     }
     return best;
   }
@@ -287,9 +344,11 @@ class FocusedSparsePlanner {
   // Walks down and expands one propagated node; false when nothing at the
   // root can move any more.
   bool trial() {
-    int a = root_choice();
+    bool raising = false;
+    int a = root_choice(raising);
     if (a < 0) return false;
     ++stats_.trials;
+    if (raising) ++stats_.raising_trials;
     Handle u = root_;
     int k = 0;
     while (true) {
@@ -300,18 +359,22 @@ class FocusedSparsePlanner {
         expand(k, u, a);
         break;
       }
-      const int j = child_choice(n, a);
+      int j = raising ? raising_child(n, a) : -1;
+      if (j < 0) {
+        raising = false;  // no room below: on by widths, which always find a node to expand
+        j = child_choice(n, a);
+      }
       SEXTANT_CHECK(j >= 0);
       const Handle c{n.first_child[a] + static_cast<std::uint32_t>(j)};
       enter_child(k, a, j, n.key, pool_[c].key);
       u = c;
       ++k;
-      a = posterior_choice(pool_[u]);
+      a = raising ? pursued(pool_[u]) : posterior_choice(pool_[u]);
       SEXTANT_CHECK(a >= 0);
     }
     for (int m = k; m >= 0; --m) {
       recompute_prop(m, path_node_[m], path_action_[m]);
-      recompute_posterior(pool_[path_node_[m]]);
+      recompute_posterior(pool_[path_node_[m]], m);
     }
     return true;
   }
@@ -370,7 +433,7 @@ class FocusedSparsePlanner {
         n.est[a] = within(estimate(e, k, n.key, a, n.r[a]), n.lb[a], n.ub[a]);
       }
     }
-    recompute_posterior(n);
+    recompute_posterior(n, k);
   }
 
   void expand(int k, Handle h, int a) {
@@ -776,7 +839,7 @@ class FocusedSparsePlanner {
     }
   }
 
-  void recompute_posterior(Node& n) const {
+  void recompute_posterior(Node& n, int k) const {
     n.vub = -std::numeric_limits<double>::infinity();
     n.vlb = -std::numeric_limits<double>::infinity();
     n.vest = -std::numeric_limits<double>::infinity();
@@ -788,6 +851,9 @@ class FocusedSparsePlanner {
       if (n.state[a] == Prop::stuck || (n.state[a] == Prop::expanded && same_value(n.ub[a], n.lb[a])))
         n.open = static_cast<ActionMask>(n.open & ~(1u << a));
     }
+    const int p = pursued(n);
+    const double ceiling = ((n.open >> p) & 1u) != 0 ? rise_of(n, k, p) : n.lb[p];
+    n.rise = ceiling > n.vlb ? ceiling : n.vlb;
   }
 
   // The action a session returns: the leader when certified; otherwise the

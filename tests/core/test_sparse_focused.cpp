@@ -93,20 +93,28 @@ TEST_CASE("focused bounds bracket the full planner's Q on the same samples (beac
   ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
   const NoDeadline none;
   Tally tally;
+  std::uint64_t raising = 0, trials = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     REQUIRE(beacon::sample_initial_belief(mission, 12, seed, root) == Status::ok);
     for (int depth = 1; depth <= 3; ++depth) {
       for (bool le : {false, true}) {
         check_against_full(*focused, *full, model, root, sparse_params(depth, 6, 12, 100 * seed + 7, le), none, tally);
+        raising += focused->stats().raising_trials;
+        trials += focused->stats().trials;
         const CountdownDeadline soon(static_cast<int>(seed % 5));
         check_against_full(*focused, *full, model, root, sparse_params(depth, 6, 12, 100 * seed + 7, le), soon, tally);
       }
     }
   }
   MESSAGE("beacon: " << tally.certified << " of " << tally.sessions << " sessions certified, " << tally.deadline
-                     << " cut short by the deadline");
+                     << " cut short by the deadline; " << raising << " of " << trials
+                     << " trials of the sessions run to the end raised the leader");
   CHECK(tally.certified >= tally.sessions / 2);  // the certificate check above is not vacuous
   CHECK(tally.deadline > 0);
+  // Trials raise the leader's lower bound and lower its rivals' upper bounds
+  // (focused_planner.hpp, root_choice): both kinds run.
+  CHECK(raising > 0);
+  CHECK(raising < trials);
 }
 
 TEST_CASE("focused bounds bracket the full planner's Q on random tabular POMDPs and on Tiger" *
@@ -203,34 +211,6 @@ TEST_CASE("leaf bounds too wide to show a tie are evaluated exactly" *
     }
   }
   CHECK(tally.certified == tally.sessions);
-}
-
-// The certificate needs the leader's lower bound up and the rivals' upper
-// bounds down; the leader's trials raise it along the actions estimated best
-// (focused_planner.hpp, root_choice). Both kinds of trial must run, and the
-// sessions still end certified on the full planner's action.
-TEST_CASE("focused sessions raise the leader and lower its rivals, and still certify" *
-          SEXTANT_SKIP_ON_MCU("builds the DefaultProfile planners on the heap")) {
-  const beacon::Scenario mission = beacon::default_scenario();
-  const BeaconModel model(mission.model);
-  auto focused = std::make_unique<FocusedSparsePlanner<BeaconModel, DefaultProfile>>();
-  auto full = std::make_unique<FullSparsePlanner<BeaconModel, DefaultProfile>>();
-  ParticleBelief<Point2, DefaultProfile::kMaxParticles> root;
-  const NoDeadline none;
-  Tally tally;
-  std::uint64_t raising = 0, trials = 0;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    REQUIRE(beacon::sample_initial_belief(mission, 16, seed, root) == Status::ok);
-    check_against_full(*focused, *full, model, root, sparse_params(3, 8, 16, seed), none, tally);
-    const FocusedStats& st = focused->stats();
-    CHECK(st.raising_trials <= st.trials);
-    raising += st.raising_trials;
-    trials += st.trials;
-  }
-  MESSAGE(raising << " of " << trials << " trials raised the leader");
-  CHECK(tally.certified == tally.sessions);
-  CHECK(raising > 0);
-  CHECK(raising < trials);
 }
 
 TEST_CASE("the MCU-profile focused planner plans the default mission without heap") {

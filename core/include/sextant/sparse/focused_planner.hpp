@@ -23,11 +23,14 @@
 // lb; at a posterior only the action estimated best, at a propagated node the
 // child with the most room to rise: root_choice() says why) or lowers its
 // strongest rival's ub (highest other ub; at a posterior the action with the
-// highest ub, at a propagated node the widest child). It stops when the leader's lb reaches every other action's ub
-// (the full planner's argmax takes the first of equal values: lb = ub certifies against a later action only), when
-// nothing is left to expand (the pool is full) or when the deadline passes (read before every trial, and between the
-// children of a serial expansion; with workers a batch of children is the unit). Any stop returns an action (the leader
-// when certified; below otherwise), its regret bound and whether it is certified: a deadline never leaves the robot
+// highest ub, at a propagated node the widest child). It stops when the
+// leader's lb reaches every other action's ub (the full planner's argmax
+// takes the first of equal values: lb = ub certifies against a later action
+// only), when nothing is left to expand (the pool is full) or when the
+// deadline passes (read before every trial, and between the children of a
+// serial expansion; with workers a batch of children is the unit). Any stop
+// returns an action (the leader when certified; below otherwise), its regret
+// bound and whether it is certified: a deadline never leaves the robot
 // without an action.
 //
 // Which action, when no action is certified: the leader's lower bound is

@@ -19,8 +19,9 @@
 //     n terms and a division, rounds by at most (2n + 1) u max|v|.
 // So the planners' mean lies within ((4n + 2) u + 2 (kExpRelativeError +
 // kLibraryExpError)) max|v| of this one, and the interval's half-width is
-// four times that (docs/algorithm.md section 10). tests/core/test_mean_bounds.cpp checks exp_bounded
-// against std::exp and the interval against the planners' mean.
+// four times that (docs/algorithm.md section 10). tests/core/
+// test_mean_bounds.cpp checks exp_bounded against std::exp and the interval
+// against the planners' mean.
 #include <cstddef>
 
 namespace sextant::sparse {
